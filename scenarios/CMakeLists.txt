@@ -1,0 +1,18 @@
+# scenarios/: the top layer. Loading with units, parameter files, the command line, plots.
+add_library(offroad_scenarios STATIC
+  units.cpp
+  yaml_reader.cpp
+  parameter_files.cpp
+  value_list.cpp
+  output_file.cpp
+  gnuplot.cpp
+  tyre_table.cpp
+  tyre_plots.cpp
+  tyre_command.cpp
+)
+target_include_directories(offroad_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(offroad_scenarios PUBLIC offroad_render offroad_vehicle offroad_sim offroad_tyre yaml-cpp)
+target_compile_definitions(offroad_scenarios PRIVATE OFFROAD_DEFAULT_DATA_DIR="${OFFROAD_DATA_DIR}")
+
+add_executable(offroad cli/offroad.cpp)
+target_link_libraries(offroad PRIVATE offroad_scenarios CLI11::CLI11)

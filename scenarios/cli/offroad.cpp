@@ -1,0 +1,83 @@
+// The `offroad` command line. Exit status: 0 done, 2 bad input (one line on stderr, nothing
+// written), 3 numerical failure reported, 1 anything else.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "scenarios/parameter_files.h"
+#include "scenarios/tyre_command.h"
+#include "scenarios/yaml_reader.h"
+#include "tyre/model_registry.h"
+
+namespace {
+
+constexpr int kBadInput = 2;
+
+int list_command(const std::string& what) {
+  if (what == "models") {
+    for (const auto& m : offroad::tyre::registered_models())
+      std::printf("%-14s %s\n", std::string(m.name).c_str(), std::string(m.summary).c_str());
+    return 0;
+  }
+  const std::string kind = what == "soils" ? "soil" : "tyre";
+  for (const auto& e : offroad::scenarios::list_catalog(kind))
+    std::printf("%-32s %s\n", e.name.c_str(), e.description.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"offroad: off-road vehicle handling simulator with the tyre models of 'Lateral tyre forces on "
+               "off-road surfaces'"};
+  app.require_subcommand(1);
+
+  offroad::scenarios::TyreCommandOptions tyre_options;
+  CLI::App* tyre = app.add_subcommand("tyre", "characteristic table (CSV) and plots of one tyre model on one soil");
+  tyre->add_option("--model", tyre_options.model, "tyre model (offroad list models)")->capture_default_str();
+  tyre->add_option("--tyre", tyre_options.tyre, "tyre name (offroad list tyres) or YAML file")->capture_default_str();
+  tyre->add_option("--soil", tyre_options.soil, "soil name (offroad list soils) or YAML file")->capture_default_str();
+  tyre->add_option("--load", tyre_options.loads, "vertical load(s) W: a,b,c or start:stop:step")->capture_default_str();
+  tyre->add_option("--slip", tyre_options.slips, "slip(s) s in [-1, 1], eq. 4.8/4.9 (negative = braking)")->capture_default_str();
+  tyre->add_option("--alpha", tyre_options.slip_angles, "slip angle(s); bare numbers are radians")->capture_default_str();
+  tyre->add_option("--speed", tyre_options.speed, "forward speed U")->capture_default_str();
+  tyre->add_option("--set", tyre_options.sets, "override a key: tyre.KEY=VALUE or soil.KEY=VALUE (repeatable)");
+  tyre->add_option("--out", tyre_options.out, "CSV file (standard output when absent)");
+  tyre->add_option("--plot", tyre_options.plot, "PNG file of the characteristic plots");
+
+  std::string list_what;
+  CLI::App* list = app.add_subcommand("list", "list the shipped soils, tyres or the tyre models");
+  list->add_option("what", list_what, "soils, tyres or models")->required()->check(CLI::IsMember({"soils", "tyres", "models"}));
+
+  std::string check_path;
+  CLI::App* check = app.add_subcommand("check", "validate a YAML file (soil, tyre)");
+  check->add_option("file", check_path, "the YAML file")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "offroad: error: %s (offroad --help)\n", e.what());
+    return kBadInput;
+  }
+
+  try {
+    if (*tyre) return offroad::scenarios::run_tyre_command(tyre_options);
+    if (*list) return list_command(list_what);
+    if (*check) {
+      std::printf("%s: ok (%s)\n", check_path.c_str(), offroad::scenarios::check_file(check_path).c_str());
+      return 0;
+    }
+  } catch (const offroad::scenarios::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "offroad: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,11 @@
+kind: soil
+name: clayey-soil-38-thailand
+description: "Clayey soil, 38% moisture (Thailand)"
+source: "J. Y. Wong, Theory of Ground Vehicles, table of terrain values (via ../shared/reference/facts.md)"
+cohesion: 4.14 kPa
+friction_angle: 13 deg
+sinkage_exponent: 0.5
+cohesive_modulus: 13.19 kN/m^1.5
+frictional_modulus: 692.15 kN/m^2.5
+shear_deformation_modulus: 0.6 cm
+shear_deformation_modulus_reason: "Wong's table gives no Janosi K; clay: the published 0.6 cm"

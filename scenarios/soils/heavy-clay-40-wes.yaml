@@ -1,0 +1,11 @@
+kind: soil
+name: heavy-clay-40-wes
+description: "Heavy clay, 40% moisture (Waterways Experiment Station)"
+source: "J. Y. Wong, Theory of Ground Vehicles, table of terrain values (via ../shared/reference/facts.md)"
+cohesion: 20.69 kPa
+friction_angle: 6 deg
+sinkage_exponent: 0.11
+cohesive_modulus: 1.84 kN/m^1.11
+frictional_modulus: 103.27 kN/m^2.11
+shear_deformation_modulus: 0.6 cm
+shear_deformation_modulus_reason: "Wong's table gives no Janosi K; clay: the published 0.6 cm"

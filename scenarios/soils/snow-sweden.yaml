@@ -1,0 +1,11 @@
+kind: soil
+name: snow-sweden
+description: "Snow (Sweden)"
+source: "J. Y. Wong, Theory of Ground Vehicles, table of terrain values (via ../shared/reference/facts.md)"
+cohesion: 6 kPa
+friction_angle: 20.7 deg
+sinkage_exponent: 1.44
+cohesive_modulus: 10.55 kN/m^2.44
+frictional_modulus: 66.08 kN/m^3.44
+shear_deformation_modulus: 2.5 cm
+shear_deformation_modulus_reason: "Wong's table gives no Janosi K; snow: the lower end of the published 2.5-3 cm, for a denser, more cohesive snow"

@@ -1,0 +1,11 @@
+kind: soil
+name: snow-us-harrison
+description: "Snow (US, Harrison)"
+source: "J. Y. Wong, Theory of Ground Vehicles, table of terrain values (via ../shared/reference/facts.md)"
+cohesion: 0.62 kPa
+friction_angle: 23.2 deg
+sinkage_exponent: 1.6
+cohesive_modulus: 2.49 kN/m^2.6
+frictional_modulus: 245.9 kN/m^3.6
+shear_deformation_modulus: 3 cm
+shear_deformation_modulus_reason: "Wong's table gives no Janosi K; snow: the upper end of the published 2.5-3 cm, for a light snow"

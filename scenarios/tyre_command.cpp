@@ -1,0 +1,91 @@
+#include "scenarios/tyre_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+#include "scenarios/gnuplot.h"
+#include "scenarios/output_file.h"
+#include "scenarios/parameter_files.h"
+#include "scenarios/tyre_plots.h"
+#include "scenarios/tyre_table.h"
+#include "scenarios/value_list.h"
+#include "scenarios/yaml_reader.h"
+#include "tyre/model_registry.h"
+
+namespace offroad::scenarios {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+void check_each(const std::string& option, const std::string& text, const std::vector<double>& values, const Rule& rule,
+                const Dimension& d) {
+  for (double v : values)
+    if (!rule.holds(v))
+      throw InputError("offroad: error: " + option + " = '" + text + "': " + format_for_humans(v, d) + " " +
+                       rule.text(d) + (d == dim::angle ? " (a bare number is in radians; write 'deg' for degrees)" : ""));
+}
+
+}  // namespace
+
+int run_tyre_command(const TyreCommandOptions& o) {
+  // Everything is validated before anything is computed or written.
+  const tyre::ModelInfo* info = tyre::find_model(o.model);
+  if (info == nullptr) {
+    std::string known;
+    for (const tyre::ModelInfo& m : tyre::registered_models()) known += (known.empty() ? "" : ", ") + std::string(m.name);
+    throw InputError("offroad: error: --model = '" + o.model + "': unknown model (known: " + known + ")");
+  }
+  std::vector<Override> tyre_sets, soil_sets;
+  for (const std::string& text : o.sets) {
+    auto [prefix, override_value] = split_override(text);
+    if (prefix == "tyre") tyre_sets.push_back(override_value);
+    else if (prefix == "soil") soil_sets.push_back(override_value);
+    else throw InputError("offroad: error: --set '" + text + "': prefix '" + prefix + "' must be tyre or soil");
+  }
+  const tyre::TyreSpec spec = load_tyre(o.tyre, tyre_sets);
+  const tyre::Soil soil = load_soil(o.soil, soil_sets);
+
+  const std::vector<double> loads = parse_value_list("--load", o.loads, dim::force);
+  const std::vector<double> slips = parse_value_list("--slip", o.slips, dim::none);
+  const std::vector<double> alphas = parse_value_list("--alpha", o.slip_angles, dim::angle);
+  const std::vector<double> speeds = parse_value_list("--speed", o.speed, dim::speed);
+  check_each("--load", o.loads, loads, Rule::positive(), dim::force);
+  check_each("--slip", o.slips, slips, Rule::between(-1.0, 1.0), dim::none);
+  check_each("--alpha", o.slip_angles, alphas, Rule::between(-90.0 * kDeg, 90.0 * kDeg, false, false), dim::angle);
+  if (speeds.size() != 1) throw InputError("offroad: error: --speed = '" + o.speed + "': must be one value");
+  check_each("--speed", o.speed, speeds, Rule::non_negative(), dim::speed);
+  if (!o.out.empty()) check_writable("--out", o.out);
+  if (!o.plot.empty()) {
+    check_writable("--plot", o.plot);
+    require_gnuplot("--plot");
+  }
+
+  const auto model = info->make(spec, soil);
+  const std::vector<TyreTableRow> rows = compute_tyre_table(*model, loads, slips, alphas, speeds.front());
+
+  int failures = 0;
+  for (const TyreTableRow& r : rows) {
+    if (r.forces.status == tyre::SolveStatus::ok) continue;
+    ++failures;
+    std::fprintf(stderr, "offroad: warning: %s: %s at load %.6g N, slip %.6g, slip angle %.6g deg\n", info->name.data(),
+                 std::string(tyre::to_string(r.forces.status)).c_str(), r.point.load_N, r.point.slip,
+                 r.point.slip_angle_rad / kDeg);
+  }
+
+  std::ostringstream csv;
+  write_tyre_csv(csv, info->name, rows);
+  if (o.out.empty()) std::cout << csv.str();
+  else write_file_atomically(o.out, csv.str());
+  if (!o.plot.empty()) run_gnuplot(tyre_characteristics_script(rows, {std::string(info->name), spec.name, soil.name}), o.plot);
+
+  if (failures > 0) {
+    std::fprintf(stderr, "offroad: %d of %zu points reported a solver failure\n", failures, rows.size());
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,26 @@
+// `offroad tyre`: the characteristic table of one tyre model on one soil, with plots.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace offroad::scenarios {
+
+struct TyreCommandOptions {
+  std::string model = "extended";
+  std::string tyre = "7.50x18-table-4.1";
+  std::string soil = "sandy-loam-table-4.1";
+  std::string loads = "5.2 kN";
+  std::string slips = "-0.9:0.9:0.05";
+  std::string slip_angles = "0:45:1 deg";
+  std::string speed = "1 m/s";
+  std::vector<std::string> sets;  // "tyre.KEY=VALUE", "soil.KEY=VALUE"
+  std::string out;                // CSV; stdout when empty
+  std::string plot;               // PNG; none when empty
+};
+
+// Exit status: 0 done, 3 a solver reported failure at some point (listed on stderr).
+// Bad input throws InputError before anything is written.
+int run_tyre_command(const TyreCommandOptions& options);
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,29 @@
+// The characteristic table of a tyre model: forces over a grid of load, slip and slip angle, as
+// written by `offroad tyre` (CSV) and drawn in the seed's figure forms (scenarios/tyre_plots.h).
+#pragma once
+
+#include <ostream>
+#include <string_view>
+#include <vector>
+
+#include "tyre/tyre_model.h"
+
+namespace offroad::scenarios {
+
+struct TyreTableRow {
+  tyre::OperatingPoint point;
+  tyre::TyreForces forces;
+};
+
+// Every combination, load outermost, then slip, then slip angle.
+std::vector<TyreTableRow> compute_tyre_table(const tyre::TyreModel& model, const std::vector<double>& loads_N,
+                                             const std::vector<double>& slips, const std::vector<double>& slip_angles_rad,
+                                             double speed_mps);
+
+// The CSV header, exactly as documented.
+inline constexpr std::string_view kTyreCsvHeader =
+    "model,load_N,slip,slip_angle_deg,Fx_N,Fy_N,Fz_N,Mz_Nm,rolling_resistance_N,sinkage_m,contact_length_m";
+
+void write_tyre_csv(std::ostream& out, std::string_view model, const std::vector<TyreTableRow>& rows);
+
+}  // namespace offroad::scenarios

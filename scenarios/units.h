@@ -1,0 +1,68 @@
+// Quantities with units, as written in YAML files and on the command line: "5.2 kN", "29 deg",
+// "1515 kN/m^2.9", "20 km/h", "10 %". A bare number is SI. Units are converted here, once; nothing
+// past the loaders sees anything but SI.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace offroad::scenarios {
+
+// Exponents of the base dimensions. Angle is kept as a dimension of its own (SI calls it
+// dimensionless) so that "29 m" for an angle is caught. Exponents may be fractional (m^2.9).
+struct Dimension {
+  double mass = 0.0;
+  double length = 0.0;
+  double time = 0.0;
+  double angle = 0.0;
+  bool operator==(const Dimension&) const = default;
+};
+
+namespace dim {
+inline constexpr Dimension none{};
+inline constexpr Dimension length{0, 1, 0, 0};
+inline constexpr Dimension angle{0, 0, 0, 1};
+inline constexpr Dimension time{0, 0, 1, 0};
+inline constexpr Dimension mass{1, 0, 0, 0};
+inline constexpr Dimension force{1, 1, -2, 0};
+inline constexpr Dimension pressure{1, -1, -2, 0};
+inline constexpr Dimension speed{0, 1, -1, 0};
+inline constexpr Dimension per_length{0, -1, 0, 0};
+inline constexpr Dimension per_angle{0, 0, 0, -1};
+inline constexpr Dimension per_force{-1, -1, 2, 0};
+inline constexpr Dimension force_per_length{1, 0, -2, 0};
+inline constexpr Dimension stress_per_length{1, -2, -2, 0};  // N/m^3: C'x, C'y
+inline constexpr Dimension weight_density{1, -2, -2, 0};     // N/m^3: unit weight
+// Bekker moduli: K_c in N/m^(n+1), K_phi in N/m^(n+2).
+inline Dimension force_per_length_pow(double p) { return {1, 1 - p, -2, 0}; }
+}  // namespace dim
+
+struct Quantity {
+  double value = 0.0;      // in SI
+  Dimension dimension;     // of the unit written; meaningless when bare
+  bool bare = true;        // no unit was written: the number is SI of whatever is expected
+  double unit_factor = 1.0;  // SI value of one of the unit written (1 when bare)
+};
+
+class UnitError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses a number with an optional unit. Throws UnitError ("not a number", "unknown unit 'kNN'").
+Quantity parse_quantity(std::string_view text);
+
+// The SI value of `text`, which must be bare or of dimension `expected`. Throws UnitError
+// ("unit 'm' is a length, expected a pressure (Pa)").
+double parse_si(std::string_view text, const Dimension& expected);
+
+// A readable name and SI unit of a dimension, e.g. "a pressure (Pa)", "N/m^2.9".
+std::string si_unit(const Dimension& d);
+std::string describe(const Dimension& d);
+
+// Formats an SI value for a message in the unit people write for that dimension
+// (angles in deg, everything else in SI), e.g. "90 deg", "0 Pa".
+std::string format_for_humans(double value_si, const Dimension& d);
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,218 @@
+#include "scenarios/yaml_reader.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace offroad::scenarios {
+
+namespace {
+
+std::string position(const std::string& file, const YAML::Mark& mark) {
+  if (mark.is_null()) return file;
+  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+std::string show(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "(empty)";
+  if (node.IsScalar()) return node.Scalar();
+  if (node.IsSequence()) return "(a list)";
+  return "(a mapping)";
+}
+
+}  // namespace
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": error: cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return YAML::Load(text.str());
+  } catch (const YAML::ParserException& e) {
+    throw InputError(position(path, e.mark) + ": error: YAML syntax: " + e.msg);
+  }
+}
+
+std::pair<std::string, Override> split_override(std::string_view text) {
+  const auto eq = text.find('=');
+  const auto dot = text.find('.');
+  if (eq == std::string_view::npos || dot == std::string_view::npos || dot > eq || dot == 0 || dot + 1 == eq) {
+    throw InputError("offroad: error: --set '" + std::string(text) + "': must be PREFIX.KEY=VALUE, e.g. soil.cohesion=4kPa");
+  }
+  return {std::string(text.substr(0, dot)),
+          Override{std::string(text.substr(dot + 1, eq - dot - 1)), std::string(text.substr(eq + 1))}};
+}
+
+void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
+  for (const Override& o : overrides) {
+    YAML::Node map = root;
+    std::string_view path = o.path;
+    while (true) {
+      const auto dot = path.find('.');
+      const std::string key(path.substr(0, dot));
+      if (dot == std::string_view::npos) {
+        map.remove(key);  // a fresh node carries no file position: errors will name the option
+        map[key] = o.value;
+        break;
+      }
+      YAML::Node next = map[key];
+      if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
+        throw InputError("offroad: error: --set " + o.path + ": '" + key + "' is not a section");
+      }
+      map = next;
+      path = path.substr(dot + 1);
+    }
+  }
+}
+
+bool Rule::holds(double v) const {
+  switch (kind) {
+    case Kind::any: return true;
+    case Kind::positive: return v > 0.0;
+    case Kind::non_negative: return v >= 0.0;
+    case Kind::range:
+      return (lo_inclusive ? v >= lo : v > lo) && (hi_inclusive ? v <= hi : v < hi);
+  }
+  return false;
+}
+
+std::string Rule::text(const Dimension& d) const {
+  switch (kind) {
+    case Kind::any: return "";
+    case Kind::positive: return "must be > " + format_for_humans(0.0, d);
+    case Kind::non_negative: return "must be >= " + format_for_humans(0.0, d);
+    case Kind::range:
+      return std::string("must be in ") + (lo_inclusive ? "[" : "(") + format_for_humans(lo, d) + ", " +
+             format_for_humans(hi, d) + (hi_inclusive ? "]" : ")");
+  }
+  return "";
+}
+
+MapReader::MapReader(YAML::Node map, std::string file, std::string key_prefix, std::string override_prefix)
+    : map_(map), file_(std::move(file)), key_prefix_(std::move(key_prefix)), override_prefix_(std::move(override_prefix)) {}
+
+YAML::Node MapReader::value_node(std::string_view key) const {
+  used_.insert(std::string(key));
+  if (!map_.IsDefined() || !map_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& const_map = map_;
+  return const_map[std::string(key)];
+}
+
+bool MapReader::has(std::string_view key) const {
+  if (!map_.IsDefined() || !map_.IsMap()) return false;
+  const YAML::Node& const_map = map_;
+  return const_map[std::string(key)].IsDefined();
+}
+
+std::string MapReader::where(std::string_view key) const {
+  if (map_.IsDefined() && map_.IsMap()) {
+    for (const auto& kv : map_) {
+      if (kv.first.Scalar() != key) continue;
+      if (kv.second.Mark().is_null()) return "--set " + override_prefix_ + "." + key_prefix_ + std::string(key);
+      return position(file_, kv.second.Mark());
+    }
+    return position(file_, map_.Mark());
+  }
+  return file_;
+}
+
+void MapReader::fail(std::string_view key, std::string_view value, std::string_view rule) const {
+  throw InputError(where(key) + ": error: " + key_prefix_ + std::string(key) + " = '" + std::string(value) + "': " +
+                   std::string(rule));
+}
+
+std::string MapReader::scalar(std::string_view key) const {
+  const YAML::Node node = value_node(key);
+  if (!node.IsScalar()) fail(key, show(node), "must be a single value");
+  return node.Scalar();
+}
+
+double MapReader::quantity(std::string_view key, const Dimension& d, double default_si, const Rule& rule) {
+  if (!has(key)) {
+    used_.insert(std::string(key));
+    return default_si;
+  }
+  const std::string text = scalar(key);
+  double v = 0.0;
+  try {
+    v = parse_si(text, d);
+  } catch (const UnitError& e) {
+    fail(key, text, std::string(e.what()) + " (a number with an optional unit of " + describe(d) + ")");
+  }
+  if (!rule.holds(v)) {
+    std::string hint;
+    if (d == dim::angle && parse_quantity(text).bare) hint = "; a bare number is in radians, write '" + text + " deg' for degrees";
+    fail(key, text, rule.text(d) + hint);
+  }
+  return v;
+}
+
+double MapReader::required_quantity(std::string_view key, const Dimension& d, const Rule& rule) {
+  if (!has(key)) fail(key, "(missing)", "required key, " + describe(d));
+  return quantity(key, d, 0.0, rule);
+}
+
+std::string MapReader::text(std::string_view key, std::string_view default_value) {
+  if (!has(key)) {
+    used_.insert(std::string(key));
+    return std::string(default_value);
+  }
+  return scalar(key);
+}
+
+std::string MapReader::required_text(std::string_view key) {
+  if (!has(key)) fail(key, "(missing)", "required key");
+  return scalar(key);
+}
+
+bool MapReader::boolean(std::string_view key, bool default_value) {
+  const std::string v = text(key, default_value ? "true" : "false");
+  if (v == "true" || v == "yes" || v == "on") return true;
+  if (v == "false" || v == "no" || v == "off") return false;
+  fail(key, v, "must be true or false");
+}
+
+std::string MapReader::choice(std::string_view key, const std::vector<std::string_view>& options,
+                              std::string_view default_value) {
+  const std::string v = text(key, default_value);
+  std::string list;
+  for (std::string_view o : options) {
+    if (o == v) return v;
+    list += (list.empty() ? "" : ", ") + std::string(o);
+  }
+  fail(key, v, "must be one of " + list);
+}
+
+int MapReader::integer(std::string_view key, int default_value, int lo, int hi) {
+  const std::string v = text(key, std::to_string(default_value));
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (end == v.c_str() || *end != '\0') fail(key, v, "must be a whole number");
+  if (n < lo || n > hi) fail(key, v, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(n);
+}
+
+MapReader MapReader::section(std::string_view key) {
+  const YAML::Node node = value_node(key);
+  if (node.IsDefined() && !node.IsNull() && !node.IsMap()) fail(key, show(node), "must be a mapping of keys");
+  return MapReader(node, file_, key_prefix_ + std::string(key) + ".", override_prefix_);
+}
+
+void MapReader::finish() const {
+  if (!map_.IsDefined() || map_.IsNull()) return;
+  if (!map_.IsMap()) throw InputError(position(file_, map_.Mark()) + ": error: expected a mapping of keys");
+  for (const auto& kv : map_) {
+    const std::string& key = kv.first.Scalar();
+    if (used_.count(key)) continue;
+    std::string known;
+    for (const std::string& k : used_) known += (known.empty() ? "" : ", ") + k;
+    const std::string at = kv.second.Mark().is_null() ? "--set " + override_prefix_ + "." + key_prefix_ + key
+                                                       : position(file_, kv.first.Mark());
+    throw InputError(at + ": error: " + key_prefix_ + key + " = '" + show(kv.second) + "': unknown key (known: " +
+                     known + ")");
+  }
+}
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,96 @@
+// Strict reading of YAML input. Every value is checked once, here, and every mistake becomes one
+// line that names where it is (file:line:column, or the --set option that gave it), the key, the
+// value and the rule:   soils/x.yaml:4:11: error: cohesion = '-4 kPa': must be >= 0 Pa
+// Unknown keys are errors.
+#pragma once
+
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "scenarios/units.h"
+
+namespace offroad::scenarios {
+
+// The whole, formatted one-line message of a bad input.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads and parses a YAML file. Throws InputError for a missing file or a syntax error.
+YAML::Node load_yaml_file(const std::string& path);
+
+// A "--set PREFIX.KEY.SUBKEY=VALUE" override, split.
+struct Override {
+  std::string path;   // key path below the prefix, dotted ("spoke.radial_force_max")
+  std::string value;  // text as given
+};
+
+// Splits "tyre.contact_width=0.2 m" into prefix "tyre" and {path, value}. Throws InputError.
+std::pair<std::string, Override> split_override(std::string_view text);
+
+// Writes the overrides into the document; their paths are remembered so that errors in them name
+// the option instead of a file position.
+void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides);
+
+// A value's acceptable range.
+struct Rule {
+  enum class Kind { any, positive, non_negative, range } kind = Kind::any;
+  double lo = 0.0, hi = 0.0;
+  bool lo_inclusive = true, hi_inclusive = true;
+
+  static Rule any() { return {}; }
+  static Rule positive() { return {Kind::positive}; }
+  static Rule non_negative() { return {Kind::non_negative}; }
+  static Rule between(double lo, double hi, bool lo_inclusive = true, bool hi_inclusive = true) {
+    return {Kind::range, lo, hi, lo_inclusive, hi_inclusive};
+  }
+  bool holds(double v) const;
+  std::string text(const Dimension& d) const;  // "must be > 0 Pa", "must be in [0 deg, 90 deg)"
+};
+
+class MapReader {
+ public:
+  // `map` must be a YAML mapping (or undefined/null for an absent optional section). `key_prefix`
+  // is prepended to key names in messages ("spoke." for a nested section); `override_prefix` is
+  // the --set prefix ("tyre").
+  MapReader(YAML::Node map, std::string file, std::string key_prefix = "", std::string override_prefix = "");
+
+  bool has(std::string_view key) const;
+
+  double quantity(std::string_view key, const Dimension& d, double default_si, const Rule& rule);
+  double required_quantity(std::string_view key, const Dimension& d, const Rule& rule);
+  std::string text(std::string_view key, std::string_view default_value);
+  std::string required_text(std::string_view key);
+  bool boolean(std::string_view key, bool default_value);
+  std::string choice(std::string_view key, const std::vector<std::string_view>& options, std::string_view default_value);
+  int integer(std::string_view key, int default_value, int lo, int hi);
+
+  // A nested mapping; absent gives an empty reader.
+  MapReader section(std::string_view key);
+
+  // Throws for the first key that no getter asked for.
+  void finish() const;
+
+  // "file:line:column" of a key (or of the map when the key is absent), or "--set PREFIX.KEY".
+  std::string where(std::string_view key) const;
+  [[noreturn]] void fail(std::string_view key, std::string_view value, std::string_view rule) const;
+
+ private:
+  YAML::Node value_node(std::string_view key) const;
+  std::string scalar(std::string_view key) const;
+
+  YAML::Node map_;
+  std::string file_;
+  std::string key_prefix_;
+  std::string override_prefix_;
+  mutable std::set<std::string, std::less<>> used_;
+};
+
+}  // namespace offroad::scenarios

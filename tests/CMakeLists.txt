@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per layer; each test file mirrors a source file (tests/tyre/test_soil.cpp
+# tests tyre/soil.cpp, ...).
+file(GLOB TYRE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tyre/test_*.cpp)
+add_executable(test_tyre ${TYRE_TESTS})
+target_link_libraries(test_tyre PRIVATE offroad_tyre GTest::gtest_main)
+gtest_discover_tests(test_tyre DISCOVERY_TIMEOUT 60)
+
+file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/test_*.cpp)
+add_executable(test_sim ${SIM_TESTS})
+target_link_libraries(test_sim PRIVATE offroad_sim GTest::gtest_main)
+gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
+
+file(GLOB SCENARIO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/test_*.cpp)
+add_executable(test_scenarios ${SCENARIO_TESTS})
+target_link_libraries(test_scenarios PRIVATE offroad_scenarios GTest::gtest_main)
+target_compile_definitions(test_scenarios PRIVATE
+  OFFROAD_BINARY="$<TARGET_FILE:offroad>"
+  OFFROAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_scenarios offroad)
+gtest_discover_tests(test_scenarios DISCOVERY_TIMEOUT 60)
+
+if(OFFROAD_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

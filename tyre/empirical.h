@@ -1,0 +1,61 @@
+// The empirical model of section 2.1.2: exponential lateral force and traction coefficients,
+// combined through the friction ellipse (eq. 2.11) or Krick's linear law (eq. 2.10); a locked
+// wheel gives the resultant of eq. 2.12 opposite the sliding velocity. LFC'max and B may come from
+// the mobility-number fits of Gee-Clough (eq. 2.5/2.6) or McAllister (eq. 2.7-2.9).
+#pragma once
+
+#include "tyre/soil.h"
+#include "tyre/tyre_model.h"
+#include "tyre/tyre_spec.h"
+
+namespace offroad::tyre {
+
+enum class EllipseCombination {
+  friction_ellipse,  // eq. 2.11: LFCmax = LFC'max sqrt(1 - (COT/COTmax)^2)
+  krick_linear,      // eq. 2.10: Fy = (1 - C_T Fx) C_alpha alpha, small variations of Fx only
+};
+
+enum class MobilityFit {
+  none,                 // LFC'max and B as given
+  gee_clough,           // eq. 2.5 / 2.6
+  mcallister_crossply,  // eq. 2.7 / 2.8
+  mcallister_radial,    // eq. 2.9 (slope only; LFC'max as given)
+};
+
+struct EmpiricalParams {
+  EmpiricalConstants constants;
+  EllipseCombination combination = EllipseCombination::friction_ellipse;
+  MobilityFit mobility_fit = MobilityFit::none;
+  // Inputs of the mobility number (eq. 2.3), used only with a mobility fit.
+  double cone_index_Pa = 0.0;      // C, of the soil; > 0 with a fit
+  double section_width_m = 0.19;   // b
+  double diameter_m = 0.84;        // d
+  double deflection_m = 0.04;      // delta
+  double section_height_m = 0.19;  // h
+};
+
+// Mobility number EMOB of eq. 2.3: (C b d / W) sqrt(delta/h) / (1 + b/(2d)).
+double mobility_number(double cone_index_Pa, double section_width_m, double diameter_m, double load_N,
+                       double deflection_m, double section_height_m);
+
+// LFC'max and B for a mobility number, by the chosen fit; `given` supplies what a fit leaves open.
+EmpiricalConstants apply_mobility_fit(MobilityFit fit, double emob, const EmpiricalConstants& given);
+
+class EmpiricalModel final : public TyreModel {
+ public:
+  using Params = EmpiricalParams;
+
+  static Params params_from(const TyreSpec& spec, const Soil& soil);
+  EmpiricalModel(Params params, const Soil& soil);
+
+  std::string_view name() const override { return "empirical"; }
+  TyreForces evaluate(const OperatingPoint& op, WarmStart* warm = nullptr) const override;
+
+  // The constants in force at a load (the mobility fits depend on it).
+  EmpiricalConstants constants_at(double load_N) const;
+
+ private:
+  Params params_;
+};
+
+}  // namespace offroad::tyre

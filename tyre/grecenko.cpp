@@ -1,0 +1,58 @@
+#include "tyre/grecenko.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "tyre/slip_kinematics.h"
+
+namespace offroad::tyre {
+
+namespace {
+// Below this J_k the series J/2 - J^2/6 of eq. 2.31 is exact to double precision; the closed form
+// would lose digits to cancellation.
+constexpr double kSeriesLimit = 1e-5;
+}  // namespace
+
+double grecenko_resultant_fraction(ShearLaw law, double j) {
+  assert(j >= 0.0);
+  if (law == ShearLaw::bilinear) return j <= 1.0 ? 0.5 * j : 1.0 - 0.5 / j;  // eq. 2.25 integrated
+  if (j < kSeriesLimit) return j * (0.5 - j / 6.0);
+  return 1.0 + std::expm1(-j) / j;  // eq. 2.31: 1 - (1 - e^-J)/J
+}
+
+GrecenkoModel::Params GrecenkoModel::params_from(const TyreSpec& spec, const Soil&) {
+  Params p;
+  p.contact_width_m = spec.contact_width_m;
+  p.contact_length_m = spec.contact_length_m;
+  return p;
+}
+
+GrecenkoModel::GrecenkoModel(Params params, const Soil& soil) : params_(params), soil_(soil) {}
+
+TyreForces GrecenkoModel::evaluate(const OperatingPoint& op, WarmStart*) const {
+  const double b = params_.contact_width_m;
+  const double l = params_.contact_length_m;
+  const double sigma = op.load_N / (b * l);               // constant pressure, assumption 5
+  const double u_max = b * l * shear_strength(soil_, sigma);  // eq. 2.30
+
+  TyreForces out;
+  out.fz_N = op.load_N;
+  out.sinkage_m = bekker_sinkage(soil_, b, sigma);
+  out.contact_length_m = l;
+
+  const KinematicGradient g = kinematic_gradient(op.slip, op.slip_angle_rad);
+  const double u = std::hypot(g.gx, g.gy);  // eq. 2.34 (traction); its braking counterpart
+  if (u == 0.0) {
+    out.fx_N = 0.0;
+    out.fy_N = 0.0;
+    return out;
+  }
+  const double fraction =
+      g.locked ? 1.0 : grecenko_resultant_fraction(params_.shear_law, u * l / soil_.shear_deformation_modulus_m);
+  const double resultant = u_max * fraction;  // eq. 2.29
+  out.fx_N = resultant * g.gx / u;            // the resultant acts along j (assumption 2)
+  out.fy_N = resultant * g.gy / u;
+  return out;
+}
+
+}  // namespace offroad::tyre

@@ -1,0 +1,38 @@
+#include "tyre/model_registry.h"
+
+#include <array>
+
+#include "tyre/empirical.h"
+#include "tyre/extended.h"
+#include "tyre/grecenko.h"
+#include "tyre/jurkat_brady.h"
+#include "tyre/schwanghart.h"
+
+namespace offroad::tyre {
+
+namespace {
+
+template <class Model>
+std::unique_ptr<TyreModel> make(const TyreSpec& spec, const Soil& soil) {
+  return std::make_unique<Model>(Model::params_from(spec, soil), soil);
+}
+
+const std::array kModels = {
+    ModelInfo{"empirical", "friction-ellipse fit LFC = LFCmax(1 - e^-B.alpha), eq. 2.1-2.12", &make<EmpiricalModel>},
+    ModelInfo{"grecenko", "rigid tyre on shearing soil, constant pressure, eq. 2.26-2.37", &make<GrecenkoModel>},
+    ModelInfo{"schwanghart", "tread deformation plus soil shear, lateral only, eq. 2.19-2.25, 2.54", &make<SchwanghartModel>},
+    ModelInfo{"jurkat-brady", "Dugoff's road model with a soil-shear limit, eq. 2.38-2.53", &make<JurkatBradyModel>},
+    ModelInfo{"extended", "strip model: soil shear equals tyre deflection stress, chapter 4", &make<ExtendedModel>},
+};
+
+}  // namespace
+
+std::span<const ModelInfo> registered_models() { return kModels; }
+
+const ModelInfo* find_model(std::string_view name) {
+  for (const ModelInfo& m : kModels)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+}  // namespace offroad::tyre

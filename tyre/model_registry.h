@@ -1,0 +1,25 @@
+// Names and constructors of every tyre model, the one place where a model name meets its class.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string_view>
+
+#include "tyre/soil.h"
+#include "tyre/tyre_model.h"
+#include "tyre/tyre_spec.h"
+
+namespace offroad::tyre {
+
+struct ModelInfo {
+  std::string_view name;
+  std::string_view summary;  // one line: what the model is and where the seed gives it
+  std::unique_ptr<TyreModel> (*make)(const TyreSpec&, const Soil&);
+};
+
+std::span<const ModelInfo> registered_models();
+
+// nullptr when no model has that name.
+const ModelInfo* find_model(std::string_view name);
+
+}  // namespace offroad::tyre

@@ -1,0 +1,23 @@
+#include "tyre/slip_kinematics.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace offroad::tyre {
+
+namespace {
+// Below this distance from s = -1 the wheel is treated as locked: 1/(1 + s) would exceed 1e9 and
+// the whole patch slides at full soil strength anyway (j/K > 1e7 for any tread point).
+constexpr double kLockedMargin = 1e-9;
+}  // namespace
+
+KinematicGradient kinematic_gradient(double slip, double slip_angle_rad) {
+  assert(slip >= -1.0 && slip <= 1.0);
+  const double t = std::tan(slip_angle_rad);
+  if (slip >= 0.0) return {slip, (1.0 - slip) * t, false};  // eq. 4.6 / 4.7
+  const double rolling = 1.0 + slip;
+  if (rolling <= kLockedMargin) return {-1.0, t, true};
+  return {slip / rolling, t / rolling, false};  // eq. 4.4 / 4.5 with signed skid
+}
+
+}  // namespace offroad::tyre

@@ -1,0 +1,69 @@
+// The one interface of every tyre model: an operating point in, forces out.
+//
+// Tyre axis system. The seed's Fig. 3.3 puts the origin at the contact centre, X forward along the
+// wheel plane, Y in the ground plane and Z normal to the ground, pointing down. We turn that frame
+// half a turn about X, so that Z points up (out of the ground) and Y to the left, the convention of
+// the vehicle and world (ISO 8855). The conversion to the world frame is written once, in
+// sim/contact_frame.h. In this frame, with forces acting on the tyre from the ground:
+//   Fx > 0  tractive force (forward);  Fx < 0 braking force;
+//   Fy > 0  for slip angle alpha > 0, where alpha > 0 means the contact point moves to the right
+//           of the wheel plane (the wheel points left of its path, as in a left turn);
+//   Fz > 0  the vertical load carried (the seed's W);
+//   Mz      moment about +Z at the contact centre; an aligning moment is negative for alpha > 0.
+// Slip, eq. 4.8 / 4.9: s = 1 - U/(omega R) in [0, 1] when driving, s = (omega R - U)/U in [-1, 0]
+// when braking; s = -1 is a locked wheel, s = 1 a wheel spinning on the spot.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace offroad::tyre {
+
+struct OperatingPoint {
+  double slip = 0.0;            // s, eq. 4.8 / 4.9; in [-1, 1]
+  double slip_angle_rad = 0.0;  // alpha; in (-pi/2, pi/2)
+  double load_N = 5.2e3;        // W (Table 4.1); > 0
+  double speed_mps = 1.0;       // U, forward speed of the wheel centre; >= 0 (used by spoke models)
+};
+
+enum class SolveStatus {
+  ok,
+  not_converged,   // an iteration hit its limit; values are the last iterate
+  no_bracket,      // a root was not bracketed where it had to be; values are a fallback
+};
+
+std::string_view to_string(SolveStatus status);
+
+// A quantity a model does not define is empty, not zero.
+struct TyreForces {
+  std::optional<double> fx_N;
+  std::optional<double> fy_N;
+  std::optional<double> fz_N;
+  std::optional<double> mz_Nm;
+  std::optional<double> rolling_resistance_N;
+  std::optional<double> sinkage_m;
+  std::optional<double> contact_length_m;
+  SolveStatus status = SolveStatus::ok;
+};
+
+// State a model may keep between calls for one wheel (a warm start). Models that need none
+// ignore it. Plain data, so a wheel owns one without heap allocation.
+struct WarmStart {
+  bool valid = false;
+  double entry_angle_rad = 0.0;
+  double sinkage_m = 0.0;
+};
+
+class TyreModel {
+ public:
+  virtual ~TyreModel() = default;
+
+  // Registered name, e.g. "extended".
+  virtual std::string_view name() const = 0;
+
+  // Steady-state forces at an operating point. The point must satisfy the ranges of
+  // OperatingPoint (the loaders check user input; here only debug asserts).
+  virtual TyreForces evaluate(const OperatingPoint& op, WarmStart* warm = nullptr) const = 0;
+};
+
+}  // namespace offroad::tyre

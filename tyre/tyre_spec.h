@@ -1,0 +1,52 @@
+// The description of one tyre: everything any model of tyre/ may need, in SI units. Shipped tyres
+// live in scenarios/tyres/*.yaml; the loader (scenarios/) fills this struct and validates it once.
+// Defaults are the seed's 7.50 x 18 tractor front tyre (Table 4.1 and section 5.3).
+#pragma once
+
+#include <string>
+
+namespace offroad::tyre {
+
+// Constants of the empirical model, eq. 2.2 and 2.11, with the traction-slip law of the same form.
+// Defaults are estimates for the 7.50 x 18 tyre on the Table 4.1 sandy loam, chosen so that the
+// initial slopes equal those of the extended model with Table 4.1's C'x, C'y (docs/models.md).
+struct EmpiricalConstants {
+  double lateral_force_coefficient_max = 0.55;  // LFC'max, eq. 2.11 (at COT = 0); in (0, 3]
+  double lateral_shape_factor_per_rad = 5.14;   // B, eq. 2.1 / 2.2, 1/rad; > 0
+  double traction_coefficient_max = 0.60;       // COT_max, eq. 2.11 (at LFC = 0); in (0, 3]
+  double traction_shape_factor = 12.5;          // B_s of COT = COT_max (1 - exp(-B_s |s|)); > 0
+  double krick_coefficient_per_N = 5.0e-5;      // C_T, eq. 2.10, 1/N; >= 0
+};
+
+// Spoke stiffness parameters of chapter 5 (eq. 5.2, 5.9, 5.10), fitted by the seed to hard-ground
+// data for the 7.50 x 18 tyre.
+struct SpokeStiffness {
+  double radial_force_max_N = 4.8e3;           // K1, eq. 5.2; > 0
+  double radial_shape_per_m = 64.0;            // K2, eq. 5.2, 1/m; > 0
+  double circumferential_N_per_m = 14.0e3;     // K4, eq. 5.9; > 0
+  double lateral_N_per_m = 15.4e3;             // K5, eq. 5.10; > 0
+  double lateral_softening = 100.0;            // K6, eq. 5.10 (with DR in metres); >= 0
+  double lateral_softening_exponent = 1.95;    // K7, eq. 5.10; > 0
+  double spacing_rad = 0.017453292519943295;   // d theta between spokes (1 deg); in (0, 10 deg]
+};
+
+struct TyreSpec {
+  std::string name = "7.50x18-table-4.1";
+
+  double unloaded_radius_m = 0.42;   // R; 7.50-18 size code: 18 in rim + 2 x 0.19 m section; > 0
+  double section_width_m = 0.19;     // 7.50 in; > 0
+  double section_height_m = 0.19;    // h, eq. 2.3; aspect ratio about 1 for this tyre; > 0
+  double contact_width_m = 0.204;    // b, Table 4.1; > 0
+  double contact_length_m = 0.36;    // l, Table 4.1; > 0
+  double longitudinal_stiffness_N_per_m3 = 2950.0e3;  // C'x, Table 4.1 (per unit slip); > 0
+  double lateral_stiffness_N_per_m3 = 1115.0e3;       // C'y, Table 4.1 (per rad); > 0
+  double tread_stiffness_N_per_m3 = 1115.0e3;         // C', eq. 2.19 (Schwanghart); > 0
+  double deflection_m = 0.04;        // delta, eq. 2.3 (mobility number), loaded deflection; >= 0
+  double relaxation_length_m = 0.42;               // l_r, eq. 2.13, lateral: about the rolling radius; > 0
+  double longitudinal_relaxation_length_m = 0.21;  // l_r for Fx (estimate: half the lateral); > 0
+
+  EmpiricalConstants empirical;
+  SpokeStiffness spoke;
+};
+
+}  // namespace offroad::tyre
