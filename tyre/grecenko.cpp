@@ -8,15 +8,26 @@
 namespace offroad::tyre {
 
 namespace {
-// Below this J_k the series J/2 - J^2/6 of eq. 2.31 is exact to double precision; the closed form
-// would lose digits to cancellation.
-constexpr double kSeriesLimit = 1e-5;
+// Below this J_k eq. 2.31 is summed as its series J/2 - J^2/6 + J^3/24 - ...: the closed form
+// loses about 2e-16/J of relative precision to cancellation, the series to J = 0.1 (nine terms)
+// is exact to 3e-16.
+constexpr double kSeriesLimit = 0.1;
+
+// Coefficients (-1)^(k+1) / (k+1)! of J^k, k = 1..9.
+constexpr double kSeries[] = {1.0 / 2,      -1.0 / 6,       1.0 / 24,        -1.0 / 120,        1.0 / 720,
+                              -1.0 / 5040,  1.0 / 40320,    -1.0 / 362880,   1.0 / 3628800};
+
+double resultant_fraction_series(double j) {
+  double sum = 0.0;
+  for (int k = 8; k >= 0; --k) sum = sum * j + kSeries[k];  // Horner
+  return sum * j;
+}
 }  // namespace
 
 double grecenko_resultant_fraction(ShearLaw law, double j) {
   assert(j >= 0.0);
   if (law == ShearLaw::bilinear) return j <= 1.0 ? 0.5 * j : 1.0 - 0.5 / j;  // eq. 2.25 integrated
-  if (j < kSeriesLimit) return j * (0.5 - j / 6.0);
+  if (j < kSeriesLimit) return resultant_fraction_series(j);
   return 1.0 + std::expm1(-j) / j;  // eq. 2.31: 1 - (1 - e^-J)/J
 }
 

@@ -89,7 +89,8 @@ TyreForces JurkatBradyModel::evaluate(const OperatingPoint& op, WarmStart*) cons
   double fy = b * ey * lambda_s * lambda_s / 2.0;
 
   // Sliding region, eq. 2.52 / 2.53: stress min(tau_k, tau_s) from lambda_s to l, acting along the
-  // elastic stress at lambda_s (Dugoff's assumption; docs/models.md explains the choice).
+  // kinematic displacement (gx, gy)/|g|, against the sliding, as the seed writes it. (Dugoff's own
+  // closed form keeps the elastic stress direction; the two agree when C'x = C'y, docs/models.md.)
   double sliding = 0.0;  // integral of min(tau_k, tau_s) d lambda
   if (lambda_s < l) {
     double crossing = l;  // where tau_s reaches tau_k
@@ -103,8 +104,8 @@ TyreForces JurkatBradyModel::evaluate(const OperatingPoint& op, WarmStart*) cons
       sliding = tau_friction * (l - lambda_s);
     }
   }
-  fx += b * sliding * ex / grad;
-  fy += b * sliding * ey / grad;
+  fx += b * sliding * g.gx / g_norm;
+  fy += b * sliding * g.gy / g_norm;
   out.fx_N = fx;
   out.fy_N = fy;
   return out;
