@@ -15,6 +15,11 @@ namespace {
 constexpr double kQuarterTurn = std::numbers::pi / 2.0;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+tyre::ShearLaw read_shear_law(MapReader& r) {
+  return r.choice("shear_law", {"exponential", "bilinear"}, "exponential") == "bilinear" ? tyre::ShearLaw::bilinear
+                                                                                       : tyre::ShearLaw::exponential;
+}
+
 std::string folder_of(std::string_view kind) { return std::string(kind) + "s"; }
 
 // The document's kind, checked against what the caller expects ("" accepts any shipped kind).
@@ -157,6 +162,35 @@ tyre::TyreSpec read_tyre(MapReader& r) {
       s.quantity("lateral_softening_exponent", dim::none, t.spoke.lateral_softening_exponent, Rule::positive());
   t.spoke.spacing_rad = s.quantity("spacing", dim::angle, t.spoke.spacing_rad, Rule::between(0.0, 10.0 * kDeg, false, true));
   s.finish();
+
+  MapReader models = r.section("models");
+  MapReader gr = models.section("grecenko");
+  t.models.grecenko_shear_law = read_shear_law(gr);
+  gr.finish();
+  MapReader sw = models.section("schwanghart");
+  t.models.schwanghart_pressure =
+      sw.choice("pressure", {"parabolic", "constant"}, "parabolic") == "constant" ? tyre::PressureDistribution::constant
+                                                                                 : tyre::PressureDistribution::parabolic;
+  t.models.schwanghart_shear_law = read_shear_law(sw);
+  t.models.schwanghart_sidewall = sw.boolean("sidewall", true);
+  t.models.schwanghart_strip_count = sw.integer("strip_count", 100, 1, 10000);
+  sw.finish();
+  MapReader ex = models.section("extended");
+  t.models.extended_strip_count = ex.integer("strip_count", 100, 1, 10000);
+  ex.finish();
+  MapReader em = models.section("empirical");
+  t.models.empirical_combination = em.choice("combination", {"friction-ellipse", "krick-linear"}, "friction-ellipse") ==
+                                           "krick-linear"
+                                       ? tyre::EllipseCombination::krick_linear
+                                       : tyre::EllipseCombination::friction_ellipse;
+  const std::string fit =
+      em.choice("mobility_fit", {"none", "gee-clough", "mcallister-cross-ply", "mcallister-radial-ply"}, "none");
+  t.models.empirical_mobility_fit = fit == "gee-clough"             ? tyre::MobilityFit::gee_clough
+                                    : fit == "mcallister-cross-ply" ? tyre::MobilityFit::mcallister_crossply
+                                    : fit == "mcallister-radial-ply" ? tyre::MobilityFit::mcallister_radial
+                                                                     : tyre::MobilityFit::none;
+  em.finish();
+  models.finish();
   r.finish();
   return t;
 }

@@ -47,7 +47,8 @@ std::pair<std::string, Override> split_override(std::string_view text) {
 
 void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
   for (const Override& o : overrides) {
-    YAML::Node map = root;
+    YAML::Node map;
+    map.reset(root);
     std::string_view path = o.path;
     while (true) {
       const auto dot = path.find('.');
@@ -61,7 +62,7 @@ void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
       if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
         throw InputError("offroad: error: --set " + o.path + ": '" + key + "' is not a section");
       }
-      map = next;
+      map.reset(next);  // rebind; yaml-cpp's operator= would overwrite the node's content instead
       path = path.substr(dot + 1);
     }
   }

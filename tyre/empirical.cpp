@@ -50,6 +50,8 @@ EmpiricalConstants apply_mobility_fit(MobilityFit fit, double emob, const Empiri
 EmpiricalModel::Params EmpiricalModel::params_from(const TyreSpec& spec, const Soil& soil) {
   Params p;
   p.constants = spec.empirical;
+  p.combination = spec.models.empirical_combination;
+  p.mobility_fit = spec.models.empirical_mobility_fit;
   p.cone_index_Pa = soil.cone_index_Pa;
   p.section_width_m = spec.section_width_m;
   p.diameter_m = 2.0 * spec.unloaded_radius_m;

@@ -4,23 +4,12 @@
 // the mobility-number fits of Gee-Clough (eq. 2.5/2.6) or McAllister (eq. 2.7-2.9).
 #pragma once
 
+#include "tyre/model_options.h"
 #include "tyre/soil.h"
 #include "tyre/tyre_model.h"
 #include "tyre/tyre_spec.h"
 
 namespace offroad::tyre {
-
-enum class EllipseCombination {
-  friction_ellipse,  // eq. 2.11: LFCmax = LFC'max sqrt(1 - (COT/COTmax)^2)
-  krick_linear,      // eq. 2.10: Fy = (1 - C_T Fx) C_alpha alpha, small variations of Fx only
-};
-
-enum class MobilityFit {
-  none,                 // LFC'max and B as given
-  gee_clough,           // eq. 2.5 / 2.6
-  mcallister_crossply,  // eq. 2.7 / 2.8
-  mcallister_radial,    // eq. 2.9 (slope only; LFC'max as given)
-};
 
 struct EmpiricalParams {
   EmpiricalConstants constants;

@@ -24,6 +24,7 @@ ExtendedModel::Params ExtendedModel::params_from(const TyreSpec& spec, const Soi
   p.contact_length_m = spec.contact_length_m;
   p.longitudinal_stiffness_N_per_m3 = spec.longitudinal_stiffness_N_per_m3;
   p.lateral_stiffness_N_per_m3 = spec.lateral_stiffness_N_per_m3;
+  p.strip_count = spec.models.extended_strip_count;
   return p;
 }
 

@@ -35,6 +35,7 @@ GrecenkoModel::Params GrecenkoModel::params_from(const TyreSpec& spec, const Soi
   Params p;
   p.contact_width_m = spec.contact_width_m;
   p.contact_length_m = spec.contact_length_m;
+  p.shear_law = spec.models.grecenko_shear_law;
   return p;
 }
 

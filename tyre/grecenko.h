@@ -3,16 +3,12 @@
 // Closed form, eq. 2.29-2.34; with the bilinear shear law of eq. 2.25 as an alternative.
 #pragma once
 
+#include "tyre/model_options.h"
 #include "tyre/soil.h"
 #include "tyre/tyre_model.h"
 #include "tyre/tyre_spec.h"
 
 namespace offroad::tyre {
-
-enum class ShearLaw {
-  exponential,  // tau = tau_max (1 - exp(-j/K)), eq. 2.15
-  bilinear,     // tau = tau_max min(j/K, 1), eq. 2.25
-};
 
 struct GrecenkoParams {
   double contact_width_m = 0.204;   // b, Table 4.1; > 0

@@ -18,6 +18,10 @@ SchwanghartModel::Params SchwanghartModel::params_from(const TyreSpec& spec, con
   p.contact_width_m = spec.contact_width_m;
   p.contact_length_m = spec.contact_length_m;
   p.tread_stiffness_N_per_m3 = spec.tread_stiffness_N_per_m3;
+  p.pressure = spec.models.schwanghart_pressure;
+  p.shear_law = spec.models.schwanghart_shear_law;
+  p.sidewall = spec.models.schwanghart_sidewall;
+  p.strip_count = spec.models.schwanghart_strip_count;
   return p;
 }
 

@@ -6,17 +6,12 @@
 // has no longitudinal force and ignores slip.
 #pragma once
 
-#include "tyre/grecenko.h"  // ShearLaw
+#include "tyre/model_options.h"
 #include "tyre/soil.h"
 #include "tyre/tyre_model.h"
 #include "tyre/tyre_spec.h"
 
 namespace offroad::tyre {
-
-enum class PressureDistribution {
-  constant,   // sigma = W / (b l)
-  parabolic,  // sigma = 6 W/(b l) (lambda/l)(1 - lambda/l): zero at both ends, mean W/(b l)
-};
 
 struct SchwanghartParams {
   double contact_width_m = 0.204;               // b; > 0

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "tyre/model_options.h"
+
 namespace offroad::tyre {
 
 // Constants of the empirical model, eq. 2.2 and 2.11, with the traction-slip law of the same form.
@@ -47,6 +49,7 @@ struct TyreSpec {
 
   EmpiricalConstants empirical;
   SpokeStiffness spoke;
+  ModelOptions models;
 };
 
 }  // namespace offroad::tyre

@@ -40,3 +40,18 @@ spoke:
   lateral_softening: 100              # K6, with DR in metres
   lateral_softening_exponent: 1.95    # K7
   spacing: 1 deg
+
+# Choices where the seed offers alternatives (the defaults, written out).
+models:
+  grecenko:
+    shear_law: exponential        # or bilinear (eq. 2.25)
+  schwanghart:
+    pressure: parabolic           # or constant (Fig. 2.11)
+    shear_law: exponential
+    sidewall: true                # passive sidewall force, eq. 2.54
+    strip_count: 100
+  extended:
+    strip_count: 100
+  empirical:
+    combination: friction-ellipse # or krick-linear (eq. 2.10)
+    mobility_fit: none            # or gee-clough, mcallister-cross-ply, mcallister-radial-ply (needs soil cone_index)

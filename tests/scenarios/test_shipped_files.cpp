@@ -1,0 +1,99 @@
+// Every shipped parameter file loads and validates, and every tyre model gives finite forces with
+// no unreported solver failure on every shipped soil over the operating range.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "scenarios/parameter_files.h"
+#include "tyre/model_registry.h"
+
+namespace fs = std::filesystem;
+using namespace offroad;
+
+namespace {
+std::vector<fs::path> shipped(const std::string& folder) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(fs::path(OFFROAD_SOURCE_DIR) / "scenarios" / folder))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+}  // namespace
+
+TEST(ShippedFiles, EverySoilAndTyreFileValidatesAndIsNamedLikeItsFile) {
+  for (const std::string folder : {"soils", "tyres"}) {
+    const auto files = shipped(folder);
+    EXPECT_FALSE(files.empty()) << folder;
+    for (const fs::path& f : files) {
+      std::string what;
+      ASSERT_NO_THROW(what = scenarios::check_file(f.string())) << f;
+      std::string quoted_stem = f.stem().string();
+      quoted_stem.insert(quoted_stem.begin(), '\'');
+      quoted_stem.push_back('\'');
+      EXPECT_NE(what.find(quoted_stem), std::string::npos) << f << ": " << what;
+    }
+  }
+}
+
+TEST(ShippedFiles, TheCatalogueHasTheSeedsSoilWongsTableAndHardSurfaces) {
+  const auto soils = scenarios::list_catalog("soil");
+  EXPECT_EQ(soils.size(), 1u + 21u + 4u);  // Table 4.1, 21 rows of Wong's table, 4 hard surfaces
+  const tyre::Soil table41 = scenarios::load_soil("sandy-loam-table-4.1");
+  EXPECT_DOUBLE_EQ(table41.cohesion_Pa, 4.0e3);
+  EXPECT_DOUBLE_EQ(table41.frictional_modulus, 1515e3);
+  EXPECT_NEAR(table41.friction_angle_rad, 29.0 * std::numbers::pi / 180.0, 1e-15);
+  const tyre::Soil concrete = scenarios::load_soil("concrete-dry");
+  EXPECT_TRUE(concrete.is_hard);
+  EXPECT_DOUBLE_EQ(concrete.friction_coefficient, 0.8);
+}
+
+TEST(ShippedFiles, TheDefaultTyreIsTable41) {
+  const tyre::TyreSpec t = scenarios::load_tyre("7.50x18-table-4.1");
+  const tyre::TyreSpec defaults;
+  EXPECT_DOUBLE_EQ(t.contact_width_m, 0.204);
+  EXPECT_DOUBLE_EQ(t.contact_length_m, 0.36);
+  EXPECT_DOUBLE_EQ(t.longitudinal_stiffness_N_per_m3, 2950e3);
+  EXPECT_DOUBLE_EQ(t.lateral_stiffness_N_per_m3, 1115e3);
+  // The struct's defaults and the shipped file say the same thing.
+  EXPECT_DOUBLE_EQ(t.unloaded_radius_m, defaults.unloaded_radius_m);
+  EXPECT_DOUBLE_EQ(t.spoke.radial_force_max_N, defaults.spoke.radial_force_max_N);
+  EXPECT_DOUBLE_EQ(t.spoke.radial_shape_per_m, defaults.spoke.radial_shape_per_m);
+  EXPECT_DOUBLE_EQ(t.spoke.circumferential_N_per_m, defaults.spoke.circumferential_N_per_m);
+  EXPECT_DOUBLE_EQ(t.spoke.lateral_N_per_m, defaults.spoke.lateral_N_per_m);
+  EXPECT_DOUBLE_EQ(t.spoke.lateral_softening, defaults.spoke.lateral_softening);
+  EXPECT_DOUBLE_EQ(t.spoke.lateral_softening_exponent, defaults.spoke.lateral_softening_exponent);
+  EXPECT_NEAR(t.spoke.spacing_rad, defaults.spoke.spacing_rad, 1e-17);
+  EXPECT_DOUBLE_EQ(t.empirical.lateral_force_coefficient_max, defaults.empirical.lateral_force_coefficient_max);
+}
+
+TEST(ShippedFiles, EveryModelIsFiniteOnEveryShippedSoil) {
+  const double deg = std::numbers::pi / 180.0;
+  const tyre::TyreSpec spec = scenarios::load_tyre("7.50x18-table-4.1");
+  for (const auto& entry : scenarios::list_catalog("soil")) {
+    const tyre::Soil soil = scenarios::load_soil(entry.path);
+    for (const tyre::ModelInfo& info : tyre::registered_models()) {
+      const auto model = info.make(spec, soil);
+      for (double s : {-0.9, -0.5, -0.1, 0.0, 0.05, 0.3, 0.7, 0.95}) {
+        for (double a : {0.0, 2.0, 10.0, 25.0, 45.0}) {
+          for (double w : {1e3, 3e3, 5.2e3, 15e3}) {
+            const tyre::TyreForces f = model->evaluate({s, a * deg, w, 1.0});
+            std::ostringstream where_text;
+            where_text << info.name << " on " << entry.name << " s=" << s << " alpha=" << a << " W=" << w;
+            const std::string where = where_text.str();
+            ASSERT_EQ(f.status, tyre::SolveStatus::ok) << where;
+            for (const auto& q : {f.fx_N, f.fy_N, f.fz_N, f.mz_Nm, f.rolling_resistance_N, f.sinkage_m, f.contact_length_m})
+              if (q) {
+                ASSERT_TRUE(std::isfinite(*q)) << where;
+              }
+            ASSERT_TRUE(f.fz_N.has_value()) << where;
+            ASSERT_NEAR(*f.fz_N, w, 0.005 * w) << where;  // vertical sum within 0.5 % of the load
+          }
+        }
+      }
+    }
+  }
+}
