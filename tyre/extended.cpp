@@ -10,12 +10,78 @@
 namespace offroad::tyre {
 
 namespace {
-// Relative tolerance on the soil displacement j of a strip. 1e-12 of the kinematic displacement
-// is far below anything a force can show (forces are summed to about 1e-9 relative).
-constexpr double kRelativeTolerance = 1e-12;
+// Tolerance on the last Newton step for the soil displacement j of a strip, relative to the
+// kinematic displacement |D|. Newton's quadratic convergence leaves an error of order 1e-12 |D|
+// (root_find.h), far below anything the summed forces can show.
+constexpr double kRelativeTolerance = 1e-6;
 constexpr int kMaxIterations = 60;  // bisection alone halves [0, |D|] 60 times to 1e-18 of |D|
 // Below this j/K, r(j) = T(j)/j and its derivative use their Taylor series (exact to 1e-16).
 constexpr double kSeriesLimit = 1e-6;
+
+// The equilibrium of one strip; always inlined into the strip loop, where it is the whole cost.
+[[gnu::always_inline]] inline bool strip_equilibrium(double cx, double cy, double k, double dx, double dy,
+                                                     double tau_max, double guess, StripState& out) {
+  // Displacements are metres, far from overflow: sqrt(x^2 + y^2) instead of the slower hypot.
+  const double d = std::sqrt(dx * dx + dy * dy);
+  out = StripState{};
+  if (d == 0.0) return true;
+
+  // Eq. 4.10/4.11 with eq. 4.4/4.5 give, for a trial j, the secant modulus of the soil
+  // r(j) = tau_max (1 - e^(-j/K)) / j and then j_x = C'x D_x / (r + C'x), j_y = C'y D_y / (r + C'y).
+  // The strip is in equilibrium when |(j_x, j_y)| = j (eq. 4.3). G(j) = |(j_x, j_y)|^2 - j^2 is
+  // positive at j -> 0 and negative at j = |D|, so [0, |D|] brackets the root; the squared form
+  // spares a square root per iteration.
+  auto secant = [&](double j) -> std::pair<double, double> {  // r and dr/dj
+    const double q = j / k;
+    if (q < kSeriesLimit) return {tau_max / k * (1.0 - 0.5 * q), -tau_max / (2.0 * k * k)};
+    const double e = std::exp(-q);
+    const double inv_j = 1.0 / j;
+    const double r = tau_max * (1.0 - e) * inv_j;
+    return {r, (tau_max * e / k - r) * inv_j};
+  };
+  // The last point evaluated: j, r(j), and the soil displacements with their derivatives in j.
+  double j_last = 0.0, r_last = 0.0, dr_last = 0.0, jx_last = 0.0, jy_last = 0.0, djx_last = 0.0, djy_last = 0.0;
+  auto residual = [&](double j) -> std::pair<double, double> {
+    const auto [r, dr] = secant(j);
+    const double px = r + cx, py = r + cy;
+    const double inv = 1.0 / (px * py);  // one division for 1/(r + C'x) and 1/(r + C'y)
+    const double ix = py * inv, iy = px * inv;
+    const double jx = cx * dx * ix;
+    const double jy = cy * dy * iy;
+    j_last = j;
+    r_last = r;
+    dr_last = dr;
+    jx_last = jx;
+    jy_last = jy;
+    djx_last = -jx * dr * ix;  // d(jx)/dj = -jx dr / (r + C'x)
+    djy_last = -jy * dr * iy;
+    return {jx * jx + jy * jy - j * j, 2.0 * (jx * djx_last + jy * djy_last) - 2.0 * j};
+  };
+
+  if (!(guess > 0.0)) {
+    // No warm start: the small-displacement solution, exact as j/K -> 0, where r = tau_max / K.
+    const double r0 = tau_max / k;
+    const double jx0 = cx * dx / (r0 + cx), jy0 = cy * dy / (r0 + cy);
+    guess = std::sqrt(jx0 * jx0 + jy0 * jy0);
+  }
+  const RootResult root =
+      newton_in_bracket(residual, 0.0, d, /*rising=*/false, guess, kRelativeTolerance * d, kMaxIterations);
+  // The root lies within the tolerance of the last evaluation: first-order steps from there give
+  // r, j_x and j_y to O(tolerance^2) and spare another exponential and division.
+  const double step = root.x - j_last;
+  const double r = r_last + dr_last * step;
+  out.j_m = root.x;
+  out.j_x_m = jx_last + djx_last * step;
+  out.j_y_m = jy_last + djy_last * step;
+  out.eta_x_m = dx - out.j_x_m;  // eq. 4.4
+  out.eta_y_m = dy - out.j_y_m;  // eq. 4.5
+  // (j_x/j) tau_max (1 - e^(-j/K)) = j_x r: eq. 4.10 / 4.11 written without the cancellation of
+  // C'x (D_x - j_x) when C' is very large.
+  out.tau_x_Pa = out.j_x_m * r;
+  out.tau_y_Pa = out.j_y_m * r;
+  return root.converged;
+}
+
 }  // namespace
 
 ExtendedModel::Params ExtendedModel::params_from(const TyreSpec& spec, const Soil&) {
@@ -31,50 +97,8 @@ ExtendedModel::Params ExtendedModel::params_from(const TyreSpec& spec, const Soi
 ExtendedModel::ExtendedModel(Params params, const Soil& soil) : params_(params), soil_(soil) {}
 
 bool ExtendedModel::solve_strip(double dx, double dy, double tau_max, double guess, StripState& out) const {
-  const double cx = params_.longitudinal_stiffness_N_per_m3;
-  const double cy = params_.lateral_stiffness_N_per_m3;
-  const double k = soil_.shear_deformation_modulus_m;
-  const double d = std::hypot(dx, dy);
-  out = StripState{};
-  if (d == 0.0) return true;
-
-  // Eq. 4.10/4.11 with eq. 4.4/4.5 give, for a trial j, the secant modulus of the soil
-  // r(j) = tau_max (1 - e^(-j/K)) / j and then j_x = C'x D_x / (r + C'x), j_y = C'y D_y / (r + C'y).
-  // The strip is in equilibrium when |(j_x, j_y)| = j (eq. 4.3). F(j) = |(j_x, j_y)| - j is positive
-  // at j -> 0 and negative at j = |D|, so [0, |D|] brackets the root.
-  auto secant = [&](double j) -> std::pair<double, double> {  // r and dr/dj
-    const double q = j / k;
-    if (q < kSeriesLimit) return {tau_max / k * (1.0 - 0.5 * q), -tau_max / (2.0 * k * k)};
-    const double e = std::exp(-q);
-    const double r = tau_max * (1.0 - e) / j;
-    return {r, (tau_max * e / k - r) / j};
-  };
-  auto residual = [&](double j) -> std::pair<double, double> {
-    const auto [r, dr] = secant(j);
-    const double ax = cx / (r + cx);
-    const double ay = cy / (r + cy);
-    const double jx = ax * dx;
-    const double jy = ay * dy;
-    const double h = std::hypot(jx, jy);
-    // d(jx)/dj = -jx dr / (r + cx)
-    const double dh = -(jx * jx / (r + cx) + jy * jy / (r + cy)) * dr / h;
-    return {h - j, dh - 1.0};
-  };
-
-  const RootResult root =
-      newton_in_bracket(residual, 0.0, d, /*rising=*/false, guess > 0.0 ? guess : 0.5 * d, kRelativeTolerance * d,
-                        kMaxIterations);
-  const double j = root.x;
-  const double r = secant(j).first;
-  out.j_x_m = cx * dx / (r + cx);
-  out.j_y_m = cy * dy / (r + cy);
-  out.eta_x_m = dx - out.j_x_m;  // eq. 4.4
-  out.eta_y_m = dy - out.j_y_m;  // eq. 4.5
-  // (j_x/j) tau_max (1 - e^(-j/K)) = j_x r: eq. 4.10 / 4.11 written without the cancellation of
-  // C'x (D_x - j_x) when C' is very large.
-  out.tau_x_Pa = out.j_x_m * r;
-  out.tau_y_Pa = out.j_y_m * r;
-  return root.converged;
+  return strip_equilibrium(params_.longitudinal_stiffness_N_per_m3, params_.lateral_stiffness_N_per_m3,
+                           soil_.shear_deformation_modulus_m, dx, dy, tau_max, guess, out);
 }
 
 TyreForces ExtendedModel::evaluate(const OperatingPoint& op, WarmStart*) const {
@@ -92,30 +116,35 @@ TyreForces ExtendedModel::evaluate(const OperatingPoint& op, WarmStart*) const {
   const KinematicGradient g = kinematic_gradient(op.slip, op.slip_angle_rad);
   if (g.locked) {
     // Every strip slides without limit: the full strength acts against the sliding direction.
-    const double norm = std::hypot(g.gx, g.gy);
+    const double norm = std::sqrt(g.gx * g.gx + g.gy * g.gy);
     out.fx_N = b * l * tau_max * g.gx / norm;
     out.fy_N = b * l * tau_max * g.gy / norm;
     return out;
   }
 
   const double dl = l / n;
+  const double g_norm = std::sqrt(g.gx * g.gx + g.gy * g.gy);
   double fx = 0.0, fy = 0.0;
-  double ratio_prev = -1.0, ratio_prev2 = -1.0;  // j/|D| of the two previous strips
+  // j/|D| of the three previous strips (negative: none yet). It varies smoothly along the patch,
+  // so a quadratic extrapolation usually lands within the Newton tolerance: one iteration a strip.
+  double r1 = -1.0, r2 = -1.0, r3 = -1.0;
   bool converged = true;
   StripState strip;
   for (int i = 0; i < n; ++i) {
     const double lambda = (i + 0.5) * dl;  // strip centres from dl/2 to l - dl/2 (section 4.2, step 2)
     const double dx = g.gx * lambda;
     const double dy = g.gy * lambda;
-    // j/|D| varies smoothly along the patch: extrapolate it from the two strips before.
     double guess = -1.0;
-    if (ratio_prev2 > 0.0) guess = 2.0 * ratio_prev - ratio_prev2;
-    else if (ratio_prev > 0.0) guess = ratio_prev;
-    const double d = std::hypot(dx, dy);
-    converged &= solve_strip(dx, dy, tau_max, guess * d, strip);
+    if (r3 > 0.0) guess = 3.0 * r1 - 3.0 * r2 + r3;
+    else if (r2 > 0.0) guess = 2.0 * r1 - r2;
+    else if (r1 > 0.0) guess = r1;
+    const double d = g_norm * lambda;
+    converged &= strip_equilibrium(params_.longitudinal_stiffness_N_per_m3, params_.lateral_stiffness_N_per_m3,
+                                   soil_.shear_deformation_modulus_m, dx, dy, tau_max, guess * d, strip);
     if (d > 0.0) {
-      ratio_prev2 = ratio_prev;
-      ratio_prev = std::hypot(strip.j_x_m, strip.j_y_m) / d;
+      r3 = r2;
+      r2 = r1;
+      r1 = strip.j_m / d;
     }
     fx += strip.tau_x_Pa * b * dl;  // eq. 4.15
     fy += strip.tau_y_Pa * b * dl;  // eq. 4.16

@@ -22,6 +22,7 @@ struct ExtendedParams {
 struct StripState {
   double eta_x_m = 0.0, eta_y_m = 0.0;
   double j_x_m = 0.0, j_y_m = 0.0;
+  double j_m = 0.0;  // |(j_x, j_y)|, eq. 4.3
   double tau_x_Pa = 0.0, tau_y_Pa = 0.0;
 };
 

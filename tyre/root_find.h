@@ -16,7 +16,9 @@ struct RootResult {
 
 // Newton's method safeguarded by bisection, for a bracket whose sign pattern is known:
 // rising means f(lo) < 0 < f(hi), falling the reverse. f(x) returns {value, derivative};
-// x0 in (lo, hi) is the warm start. Stops when the Newton step or the bracket is below x_tolerance.
+// x0 in (lo, hi) is the warm start. Stops when a Newton step or the bracket is below x_tolerance.
+// Near a simple root Newton converges quadratically, so after a Newton step of size d the error is
+// of order d^2 / (scale of x): a tolerance of 1e-7 of the scale leaves an error near 1e-14 of it.
 template <class F>
 RootResult newton_in_bracket(F&& f, double lo, double hi, bool rising, double x0, double x_tolerance,
                              int max_iterations) {
@@ -27,8 +29,9 @@ RootResult newton_in_bracket(F&& f, double lo, double hi, bool rising, double x0
     if ((fx < 0.0) == rising) lo = x; else hi = x;
     double next = x - fx / dfx;
     // Fall back to bisection when Newton leaves the bracket or the derivative is useless.
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - x) <= x_tolerance || hi - lo <= x_tolerance) return {next, i, true};
+    const bool newton = next > lo && next < hi;
+    if (!newton) next = 0.5 * (lo + hi);
+    if ((newton && std::abs(next - x) <= x_tolerance) || hi - lo <= x_tolerance) return {next, i, true};
     x = next;
   }
   return {x, max_iterations, false};
