@@ -27,32 +27,45 @@ std::string num(double v) {
   return buf;
 }
 
-// One gnuplot datablock with one index per curve: x y pairs.
+// One curve of a panel: x y pairs.
 struct Curve {
   std::string title;
   std::vector<std::pair<double, double>> points;
+  bool dashed = false;
 };
 
-std::string datablock(const std::string& name, const std::vector<Curve>& curves) {
+struct Panel {
+  std::string title, xlabel, ylabel;
+  std::vector<Curve> curves;
+  bool points = true;  // mark the computed points
+};
+
+std::string panel_script(const Panel& p, int index) {
   std::ostringstream out;
-  out << "$" << name << " << EOD\n";
-  for (std::size_t i = 0; i < curves.size(); ++i) {
+  const std::string block = "$P" + std::to_string(index);
+  out << block << " << EOD\n";
+  for (std::size_t i = 0; i < p.curves.size(); ++i) {
     if (i > 0) out << "\n\n";
-    for (const auto& [x, y] : curves[i].points) out << num(x) << ' ' << num(y) << '\n';
+    for (const auto& [x, y] : p.curves[i].points) out << num(x) << ' ' << num(y) << '\n';
   }
   out << "EOD\n";
-  return out.str();
-}
-
-std::string plot_command(const std::string& name, const std::vector<Curve>& curves, const std::string& style) {
-  std::ostringstream out;
-  out << "plot ";
-  for (std::size_t i = 0; i < curves.size(); ++i) {
+  out << "set title " << gnuplot_quote(p.title) << "\nset xlabel " << gnuplot_quote(p.xlabel) << "\nset ylabel "
+      << gnuplot_quote(p.ylabel) << "\nplot ";
+  for (std::size_t i = 0; i < p.curves.size(); ++i) {
     if (i > 0) out << ", \\\n     ";
-    out << "$" << name << " index " << i << " with " << style << " lw 2 title " << gnuplot_quote(curves[i].title);
+    out << block << " index " << i << " with " << (p.points ? "linespoints pt 7 ps 0.4" : "lines") << " lw 2 "
+        << (p.curves[i].dashed ? "dt 2 " : "") << "title " << gnuplot_quote(p.curves[i].title);
   }
   out << "\n";
   return out.str();
+}
+
+// The value of a sorted list nearest to x.
+double nearest(const std::vector<double>& values, double x) {
+  double best = values.front();
+  for (double v : values)
+    if (std::abs(v - x) < std::abs(best - x)) best = v;
+  return best;
 }
 
 }  // namespace
@@ -64,92 +77,107 @@ std::vector<double> pick_spread(const std::vector<double>& v, std::size_t count)
   return out;
 }
 
-std::string tyre_characteristics_script(const std::vector<TyreTableRow>& all_rows, const PlotLabels& labels) {
-  std::vector<TyreTableRow> rows;
-  const double load = all_rows.empty() ? 0.0 : all_rows.front().point.load_N;
-  for (const TyreTableRow& r : all_rows)
-    if (r.point.load_N == load) rows.push_back(r);
-
-  std::vector<double> slips, alphas;
+std::string tyre_characteristics_script(const std::vector<TyreTableRow>& rows, const PlotLabels& labels) {
+  if (rows.empty()) return "";
+  std::vector<double> loads, slips, alphas;
   for (const TyreTableRow& r : rows) {
+    loads.push_back(r.point.load_N);
     slips.push_back(r.point.slip);
     alphas.push_back(r.point.slip_angle_rad);
   }
+  loads = unique_sorted(loads);
   slips = unique_sorted(slips);
   alphas = unique_sorted(alphas);
+  const double first_load = rows.front().point.load_N;
+  const double slip0 = nearest(slips, 0.0);
+  const double alpha0 = nearest(alphas, 0.0);
   const std::vector<double> curve_slips = pick_spread(slips, kMaxCurves);
   const std::vector<double> curve_alphas = pick_spread(alphas, kMaxCurves - 1);
-  const bool has_fx = !rows.empty() && rows.front().forces.fx_N.has_value();
-  const bool has_fy = !rows.empty() && rows.front().forces.fy_N.has_value();
+  const std::vector<double> curve_loads = pick_spread(loads, kMaxCurves - 1);
+  const tyre::TyreForces& f0 = rows.front().forces;
+  const bool has_fx = f0.fx_N.has_value(), has_fy = f0.fy_N.has_value(), has_mz = f0.mz_Nm.has_value();
 
-  auto rows_at_slip = [&](double s) {
-    std::vector<const TyreTableRow*> out;
-    for (const TyreTableRow& r : rows) if (r.point.slip == s) out.push_back(&r);
-    return out;
+  // Curve through the rows that match `select`, x and y taken from each row.
+  auto curve = [&](std::string title, auto select, auto x_of, auto y_of, bool dashed = false) {
+    Curve c{std::move(title), {}, dashed};
+    for (const TyreTableRow& r : rows)
+      if (select(r)) c.points.push_back({x_of(r), y_of(r)});
+    return c;
   };
-  auto rows_at_alpha = [&](double a) {
-    std::vector<const TyreTableRow*> out;
-    for (const TyreTableRow& r : rows) if (r.point.slip_angle_rad == a) out.push_back(&r);
-    return out;
-  };
+  auto at_load = [&](const TyreTableRow& r) { return r.point.load_N == first_load; };
+  auto slip_title = [](double s) { return "s = " + num(s * 100.0) + " %"; };
+  auto alpha_title = [](double a) { return "alpha = " + num(a * kRadToDeg) + " deg"; };
+  auto load_title = [](double w) { return "W = " + num(w / 1e3) + " kN"; };
+  const std::string at = " (W = " + num(first_load / 1e3) + " kN)";
 
-  std::vector<Curve> lateral, longitudinal, iso_slip, iso_alpha;
-  for (double s : curve_slips) {
-    Curve c{"s = " + num(s * 100.0) + " %", {}}, e{"s = " + num(s * 100.0) + " %", {}};
-    for (const TyreTableRow* r : rows_at_slip(s)) {
-      if (has_fy) c.points.push_back({r->point.slip_angle_rad * kRadToDeg, *r->forces.fy_N / r->point.load_N});
-      if (has_fx && has_fy) e.points.push_back({*r->forces.fx_N / 1e3, *r->forces.fy_N / 1e3});
-    }
-    lateral.push_back(std::move(c));
-    iso_slip.push_back(std::move(e));
-  }
-  for (double a : curve_alphas) {
-    const std::string title = "alpha = " + num(a * kRadToDeg) + " deg";
-    Curve c{title, {}}, e{title, {}};
-    for (const TyreTableRow* r : rows_at_alpha(a)) {
-      if (has_fx) c.points.push_back({r->point.slip * 100.0, *r->forces.fx_N / r->point.load_N});
-      if (has_fx && has_fy) e.points.push_back({*r->forces.fx_N / 1e3, *r->forces.fy_N / 1e3});
-    }
-    longitudinal.push_back(std::move(c));
-    iso_alpha.push_back(std::move(e));
-  }
-
-  const int panels = (has_fy ? 1 : 0) + (has_fx ? 1 : 0) + (has_fx && has_fy ? 1 : 0);
-  std::ostringstream s;
-  s << "set terminal pngcairo size " << 600 * std::max(panels, 1) << ",600 enhanced font 'Sans,10'\n"
-    << "set output @OUTPUT@\n"
-    << "set grid\nset key top left box opaque\n";
-  if (has_fy) s << datablock("LATERAL", lateral) << datablock("ISOSLIP", iso_slip);
-  if (has_fx) s << datablock("LONGITUDINAL", longitudinal) << datablock("ISOALPHA", iso_alpha);
-  s << "set multiplot layout 1," << std::max(panels, 1) << " title "
-    << gnuplot_quote(labels.model + " model, tyre " + labels.tyre + ", soil " + labels.soil + ", W = " +
-                     num(load / 1e3) + " kN")
-    << "\n";
+  std::vector<Panel> panels;
   if (has_fy) {
-    s << "set title 'Lateral force coefficient against slip angle (Fig. 4.9 form)'\n"
-      << "set xlabel 'slip angle {/Symbol a} (deg)'\nset ylabel 'lateral force coefficient F_y / W (-)'\n"
-      << plot_command("LATERAL", lateral, "linespoints pt 7 ps 0.4");
+    Panel p{"Lateral force coefficient against slip angle (Fig. 4.9 form)" + at, "slip angle {/Symbol a} (deg)",
+            "lateral force coefficient F_y / W (-)", {}};
+    for (double s : curve_slips)
+      p.curves.push_back(curve(slip_title(s), [&](const auto& r) { return at_load(r) && r.point.slip == s; },
+                               [](const auto& r) { return r.point.slip_angle_rad * kRadToDeg; },
+                               [](const auto& r) { return *r.forces.fy_N / r.point.load_N; }));
+    panels.push_back(std::move(p));
   }
   if (has_fx) {
-    s << "set title 'Longitudinal force coefficient against slip'\n"
-      << "set xlabel 'slip s (%), negative = braking skid'\nset ylabel 'longitudinal force coefficient F_x / W (-)'\n"
-      << plot_command("LONGITUDINAL", longitudinal, "linespoints pt 7 ps 0.4");
+    Panel p{"Longitudinal force coefficient against slip" + at, "slip s (%), negative = braking skid",
+            "longitudinal force coefficient F_x / W (-)", {}};
+    for (double a : curve_alphas)
+      p.curves.push_back(curve(alpha_title(a), [&](const auto& r) { return at_load(r) && r.point.slip_angle_rad == a; },
+                               [](const auto& r) { return r.point.slip * 100.0; },
+                               [](const auto& r) { return *r.forces.fx_N / r.point.load_N; }));
+    panels.push_back(std::move(p));
   }
   if (has_fx && has_fy) {
-    s << "set title 'Friction-ellipse graph (Fig. 7.15 form): solid iso-slip, dashed iso-slip-angle'\n"
-      << "set xlabel 'longitudinal force F_x (kN), braking < 0 < traction'\nset ylabel 'lateral force F_y (kN)'\n"
-      << "set key outside right top\n";
-    std::vector<Curve> both = iso_slip;
-    both.insert(both.end(), iso_alpha.begin(), iso_alpha.end());
-    s << datablock("ELLIPSE", both) << "plot ";
-    for (std::size_t i = 0; i < both.size(); ++i) {
-      if (i > 0) s << ", \\\n     ";
-      const bool dashed = i >= iso_slip.size();
-      s << "$ELLIPSE index " << i << " with lines lw 2 " << (dashed ? "dt 2 " : "") << "title "
-        << gnuplot_quote(both[i].title);
-    }
-    s << "\n";
+    Panel p{"Friction-ellipse graph (Fig. 7.15 form): solid iso-slip, dashed iso-slip-angle",
+            "longitudinal force F_x (kN), braking < 0 < traction", "lateral force F_y (kN)", {}, false};
+    auto fx_kn = [](const auto& r) { return *r.forces.fx_N / 1e3; };
+    auto fy_kn = [](const auto& r) { return *r.forces.fy_N / 1e3; };
+    for (double s : curve_slips)
+      p.curves.push_back(curve(slip_title(s), [&](const auto& r) { return at_load(r) && r.point.slip == s; }, fx_kn, fy_kn));
+    for (double a : curve_alphas)
+      p.curves.push_back(curve(alpha_title(a), [&](const auto& r) { return at_load(r) && r.point.slip_angle_rad == a; },
+                               fx_kn, fy_kn, true));
+    panels.push_back(std::move(p));
   }
+  if (loads.size() > 1 && has_fy) {
+    Panel p{"Lateral force against load (Fig. 5.14 form), s = " + num(slip0 * 100.0) + " %", "load W (kN)",
+            "lateral force F_y (kN)", {}};
+    for (double a : curve_alphas)
+      p.curves.push_back(curve(alpha_title(a), [&](const auto& r) { return r.point.slip == slip0 && r.point.slip_angle_rad == a; },
+                               [](const auto& r) { return r.point.load_N / 1e3; },
+                               [](const auto& r) { return *r.forces.fy_N / 1e3; }));
+    panels.push_back(std::move(p));
+  }
+  if (loads.size() > 1 && has_fx) {
+    Panel p{"Longitudinal force against load (Fig. 5.15 form), alpha = " + num(alpha0 * kRadToDeg) + " deg",
+            "load W (kN)", "longitudinal force F_x (kN)", {}};
+    for (double s : curve_slips)
+      p.curves.push_back(curve(slip_title(s), [&](const auto& r) { return r.point.slip_angle_rad == alpha0 && r.point.slip == s; },
+                               [](const auto& r) { return r.point.load_N / 1e3; },
+                               [](const auto& r) { return *r.forces.fx_N / 1e3; }));
+    panels.push_back(std::move(p));
+  }
+  if (has_mz) {
+    Panel p{"Aligning moment against slip angle (Fig. 7.9 form), s = " + num(slip0 * 100.0) + " %",
+            "slip angle {/Symbol a} (deg)", "aligning moment -M_z (N m)", {}};
+    for (double w : curve_loads)
+      p.curves.push_back(curve(load_title(w), [&](const auto& r) { return r.point.load_N == w && r.point.slip == slip0; },
+                               [](const auto& r) { return r.point.slip_angle_rad * kRadToDeg; },
+                               [](const auto& r) { return -*r.forces.mz_Nm; }));
+    panels.push_back(std::move(p));
+  }
+
+  const int count = std::max<int>(1, static_cast<int>(panels.size()));
+  const int columns = std::min(count, 3);
+  const int rows_of_panels = (count + columns - 1) / columns;
+  std::ostringstream s;
+  s << "set terminal pngcairo size " << 600 * columns << "," << 560 * rows_of_panels << " enhanced font 'Sans,10'\n"
+    << "set output @OUTPUT@\nset grid\nset key top left box opaque\n"
+    << "set multiplot layout " << rows_of_panels << "," << columns << " title "
+    << gnuplot_quote(labels.model + " model, tyre " + labels.tyre + ", soil " + labels.soil) << "\n";
+  for (std::size_t i = 0; i < panels.size(); ++i) s << panel_script(panels[i], static_cast<int>(i));
   s << "unset multiplot\n";
   return s.str();
 }

@@ -9,7 +9,11 @@ add_library(offroad_tyre STATIC
   jurkat_brady.cpp
   extended.cpp
   relaxation.cpp
+  transient_slip.cpp
   model_registry.cpp
+  simple.cpp
+  spoke.cpp
+  spoke_hard.cpp
 )
 target_include_directories(offroad_tyre PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offroad_tyre PUBLIC Eigen3::Eigen)

@@ -7,6 +7,8 @@
 #include "tyre/grecenko.h"
 #include "tyre/jurkat_brady.h"
 #include "tyre/schwanghart.h"
+#include "tyre/simple.h"
+#include "tyre/spoke.h"
 
 namespace offroad::tyre {
 
@@ -23,6 +25,8 @@ const std::array kModels = {
     ModelInfo{"schwanghart", "tread deformation plus soil shear, lateral only, eq. 2.19-2.25, 2.54", &make<SchwanghartModel>},
     ModelInfo{"jurkat-brady", "Dugoff's road model with a soil-shear limit, eq. 2.38-2.53", &make<JurkatBradyModel>},
     ModelInfo{"extended", "strip model: soil shear equals tyre deflection stress, chapter 4", &make<ExtendedModel>},
+    ModelInfo{"simple", "planar spoke tyre, linear springs, Bekker soil; Fz and Fx only, eq. 3.1-3.28", &make<SimpleModel>},
+    ModelInfo{"spoke", "multi-spoke tyre on Bekker/Janosi soil (hard: Sharp and El-Nashar), eq. 5.1-5.39", &make<SpokeModel>},
 };
 
 }  // namespace

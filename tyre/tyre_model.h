@@ -10,6 +10,10 @@
 //           of the wheel plane (the wheel points left of its path, as in a left turn);
 //   Fz > 0  the vertical load carried (the seed's W);
 //   Mz      moment about +Z at the contact centre; an aligning moment is negative for alpha > 0.
+// The contact centre is the origin of the seed's Fig. 3.3, the middle of the line of contact. Models
+// with a rigid rectangular patch put it below the wheel centre; the spoke models find it ahead of
+// that point on soft soil and say where (contact_offset_m), so that the vehicle applies the forces
+// and Mz at the point they belong to.
 // Slip, eq. 4.8 / 4.9: s = 1 - U/(omega R) in [0, 1] when driving, s = (omega R - U)/U in [-1, 0]
 // when braking; s = -1 is a locked wheel, s = 1 a wheel spinning on the spot.
 #pragma once
@@ -43,6 +47,8 @@ struct TyreForces {
   std::optional<double> rolling_resistance_N;
   std::optional<double> sinkage_m;
   std::optional<double> contact_length_m;
+  // Distance of the contact centre ahead of the point below the wheel centre, along x; empty means 0.
+  std::optional<double> contact_offset_m;
   SolveStatus status = SolveStatus::ok;
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -70,27 +71,42 @@ TEST(ShippedFiles, TheDefaultTyreIsTable41) {
   EXPECT_DOUBLE_EQ(t.empirical.lateral_force_coefficient_max, defaults.empirical.lateral_force_coefficient_max);
 }
 
+// Every model, every shipped soil, s in [-0.9, 0.95], alpha in [0, 45 deg], W in [1, 15] kN: finite
+// outputs, and either a converged solution that carries the load within 0.5 % or a reported
+// failure of the one kind that is physics, not numerics: the spoke models' `no_bracket` when the
+// soil cannot carry the load before the wheel has sunk to its entry-angle limit (80 deg, the rut
+// nearly at the hub; docs/models.md). A `not_converged` anywhere is a defect.
 TEST(ShippedFiles, EveryModelIsFiniteOnEveryShippedSoil) {
   const double deg = std::numbers::pi / 180.0;
   const tyre::TyreSpec spec = scenarios::load_tyre("7.50x18-table-4.1");
+  // Soils firm enough for the 7.50 x 18 tyre to carry 15 kN above its hub: every point must converge.
+  const std::set<std::string> must_carry_all = {"sandy-loam-table-4.1", "dry-sand-lll", "sandy-loam-15-lll",
+                                                "lete-sand", "heavy-clay-25-wes", "concrete-dry", "asphalt-wet"};
   for (const auto& entry : scenarios::list_catalog("soil")) {
     const tyre::Soil soil = scenarios::load_soil(entry.path);
     for (const tyre::ModelInfo& info : tyre::registered_models()) {
+      const bool spoke_family = info.name == "spoke" || info.name == "simple";
       const auto model = info.make(spec, soil);
       for (double s : {-0.9, -0.5, -0.1, 0.0, 0.05, 0.3, 0.7, 0.95}) {
         for (double a : {0.0, 2.0, 10.0, 25.0, 45.0}) {
           for (double w : {1e3, 3e3, 5.2e3, 15e3}) {
             const tyre::TyreForces f = model->evaluate({s, a * deg, w, 1.0});
             std::ostringstream where_text;
-            where_text << info.name << " on " << entry.name << " s=" << s << " alpha=" << a << " W=" << w;
+            where_text << info.name << " on " << entry.name << " s=" << s << " alpha=" << a << " W=" << w
+                       << " status=" << tyre::to_string(f.status);
             const std::string where = where_text.str();
-            ASSERT_EQ(f.status, tyre::SolveStatus::ok) << where;
-            for (const auto& q : {f.fx_N, f.fy_N, f.fz_N, f.mz_Nm, f.rolling_resistance_N, f.sinkage_m, f.contact_length_m})
+            for (const auto& q : {f.fx_N, f.fy_N, f.fz_N, f.mz_Nm, f.rolling_resistance_N, f.sinkage_m, f.contact_length_m}) {
               if (q) {
                 ASSERT_TRUE(std::isfinite(*q)) << where;
               }
+            }
             ASSERT_TRUE(f.fz_N.has_value()) << where;
-            ASSERT_NEAR(*f.fz_N, w, 0.005 * w) << where;  // vertical sum within 0.5 % of the load
+            if (f.status == tyre::SolveStatus::ok) {
+              ASSERT_NEAR(*f.fz_N, w, 0.005 * w) << where;  // vertical sum within 0.5 % of the load
+              continue;
+            }
+            ASSERT_TRUE(spoke_family && f.status == tyre::SolveStatus::no_bracket) << where;
+            ASSERT_FALSE(must_carry_all.count(entry.name)) << where;
           }
         }
       }

@@ -1,0 +1,57 @@
+// Cost of one SpokeModel evaluation at the Table 4.1 conditions (10 % slip, 10 deg, 5.2 kN):
+// cold (no warm start), warm-started from the previous step's solution, and tabulated.
+#include <benchmark/benchmark.h>
+
+#include "tyre/spoke.h"
+
+namespace {
+
+using namespace offroad::tyre;
+
+OperatingPoint table_4_1_point() {
+  OperatingPoint op;
+  op.slip = 0.1;
+  op.slip_angle_rad = 10.0 * M_PI / 180.0;
+  op.load_N = 5.2e3;
+  return op;
+}
+
+void BM_SpokeCold(benchmark::State& state) {
+  const SpokeModel m(SpokeModel::params_from(TyreSpec{}, Soil{}), Soil{});
+  const OperatingPoint op = table_4_1_point();
+  for (auto _ : state) benchmark::DoNotOptimize(m.evaluate(op));
+}
+BENCHMARK(BM_SpokeCold);
+
+// A vehicle step: the operating point moves a little (slip by 1e-3, slip angle by 0.01 deg, load
+// by 5 N) and the previous solution seeds the next.
+void BM_SpokeWarm(benchmark::State& state) {
+  const SpokeModel m(SpokeModel::params_from(TyreSpec{}, Soil{}), Soil{});
+  OperatingPoint op = table_4_1_point();
+  WarmStart warm;
+  m.evaluate(op, &warm);
+  int i = 0;
+  for (auto _ : state) {
+    const double sign = (i++ % 2) ? 1.0 : -1.0;
+    op.slip = 0.1 + sign * 1e-3;
+    op.slip_angle_rad = (10.0 + sign * 0.01) * M_PI / 180.0;
+    op.load_N = 5.2e3 + sign * 5.0;
+    benchmark::DoNotOptimize(m.evaluate(op, &warm));
+  }
+}
+BENCHMARK(BM_SpokeWarm);
+
+void BM_SpokeTabulated(benchmark::State& state) {
+  SpokeParams p = SpokeModel::params_from(TyreSpec{}, Soil{});
+  p.tabulated = true;
+  const SpokeModel m(p, Soil{});
+  OperatingPoint op = table_4_1_point();
+  int i = 0;
+  for (auto _ : state) {
+    op.slip = 0.1 + ((i++ % 2) ? 1e-3 : -1e-3);
+    benchmark::DoNotOptimize(m.evaluate(op));
+  }
+}
+BENCHMARK(BM_SpokeTabulated);
+
+}  // namespace

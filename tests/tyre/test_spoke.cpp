@@ -1,0 +1,372 @@
+// Tests of the chapter 5 multi-spoke model on deformable soil (tyre/spoke.h). Each test is a claim
+// of the seed (section cited) or a property of the formulation; tolerances say why they are so.
+#include "tyre/spoke.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace offroad::tyre {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+Soil dry_sand() {  // Wong's table (LLL dry sand); K = 25 mm, loose sand
+  Soil s;
+  s.name = "dry-sand";
+  s.sinkage_exponent = 1.1;
+  s.cohesive_modulus = 0.99e3;
+  s.frictional_modulus = 1528.43e3;
+  s.cohesion_Pa = 1.04e3;
+  s.friction_angle_rad = 28.0 * kDeg;
+  s.shear_deformation_modulus_m = 0.025;
+  return s;
+}
+Soil heavy_clay() {  // Wong's table (WES heavy clay 25 %); K = 6 mm, clay
+  Soil s;
+  s.name = "heavy-clay";
+  s.sinkage_exponent = 0.13;
+  s.cohesive_modulus = 12.70e3;
+  s.frictional_modulus = 1555.95e3;
+  s.cohesion_Pa = 68.95e3;
+  s.friction_angle_rad = 34.0 * kDeg;
+  s.shear_deformation_modulus_m = 0.006;
+  return s;
+}
+Soil snow() {  // Wong's table (US snow); K = 30 mm
+  Soil s;
+  s.name = "snow";
+  s.sinkage_exponent = 1.6;
+  s.cohesive_modulus = 4.37e3;
+  s.frictional_modulus = 196.72e3;
+  s.cohesion_Pa = 1.03e3;
+  s.friction_angle_rad = 19.7 * kDeg;
+  s.shear_deformation_modulus_m = 0.03;
+  return s;
+}
+Soil hard_surface(double mu) {
+  Soil s;
+  s.name = "hard";
+  s.is_hard = true;
+  s.friction_coefficient = mu;
+  return s;
+}
+
+SpokeModel model(const Soil& soil = Soil{}) { return SpokeModel(SpokeModel::params_from(TyreSpec{}, soil), soil); }
+
+OperatingPoint point(double slip, double alpha_deg, double load_N = 5.2e3) {
+  OperatingPoint op;
+  op.slip = slip;
+  op.slip_angle_rad = alpha_deg * kDeg;
+  op.load_N = load_N;
+  return op;
+}
+
+// Fig. 7.1: the static tyre's sinkage and radial deflection peak at the centre and fall
+// symmetrically to the ends; both grow with load.
+TEST(SpokeStatic, SinkageAndDeflectionLargestAtCentreAndSymmetric) {
+  const SpokeModel m = model();
+  double last_z = 0.0, last_dr = 0.0;
+  for (double load : {2.0e3, 6.0e3, 12.0e3}) {
+    std::vector<SpokeSample> p;
+    const TyreForces f = m.evaluate_static_profile(load, p);
+    ASSERT_EQ(f.status, SolveStatus::ok);
+    ASSERT_GE(p.size(), 6u);
+    const size_t n = p.size();
+    for (size_t i = 0; i < n; ++i) {
+      // Mirror spokes agree to 1e-9 of the peak: the two halves are solved independently.
+      EXPECT_NEAR(p[i].sinkage_m, p[n - 1 - i].sinkage_m, 1e-9 * p[n / 2].sinkage_m);
+      EXPECT_NEAR(p[i].radial_deflection_m, p[n - 1 - i].radial_deflection_m, 1e-9 * p[n / 2].radial_deflection_m);
+      EXPECT_NEAR(p[i].x_m, -p[n - 1 - i].x_m, 1e-9);
+    }
+    for (size_t i = 0; i + 1 < n / 2; ++i) {  // rising from the front edge to the centre
+      EXPECT_LT(p[i].sinkage_m, p[i + 1].sinkage_m);
+      EXPECT_LT(p[i].radial_deflection_m, p[i + 1].radial_deflection_m);
+    }
+    EXPECT_NEAR(*f.fx_N, 0.0, 1e-6 * load);
+    EXPECT_GT(p[n / 2].sinkage_m, last_z);
+    EXPECT_GT(p[n / 2].radial_deflection_m, last_dr);
+    last_z = p[n / 2].sinkage_m;
+    last_dr = p[n / 2].radial_deflection_m;
+  }
+}
+
+// Section 3.3.1 / 5.3: behind the deepest point the soil does not recover, so sinkage stays at Z_max.
+TEST(SpokeRolling, SinkageStaysAtMaximumInCompactedRegion) {
+  std::vector<SpokeSample> p;
+  const TyreForces f = model().evaluate_profile(point(0.1, 10.0), p);
+  ASSERT_EQ(f.status, SolveStatus::ok);
+  size_t peak = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p[i].sinkage_m > p[peak].sinkage_m) peak = i;
+  ASSERT_LT(peak + 1, p.size());
+  for (size_t i = peak; i < p.size(); ++i) EXPECT_DOUBLE_EQ(p[i].sinkage_m, *f.sinkage_m);
+}
+
+// Section 7.3, Fig. 7.5 / 7.7: on soft soil Fy rises with slip angle in a saturating way, with no
+// peak up to 30 deg.
+TEST(SpokeRolling, LateralForceSaturatesWithSlipAngleWithoutPeakTo30Deg) {
+  const SpokeModel m = model();
+  for (double slip : {0.05, 0.1, 0.3}) {
+    std::vector<double> fy;
+    for (double a = 0.0; a <= 30.0 + 1e-9; a += 2.5) fy.push_back(*m.evaluate(point(slip, a)).fy_N);
+    for (size_t i = 1; i < fy.size(); ++i) EXPECT_GT(fy[i], fy[i - 1]) << "slip " << slip << " step " << i;
+    // Saturating: each 2.5 deg step adds less than the one before it (concave), and the last 5 deg
+    // add less than half of what the first 5 deg add.
+    for (size_t i = 2; i < fy.size(); ++i)
+      EXPECT_LT(fy[i] - fy[i - 1], fy[i - 1] - fy[i - 2]) << "slip " << slip << " step " << i;
+    EXPECT_LT(fy.back() - fy[fy.size() - 3], (fy[2] - fy[0]) / 2.0) << "slip " << slip;
+  }
+}
+
+// Section 7.4, Fig. 7.11: at a given slip angle the lateral force falls as wheel slip grows.
+TEST(SpokeRolling, LateralForceFallsAsSlipGrows) {
+  const SpokeModel m = model();
+  for (double a : {5.0, 10.0, 20.0}) {
+    double last = 1e300;
+    for (double s : {0.1, 0.2, 0.3, 0.5, 0.8}) {
+      const double fy = *m.evaluate(point(s, a)).fy_N;
+      EXPECT_LT(fy, last) << "alpha " << a << " slip " << s;
+      last = fy;
+    }
+  }
+}
+
+// Section 7.3, Fig. 7.6: increasing slip angle reduces the longitudinal force.
+TEST(SpokeRolling, LongitudinalForceFallsAsSlipAngleGrows) {
+  const SpokeModel m = model();
+  for (double s : {0.1, 0.3, 0.6}) {
+    double last = 1e300;
+    for (double a = 0.0; a <= 30.0 + 1e-9; a += 5.0) {
+      const double fx = *m.evaluate(point(s, a)).fx_N;
+      EXPECT_LT(fx, last) << "slip " << s << " alpha " << a;
+      last = fx;
+    }
+  }
+}
+
+// Section 7.2, Fig. 7.3 / 7.4: Fy and Fx grow with load, Fx about linearly over +-20 % of 5.2 kN.
+// Fx is the net force (thrust less rolling resistance); at slips of 10 % and below the rolling
+// resistance grows faster with load than the thrust (see the docs), so the claim is tested from 20 %.
+TEST(SpokeRolling, ForcesGrowWithLoadFxAboutLinearly) {
+  const SpokeModel m = model();
+  for (double a : {5.0, 10.0, 30.0}) {
+    double last = 0.0;
+    for (double w : {2e3, 4e3, 6e3, 8e3, 12e3}) {
+      const double fy = *m.evaluate(point(0.1, a, w)).fy_N;
+      EXPECT_GT(fy, last) << "alpha " << a << " load " << w;
+      last = fy;
+    }
+  }
+  for (double s : {0.2, 0.3, 0.5}) {
+    const double lo = *m.evaluate(point(s, 0.0, 0.8 * 5.2e3)).fx_N;
+    const double mid = *m.evaluate(point(s, 0.0, 5.2e3)).fx_N;
+    const double hi = *m.evaluate(point(s, 0.0, 1.2 * 5.2e3)).fx_N;
+    EXPECT_LT(lo, mid);
+    EXPECT_LT(mid, hi);
+    // "Approximately linear": the midpoint lies within 3 % of |Fx| of the chord through the ends.
+    EXPECT_NEAR(mid, 0.5 * (lo + hi), 0.03 * std::abs(mid)) << "slip " << s;
+  }
+}
+
+// Section 7.3, Fig. 7.9: |Mz| rises with slip angle, peaks and falls; aligning (negative for
+// alpha > 0, about the centre of the contact line); its initial slope grows with load.
+TEST(SpokeRolling, AligningMomentRisesPeaksFallsAndSlopeGrowsWithLoad) {
+  const SpokeModel m = model();
+  double last_slope = 0.0;
+  for (double w : {3e3, 5.2e3, 8e3}) {
+    std::vector<double> mz;
+    for (double a = 0.0; a <= 45.0 + 1e-9; a += 2.5) mz.push_back(*m.evaluate(point(0.1, a, w)).mz_Nm);
+    size_t peak = 0;
+    for (size_t i = 0; i < mz.size(); ++i) {
+      if (i > 0) {
+        EXPECT_LT(mz[i], 0.0) << "load " << w;
+      }
+      if (std::abs(mz[i]) > std::abs(mz[peak])) peak = i;
+    }
+    EXPECT_GT(peak, 1u) << "load " << w;
+    EXPECT_LT(peak + 1, mz.size()) << "load " << w;
+    EXPECT_LT(std::abs(mz.back()), 0.98 * std::abs(mz[peak])) << "load " << w;  // falls after the peak
+    const double slope = std::abs(mz[1]) / 2.5;
+    EXPECT_GT(slope, last_slope) << "load " << w;
+    last_slope = slope;
+  }
+}
+
+// Section 7.4, Fig. 7.15 (friction ellipse): at the same slip angle and the same magnitude of
+// longitudinal force, braking leaves more lateral force than traction. Slip is measured from the
+// unloaded radius, so the slip s0 at which Fx = 0 is positive (about 0.09); at equal distance
+// |s - s0| from it braking also gives more. (At equal |s| it does not: see the docs.)
+TEST(SpokeRolling, BrakingGivesMoreLateralForceThanTraction) {
+  const SpokeModel m = model();
+  for (double a : {5.0, 10.0, 20.0}) {
+    // Slip at which Fx reaches a target, by bisection on the monotone Fx(s).
+    auto slip_for = [&](double fx_target, double lo, double hi) {
+      for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        if (*m.evaluate(point(mid, a)).fx_N < fx_target) {
+          lo = mid;
+        } else {
+          hi = mid;
+        }
+      }
+      return 0.5 * (lo + hi);
+    };
+    const double s0 = slip_for(0.0, -0.5, 0.5);
+    EXPECT_GT(s0, 0.0);
+    for (double fx : {500.0, 1000.0, 1500.0}) {
+      const double fy_traction = *m.evaluate(point(slip_for(fx, s0, 0.99), a)).fy_N;
+      const double fy_braking = *m.evaluate(point(slip_for(-fx, -0.99, s0), a)).fy_N;
+      EXPECT_GT(fy_braking, fy_traction) << "alpha " << a << " |Fx| " << fx;
+    }
+    for (double d : {0.1, 0.2, 0.3}) {
+      EXPECT_GT(*m.evaluate(point(s0 - d, a)).fy_N, *m.evaluate(point(s0 + d, a)).fy_N) << "alpha " << a;
+    }
+  }
+}
+
+// Zero slip angle gives zero lateral force and moment; Fy and Mz are odd in alpha, Fx even.
+TEST(SpokeRolling, LateralForceZeroAtZeroAngleAndOddInAlpha) {
+  const SpokeModel m = model();
+  const TyreForces zero = m.evaluate(point(0.0, 0.0));
+  EXPECT_EQ(*zero.fy_N, 0.0);
+  EXPECT_EQ(*zero.mz_Nm, 0.0);
+  for (double s : {-0.5, 0.0, 0.2}) {
+    for (double a : {3.0, 15.0, 40.0}) {
+      const TyreForces p = m.evaluate(point(s, a)), n = m.evaluate(point(s, -a));
+      // Mirror images are solved by the same arithmetic with the sign of dy flipped: 1e-9 relative.
+      EXPECT_NEAR(p.fy_N.value(), -n.fy_N.value(), 1e-9 * std::abs(*p.fy_N));
+      EXPECT_NEAR(p.mz_Nm.value(), -n.mz_Nm.value(), 1e-9 * std::abs(*p.mz_Nm) + 1e-9);
+      EXPECT_NEAR(p.fx_N.value(), n.fx_N.value(), 1e-9 * std::abs(*p.fx_N) + 1e-9);
+      EXPECT_GT(*p.fy_N, 0.0);
+    }
+  }
+}
+
+// Section 5.6, remark 2: with the soil made infinitely stiff the model becomes the hard-surface
+// spoke model. Moduli x 1e6, c = 0, tan(phi) = mu, K -> 0 gives a Coulomb contact of friction mu;
+// raising the strength as well (c huge) gives tips that never slide (hard model with mu large).
+TEST(SpokeHardLimit, StiffSoilApproachesHardSurfaceModelWithin2Percent) {
+  const double mu = 0.8;
+  Soil stiff;
+  stiff.cohesive_modulus *= 1e6;
+  stiff.frictional_modulus *= 1e6;
+  stiff.cohesion_Pa = 0.0;
+  stiff.friction_angle_rad = std::atan(mu);
+  stiff.shear_deformation_modulus_m = 1e-6;
+  Soil strong = stiff;
+  strong.cohesion_Pa = 1e12;
+  strong.shear_deformation_modulus_m = 1e-5;
+  const struct {
+    Soil soil;
+    double mu;
+  } cases[] = {{stiff, mu}, {strong, 1e6}};
+  for (const auto& c : cases) {
+    const SpokeModel soft = model(c.soil), hard = model(hard_surface(c.mu));
+    for (double s : {-0.3, 0.05, 0.2}) {
+      for (double a : {2.0, 10.0}) {
+        const TyreForces fs = soft.evaluate(point(s, a)), fh = hard.evaluate(point(s, a));
+        ASSERT_EQ(fs.status, SolveStatus::ok);
+        ASSERT_EQ(fh.status, SolveStatus::ok);
+        const double scale = std::max(std::abs(*fh.fx_N), std::abs(*fh.fy_N));
+        EXPECT_NEAR(*fs.fx_N, *fh.fx_N, 0.02 * scale) << "s " << s << " a " << a << " mu " << c.mu;
+        EXPECT_NEAR(*fs.fy_N, *fh.fy_N, 0.02 * scale) << "s " << s << " a " << a << " mu " << c.mu;
+        EXPECT_NEAR(*fs.contact_length_m, *fh.contact_length_m, 0.02 * *fh.contact_length_m);
+      }
+    }
+  }
+}
+
+// Every operating point of the grid on five surfaces: finite forces, vertical sum within 0.5 % of
+// the load, status ok. Snow (n = 1.6, k_phi = 197 kN/m^3.6) cannot carry more than about 2.3 kN
+// before the wheel has sunk to 80 deg of entry angle, nearly to its hub: there the model must
+// report no_bracket rather than fail silently (see the docs).
+TEST(SpokeGrid, FiniteForcesLoadMetStatusOkOnFiveSurfaces) {
+  struct Case {
+    Soil soil;
+    double max_load_N;
+  };
+  const Case cases[] = {{Soil{}, 15e3}, {dry_sand(), 15e3}, {heavy_clay(), 15e3}, {snow(), 2e3},
+                        {hard_surface(0.8), 15e3}};
+  for (const Case& c : cases) {
+    const SpokeModel m = model(c.soil);
+    for (double s : {-0.9, -0.5, -0.1, 0.0, 0.1, 0.5, 0.95}) {
+      for (double a : {0.0, 10.0, 30.0, 45.0}) {
+        for (double w : {1e3, 2e3, 5.2e3, 10e3, 15e3}) {
+          if (w > c.max_load_N) continue;
+          const TyreForces f = m.evaluate(point(s, a, w));
+          SCOPED_TRACE(c.soil.name + " s " + std::to_string(s) + " a " + std::to_string(a) + " W " + std::to_string(w));
+          EXPECT_EQ(f.status, SolveStatus::ok);
+          EXPECT_NEAR(*f.fz_N, w, 0.005 * w);
+          EXPECT_TRUE(std::isfinite(*f.fx_N) && std::isfinite(*f.fy_N) && std::isfinite(*f.mz_Nm));
+          EXPECT_TRUE(std::isfinite(*f.sinkage_m) && std::isfinite(*f.contact_length_m));
+        }
+      }
+    }
+  }
+  const SpokeModel m = model(snow());
+  for (double w : {3e3, 15e3}) {
+    const TyreForces f = m.evaluate(point(0.1, 10.0, w));
+    EXPECT_EQ(f.status, SolveStatus::no_bracket);
+    EXPECT_TRUE(std::isfinite(*f.fx_N) && std::isfinite(*f.fy_N));
+  }
+}
+
+// A warm start from a neighbouring point's solution gives the cold answer: both stop on the same
+// load tolerance (1e-5 W), so forces agree to a few 1e-5 of the load.
+TEST(SpokeWarmStart, SameAnswerAsCold) {
+  const SpokeModel m = model();
+  WarmStart warm;
+  m.evaluate(point(0.12, 11.0, 5.0e3), &warm);
+  for (double s : {0.1, 0.11, -0.2, 0.6}) {
+    const OperatingPoint op = point(s, 10.0, 5.2e3);
+    const TyreForces cold = m.evaluate(op);
+    const TyreForces hot = m.evaluate(op, &warm);
+    ASSERT_EQ(hot.status, SolveStatus::ok);
+    EXPECT_NEAR(*hot.fx_N, *cold.fx_N, 5e-4 * op.load_N);
+    EXPECT_NEAR(*hot.fy_N, *cold.fy_N, 5e-4 * op.load_N);
+    EXPECT_NEAR(*hot.mz_Nm, *cold.mz_Nm, 5e-4 * op.load_N * 0.1);
+    EXPECT_NEAR(warm.entry_angle_rad, 0.0, 1.0);  // updated to a sane value
+  }
+}
+
+// Tabulated mode: within 1 % of the peak force of the direct model anywhere in the map's range.
+TEST(SpokeTable, TabulatedWithinOnePercentOfPeakForce) {
+  SpokeParams p = SpokeModel::params_from(TyreSpec{}, Soil{});
+  const SpokeModel direct(p, Soil{});
+  p.tabulated = true;
+  const SpokeModel table(p, Soil{});
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> us(-1.0, 1.0), ua(-60.0, 60.0), uw(p.table_load_min_N, p.table_load_max_N);
+  double worst_fx = 0.0, worst_fy = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    const OperatingPoint op = point(us(rng), ua(rng), uw(rng));
+    const TyreForces d = direct.evaluate(op), t = table.evaluate(op);
+    // Peak forces at this load: the largest |Fx| (locked, s = -1) and |Fy| (s = 0, 60 deg).
+    const double peak_fx = std::abs(*direct.evaluate(point(-1.0, 0.0, op.load_N)).fx_N);
+    const double peak_fy = std::abs(*direct.evaluate(point(0.0, 60.0, op.load_N)).fy_N);
+    worst_fx = std::max(worst_fx, std::abs(*t.fx_N - *d.fx_N) / peak_fx);
+    worst_fy = std::max(worst_fy, std::abs(*t.fy_N - *d.fy_N) / peak_fy);
+  }
+  EXPECT_LE(worst_fx, 0.01);
+  EXPECT_LE(worst_fy, 0.01);
+  RecordProperty("worst_fx_fraction_of_peak", std::to_string(worst_fx));
+  RecordProperty("worst_fy_fraction_of_peak", std::to_string(worst_fy));
+  std::printf("tabulated: worst |dFx| %.4f and |dFy| %.4f of the peak force\n", worst_fx, worst_fy);
+}
+
+TEST(SpokeParams, InvalidParameterThrowsNamingField) {
+  SpokeParams p;
+  p.stiffness.radial_force_max_N = -1.0;
+  try {
+    SpokeModel m(p, Soil{});
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("K1"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace offroad::tyre

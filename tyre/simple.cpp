@@ -1,0 +1,72 @@
+#include "tyre/simple.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "tyre/spoke.h"
+#include "tyre/spoke_hard.h"
+
+namespace offroad::tyre {
+
+namespace {
+void require(bool ok, const char* field, double value, const char* rule) {
+  if (!ok)
+    throw std::invalid_argument(std::string("simple model: ") + field + " = " + std::to_string(value) +
+                                ": must be " + rule);
+}
+constexpr double kOneDegree = M_PI / 180.0;
+}  // namespace
+
+SimpleParams SimpleModel::params_from(const TyreSpec& spec, const Soil&) {
+  SimpleParams p;
+  p.radius_m = spec.unloaded_radius_m;
+  p.contact_width_m = spec.contact_width_m;
+  p.spacing_rad = spec.spoke.spacing_rad;
+  // Per-spoke stiffnesses scale with the arc a spoke stands for.
+  p.radial_stiffness_N_per_m = 4.15e3 * (p.spacing_rad / kOneDegree);
+  p.circumferential_stiffness_N_per_m =
+      spec.longitudinal_stiffness_N_per_m3 * spec.contact_width_m * spec.unloaded_radius_m * p.spacing_rad;
+  return p;
+}
+
+SimpleModel::SimpleModel(Params params, Soil soil) : params_(params), soil_(std::move(soil)) {
+  require(params_.radius_m > 0.0, "radius_m", params_.radius_m, "> 0");
+  require(params_.contact_width_m > 0.0, "contact_width_m", params_.contact_width_m, "> 0");
+  require(params_.spacing_rad >= M_PI / 1000.0 && params_.spacing_rad <= 10.0 * kOneDegree, "spacing_rad",
+          params_.spacing_rad, "in [0.18 deg, 10 deg]");
+  require(params_.radial_stiffness_N_per_m > 0.0, "radial_stiffness_N_per_m", params_.radial_stiffness_N_per_m, "> 0");
+  require(params_.circumferential_stiffness_N_per_m > 0.0, "circumferential_stiffness_N_per_m",
+          params_.circumferential_stiffness_N_per_m, "> 0");
+  if (soil_.is_hard)
+    require(soil_.friction_coefficient > 0.0, "soil friction_coefficient", soil_.friction_coefficient, "> 0 (hard)");
+  tyre_.radius_m = params_.radius_m;
+  tyre_.width_m = params_.contact_width_m;
+  tyre_.spacing_rad = params_.spacing_rad;
+  tyre_.linear_radial = true;
+  tyre_.radial_linear_N_per_m = params_.radial_stiffness_N_per_m;
+  tyre_.circumferential_N_per_m = params_.circumferential_stiffness_N_per_m;
+  tyre_.lateral = false;
+}
+
+TyreForces SimpleModel::evaluate(const OperatingPoint& op, WarmStart* warm) const {
+  OperatingPoint planar = op;
+  planar.slip_angle_rad = 0.0;
+  if (soil_.is_hard) return hard_surface_spoke_forces(tyre_, soil_.friction_coefficient, planar, warm, nullptr);
+  return detail::soft_soil_spoke_forces(tyre_, soil_, planar, false, warm, nullptr);
+}
+
+TyreForces SimpleModel::evaluate_profile(const OperatingPoint& op, std::vector<SpokeSample>& out) const {
+  OperatingPoint planar = op;
+  planar.slip_angle_rad = 0.0;
+  if (soil_.is_hard) return hard_surface_spoke_forces(tyre_, soil_.friction_coefficient, planar, nullptr, &out);
+  return detail::soft_soil_spoke_forces(tyre_, soil_, planar, false, nullptr, &out);
+}
+
+TyreForces SimpleModel::evaluate_static_profile(double load_N, std::vector<SpokeSample>& out) const {
+  if (soil_.is_hard) return hard_surface_spoke_static(tyre_, soil_.friction_coefficient, load_N, &out);
+  OperatingPoint op;
+  op.load_N = load_N;
+  return detail::soft_soil_spoke_forces(tyre_, soil_, op, true, nullptr, &out);
+}
+
+}  // namespace offroad::tyre
