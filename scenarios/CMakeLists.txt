@@ -8,6 +8,7 @@ add_library(offroad_scenarios STATIC
   gnuplot.cpp
   tyre_table.cpp
   tyre_plots.cpp
+  tyre_profile.cpp
   tyre_command.cpp
 )
 target_include_directories(offroad_scenarios PUBLIC ${PROJECT_SOURCE_DIR})

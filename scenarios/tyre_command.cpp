@@ -9,6 +9,7 @@
 #include "scenarios/output_file.h"
 #include "scenarios/parameter_files.h"
 #include "scenarios/tyre_plots.h"
+#include "scenarios/tyre_profile.h"
 #include "scenarios/tyre_table.h"
 #include "scenarios/value_list.h"
 #include "scenarios/yaml_reader.h"
@@ -63,7 +64,36 @@ int run_tyre_command(const TyreCommandOptions& o) {
     require_gnuplot("--plot");
   }
 
+  if (o.static_tyre && !o.profile) throw InputError("offroad: error: --static: goes with --profile");
+  if (o.profile && (loads.size() != 1 || slips.size() != 1 || alphas.size() != 1))
+    throw InputError("offroad: error: --profile: takes one value each of --load, --slip and --alpha (got " +
+                     std::to_string(loads.size()) + ", " + std::to_string(slips.size()) + ", " +
+                     std::to_string(alphas.size()) + ")");
+
   const auto model = info->make(spec, soil);
+  if (o.profile) {
+    const tyre::OperatingPoint op{slips.front(), alphas.front(), loads.front(), speeds.front()};
+    const std::optional<ContactProfile> profile = contact_profile(*model, op, o.static_tyre);
+    if (!profile)
+      throw InputError("offroad: error: --profile: model '" + o.model + "' has no per-spoke profile (spoke, simple do)");
+    std::ostringstream csv;
+    write_profile_csv(csv, profile->spokes);
+    if (o.out.empty()) std::cout << csv.str();
+    else write_file_atomically(o.out, csv.str());
+    char condition[160];
+    if (o.static_tyre) std::snprintf(condition, sizeof condition, "static tyre, W = %.4g kN", op.load_N / 1e3);
+    else std::snprintf(condition, sizeof condition, "s = %.4g %%, alpha = %.4g deg, W = %.4g kN", op.slip * 100.0,
+                       op.slip_angle_rad / kDeg, op.load_N / 1e3);
+    if (!o.plot.empty())
+      run_gnuplot(profile_plot_script(*profile, {std::string(info->name), spec.name, soil.name}, condition), o.plot);
+    if (profile->forces.status != tyre::SolveStatus::ok) {
+      std::fprintf(stderr, "offroad: warning: %s: %s at %s\n", info->name.data(),
+                   std::string(tyre::to_string(profile->forces.status)).c_str(), condition);
+      return 3;
+    }
+    return 0;
+  }
+
   const std::vector<TyreTableRow> rows = compute_tyre_table(*model, loads, slips, alphas, speeds.front());
 
   int failures = 0;

@@ -17,6 +17,8 @@ struct TyreCommandOptions {
   std::vector<std::string> sets;  // "tyre.KEY=VALUE", "soil.KEY=VALUE"
   std::string out;                // CSV; stdout when empty
   std::string plot;               // PNG; none when empty
+  bool profile = false;           // per-spoke profile at one operating point instead of the table
+  bool static_tyre = false;       // with profile: the tyre lowered onto the soil, not rolling
 };
 
 // Exit status: 0 done, 3 a solver reported failure at some point (listed on stderr).

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   tyre->add_option("--set", tyre_options.sets, "override a key: tyre.KEY=VALUE or soil.KEY=VALUE (repeatable)");
   tyre->add_option("--out", tyre_options.out, "CSV file (standard output when absent)");
   tyre->add_option("--plot", tyre_options.plot, "PNG file of the characteristic plots");
+  tyre->add_flag("--profile", tyre_options.profile,
+                 "per-spoke profile along the patch at one --load/--slip/--alpha (spoke, simple)");
+  tyre->add_flag("--static", tyre_options.static_tyre, "with --profile: the tyre lowered onto the soil, not rolling");
 
   std::string list_what;
   CLI::App* list = app.add_subcommand("list", "list the shipped soils, tyres or the tyre models");

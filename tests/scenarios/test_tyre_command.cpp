@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "command.h"
 
@@ -206,4 +208,48 @@ TEST(ListAndCheck, CheckNamesWhatItValidated) {
   const auto bad = run_offroad("check '" + (dir / "nokind.yaml").string() + "'", dir);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(bad.err, (dir / "nokind.yaml").string() + ":1:1: error: kind = '(missing)': required key, one of soil, tyre\n");
+}
+
+TEST(TyreProfile, WritesOneRowPerSpokeInContact) {
+  const fs::path dir = scratch_dir("profile");
+  const fs::path csv = dir / "p.csv", png = dir / "p.png";
+  const auto r = run_offroad("tyre --model spoke --profile --slip 0.1 --alpha 10deg --load 5.2kN --out '" + csv.string() +
+                                 "' --plot '" + png.string() + "'",
+                             dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = offroad::testing::read_text(csv);
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "x_m,theta_deg,fx_N,fy_N,fz_N,fg_N,fs_N,eta_x_m,eta_y_m,radial_deflection_m,jx_m,jy_m,j_m,sinkage_m");
+  // Spokes are 1 deg apart; a 7.50 x 18 tyre on Table 4.1 soil at 5.2 kN has a contact of some
+  // 0.25 m, i.e. 30-40 spokes (docs/models.md); at least a dozen in any case.
+  const auto rows = std::count(text.begin(), text.end(), '\n') - 1;
+  EXPECT_GE(rows, 12);
+  EXPECT_LE(rows, 90);  // never more than a quarter turn of spokes
+  EXPECT_EQ(offroad::testing::read_text(png).substr(1, 3), "PNG");
+}
+
+TEST(TyreProfile, StaticTyreProfileIsSymmetric) {
+  const fs::path dir = scratch_dir("profile-static");
+  const auto r = run_offroad("tyre --model simple --profile --static --slip 0 --alpha 0 --load 5.2kN", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<double> x;
+  while (std::getline(in, line)) x.push_back(std::stod(line.substr(0, line.find(','))));
+  ASSERT_GE(x.size(), 4u);
+  EXPECT_NEAR(x.front(), -x.back(), 1e-9);  // fore and aft ends mirror each other (Fig. 7.1)
+}
+
+TEST(TyreProfile, ModelsWithoutProfilesAndListsAreRefused) {
+  const fs::path dir = scratch_dir("profile-errors");
+  const auto a = run_offroad("tyre --model extended --profile --slip 0.1 --alpha 10deg", dir);
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_EQ(a.err, "offroad: error: --profile: model 'extended' has no per-spoke profile (spoke, simple do)\n");
+  const auto b = run_offroad("tyre --model spoke --profile --slip 0,0.1 --alpha 10deg", dir);
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_EQ(b.err, "offroad: error: --profile: takes one value each of --load, --slip and --alpha (got 1, 2, 1)\n");
+  const auto c = run_offroad("tyre --model spoke --static", dir);
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_EQ(c.err, "offroad: error: --static: goes with --profile\n");
 }
