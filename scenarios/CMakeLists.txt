@@ -10,6 +10,8 @@ add_library(offroad_scenarios STATIC
   tyre_plots.cpp
   tyre_profile.cpp
   tyre_command.cpp
+  timeline.cpp
+  drivers.cpp
 )
 target_include_directories(offroad_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offroad_scenarios PUBLIC offroad_render offroad_vehicle offroad_sim offroad_tyre yaml-cpp)
