@@ -32,6 +32,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Shipped data (soils, tyres) is found at run time relative to the source tree unless
 # OFFROAD_DATA_DIR is set in the environment.

@@ -3,6 +3,7 @@ add_library(offroad_scenarios STATIC
   units.cpp
   yaml_reader.cpp
   parameter_files.cpp
+  tractor_file.cpp
   value_list.cpp
   output_file.cpp
   gnuplot.cpp

@@ -13,6 +13,11 @@ add_executable(test_sim ${SIM_TESTS})
 target_link_libraries(test_sim PRIVATE offroad_sim GTest::gtest_main)
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
+file(GLOB VEHICLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/test_*.cpp)
+add_executable(test_vehicle ${VEHICLE_TESTS})
+target_link_libraries(test_vehicle PRIVATE offroad_vehicle offroad_scenarios GTest::gtest_main)
+gtest_discover_tests(test_vehicle DISCOVERY_TIMEOUT 60)
+
 file(GLOB SCENARIO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/test_*.cpp)
 add_executable(test_scenarios ${SCENARIO_TESTS})
 target_link_libraries(test_scenarios PRIVATE offroad_scenarios GTest::gtest_main)
@@ -21,6 +26,11 @@ target_compile_definitions(test_scenarios PRIVATE
   OFFROAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_scenarios offroad)
 gtest_discover_tests(test_scenarios DISCOVERY_TIMEOUT 60)
+
+file(GLOB RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/test_*.cpp)
+add_executable(test_render ${RENDER_TESTS})
+target_link_libraries(test_render PRIVATE offroad_render GTest::gtest_main)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 
 if(OFFROAD_BUILD_BENCHMARKS)
   add_subdirectory(bench)

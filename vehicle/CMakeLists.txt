@@ -1,4 +1,11 @@
-# vehicle/: the tractor in ODE. Empty until issue 4; the target exists so that the layering
-# (vehicle -> sim -> tyre) is fixed in the build from the start.
-add_library(offroad_vehicle INTERFACE)
-target_link_libraries(offroad_vehicle INTERFACE offroad_sim PkgConfig::ODE)
+# vehicle/: the tractor in ODE: description, bodies and joint, driveline, steering, drawbar, and the
+# per-wheel coupling to the tyre models (vehicle -> sim -> tyre).
+add_library(offroad_vehicle STATIC
+  driveline.cpp
+  steering.cpp
+  drawbar.cpp
+  wheel_ground.cpp
+  tractor.cpp
+)
+target_include_directories(offroad_vehicle PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(offroad_vehicle PUBLIC offroad_sim offroad_tyre PkgConfig::ODE)

@@ -2,3 +2,7 @@ find_package(benchmark REQUIRED)
 file(GLOB TYRE_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_tyre*.cpp)
 add_executable(bench_tyre ${TYRE_BENCHES})
 target_link_libraries(bench_tyre PRIVATE offroad_tyre benchmark::benchmark_main)
+
+# The vehicle run benchmark (real-time factor per tyre model); reads the shipped tractor file.
+add_executable(bench_vehicle bench_vehicle.cpp)
+target_link_libraries(bench_vehicle PRIVATE offroad_vehicle offroad_scenarios benchmark::benchmark_main)

@@ -1,0 +1,54 @@
+// An off-screen OpenGL context on the CPU (OSMesa, Mesa's llvmpipe): no display, no window, no GPU.
+// It draws into a multisampled framebuffer (anti-aliasing) that is resolved into the frame that
+// read_frame() returns, top row first.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace offroad::render {
+
+struct FrameSize {
+  int width = 1280;   // pixels; in [16, 7680]
+  int height = 720;   // pixels; in [16, 4320]
+};
+
+// RGB, 8 bits a channel, rows top to bottom.
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+  std::uint8_t* pixel(int x, int y) { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+  const std::uint8_t* pixel(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+};
+
+class OffscreenContext {
+ public:
+  // Throws std::runtime_error when OSMesa cannot make the context or the framebuffer.
+  OffscreenContext(FrameSize size, int samples = 4);
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  FrameSize size() const { return size_; }
+  int samples() const { return samples_; }
+
+  // Binds the multisampled framebuffer for drawing.
+  void begin_frame();
+  // Resolves the samples and reads the frame (no allocation once `out` has its size).
+  void read_frame(Frame& out);
+
+ private:
+  FrameSize size_;
+  int samples_ = 0;
+  void* context_ = nullptr;             // OSMesaContext
+  std::vector<std::uint8_t> backing_;   // OSMesa's own colour buffer (RGBA), the resolve target
+  unsigned msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
+  unsigned resolve_fbo_ = 0, resolve_colour_ = 0;
+  std::vector<std::uint8_t> rgba_;      // scratch for glReadPixels
+};
+
+// Throws std::runtime_error naming `where` and the GL error if one is pending.
+void check_gl(const char* where);
+
+}  // namespace offroad::render

@@ -1,0 +1,57 @@
+// What the renderer draws: a read-only picture of one moment of a run, in world coordinates
+// (right-handed, z up). The runner fills it from the world and the tractor; the renderer never sees
+// simulation objects and never changes them.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+
+namespace offroad::render {
+
+struct WheelView {
+  Eigen::Vector3d centre_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axle_left_world = Eigen::Vector3d::UnitY();  // unit, towards the wheel's left
+  Eigen::Vector3d forward_world = Eigen::Vector3d::UnitX();    // unit, the wheel's heading
+  double spin_angle_rad = 0.0;  // rotation about the axle, forward rolling positive
+  double radius_m = 0.42;
+  double width_m = 0.19;
+  bool in_contact = true;
+  Eigen::Vector3d contact_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_world = Eigen::Vector3d::Zero();  // ground on tyre, N
+  double sinkage_m = 0.0;
+  double slip = 0.0;
+  double slip_angle_rad = 0.0;
+};
+
+struct TractorView {
+  // Chassis frame: origin at the middle of the rear axle, x forward, y left, z up.
+  Eigen::Isometry3d chassis_world = Eigen::Isometry3d::Identity();
+  double wheelbase_m = 2.3;
+  double body_width_m = 0.7;
+  double front_axle_roll_rad = 0.0;  // oscillation of the front axle beam about its pivot
+  double front_pivot_height_m = 0.0; // pivot height above the rear axle centre (chassis z)
+  std::array<WheelView, 4> wheels;   // front left, front right, rear left, rear right
+  bool has_drawbar = false;
+  Eigen::Vector3d hitch_world = Eigen::Vector3d::Zero();
+  double drawbar_pull_N = 0.0;
+};
+
+struct ConeView {
+  Eigen::Vector3d base_world = Eigen::Vector3d::Zero();
+  bool hit = false;
+};
+
+struct SceneView {
+  double time_s = 0.0;
+  TractorView tractor;
+  std::vector<ConeView> cones;
+  std::vector<Eigen::Vector3d> course_world;  // a polyline drawn on the ground (e.g. the path)
+  std::vector<std::string> hud_lines;         // top left, one a line
+  bool force_arrows = false;
+};
+
+}  // namespace offroad::render

@@ -1,0 +1,107 @@
+// Driveline, steering and drawbar against their closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "vehicle/drawbar.h"
+#include "vehicle/driveline.h"
+#include "vehicle/steering.h"
+
+using namespace offroad::vehicle;
+
+TEST(Engine, GovernorGivesFullTorqueAtRatedAndNoneAtHighIdle) {
+  const EngineSpec e;
+  const double friction_rated = e.friction_torque_Nm;
+  EXPECT_NEAR(engine_torque(e, 1.0, e.rated_speed_radps), e.rated_torque_Nm - friction_rated, 1e-9);
+  const double high_idle = e.rated_speed_radps * (1.0 + e.governor_droop);
+  EXPECT_NEAR(engine_torque(e, 1.0, high_idle), -friction_rated * (1.0 + e.governor_droop), 1e-9);
+  EXPECT_NEAR(engine_torque(e, 1.0, e.peak_torque_speed_radps),
+              e.rated_torque_Nm * (1.0 + e.torque_backup) - friction_rated * e.peak_torque_speed_radps / e.rated_speed_radps,
+              1e-9);
+  // Zero throttle: governed at idle, below the clutch-slip speed: no drive at all.
+  EXPECT_NEAR(engine_torque(e, 0.0, 0.0), 0.0, 1e-12);
+  double slope = 0.0;
+  engine_torque(e, 1.0, 0.5 * (e.rated_speed_radps + high_idle), &slope);
+  const double h = 1e-6;
+  const double w = 0.5 * (e.rated_speed_radps + high_idle);
+  EXPECT_NEAR(slope, (engine_torque(e, 1.0, w + h) - engine_torque(e, 1.0, w - h)) / (2 * h), 1e-4);
+}
+
+TEST(Driveline, OpenDifferentialSplitsTorqueEquallyAndALockedOneTiesTheWheels) {
+  DrivelineSpec spec;
+  Driveline d(spec);
+  std::array<WheelCoupling, 4> w{};
+  for (auto& c : w) c.inertia_kg_m2 = 10.0;
+  w[2].tyre_torque_Nm = -100.0;  // one rear wheel held back harder
+  std::array<double, 4> out{};
+  DrivelineControls c;  // neutral: no engine
+  d.step(c, w, 1e-3, out);
+  // Open differential in neutral: nothing holds the carrier, so the loaded wheel turns on its
+  // own inertia and the other does not move.
+  EXPECT_NEAR(out[2], 1e-3 * -100.0 / 10.0, 1e-12);
+  EXPECT_NEAR(out[3], 0.0, 1e-15);
+  // In gear the engine holds the carrier back: the torque now reaches both wheels equally,
+  // the half-difference still taking the loaded wheel back on its own.
+  c.gear = 1;
+  d.step(c, w, 1e-3, out);
+  EXPECT_LT(out[2], 0.0);
+  EXPECT_NEAR(out[2] - out[3], 1e-3 * -100.0 / 10.0, 1e-9);  // half-difference: (I/2 + I/2) per unit
+  c.gear = 0;
+  c.diff_lock = true;
+  d.step(c, w, 1e-3, out);
+  EXPECT_EQ(out[2], out[3]);
+  EXPECT_NEAR(out[2], 1e-3 * -100.0 / 20.0, 1e-12);  // both wheels' inertia against the torque
+}
+
+TEST(Driveline, ParkingBrakeHoldsUpToItsCapacityAndSlipsBeyond) {
+  DrivelineSpec spec;
+  Driveline d(spec);
+  std::array<WheelCoupling, 4> w{};
+  for (auto& c : w) c.inertia_kg_m2 = 40.0;
+  DrivelineControls c;
+  c.parking_brake = true;
+  std::array<double, 4> out{};
+  w[2].tyre_torque_Nm = w[3].tyre_torque_Nm = 0.9 * spec.brakes.parking_brake_torque_Nm;
+  d.step(c, w, 1e-3, out);
+  EXPECT_LT(std::abs(out[2]), spec.brakes.lock_speed_radps);  // held
+  w[2].tyre_torque_Nm = w[3].tyre_torque_Nm = 1.5 * spec.brakes.parking_brake_torque_Nm;
+  d.step(c, w, 1e-3, out);
+  EXPECT_NEAR(out[2], 1e-3 * 0.5 * spec.brakes.parking_brake_torque_Nm / 40.0, 1e-9);  // slips at capacity
+}
+
+TEST(Steering, AckermannAxesMeetAtTheTurnCentre) {
+  const double l = 2.3, t = 1.5, delta = 0.3;
+  const WheelSteer s = ackermann(delta, l, t);
+  const double r = l / std::tan(delta);  // turn radius of the rear axle centre
+  EXPECT_NEAR(std::tan(s.left_rad), l / (r - 0.5 * t), 1e-12);
+  EXPECT_NEAR(std::tan(s.right_rad), l / (r + 0.5 * t), 1e-12);
+  const WheelSteer z = ackermann(0.0, l, t);
+  EXPECT_EQ(z.left_rad, 0.0);
+  EXPECT_EQ(z.right_rad, 0.0);
+}
+
+TEST(Steering, ActuatorIsRateLimited) {
+  SteeringSpec spec;
+  Steering s(spec);
+  s.update(1.0, 0.1);
+  EXPECT_NEAR(s.angle_rad(), spec.max_rate_radps * 0.1, 1e-12);
+  for (int i = 0; i < 100; ++i) s.update(1.0, 0.1);
+  EXPECT_NEAR(s.angle_rad(), spec.max_angle_rad, 1e-12);
+}
+
+TEST(Drawbar, AsabeDraftAndRegularisedStandstill) {
+  DrawbarSpec d;
+  d.kind = DrawbarKind::asabe_d497;
+  // A chisel plough in ASABE's units: A = 91 N/(m cm), B = 5.4 N/(m cm km/h), C = 0, width 3 m,
+  // depth 15 cm, fine soil F_i = 1: draft = 91 + 5.4 * 7.2 km/h per m and cm.
+  d.a_N_per_m2 = 100.0 * 91.0;
+  d.b_N_s_per_m3 = 360.0 * 5.4;
+  d.width_m = 3.0;
+  d.depth_m = 0.15;
+  const double expected = (91.0 + 5.4 * 7.2) * 3.0 * 15.0;
+  EXPECT_NEAR(draft_N(d, 2.0), expected, 1e-9 * expected);
+  EXPECT_NEAR(drawbar_force_N(d, 2.0), -expected, 1e-9 * expected);
+  EXPECT_NEAR(drawbar_force_N(d, 0.0), 0.0, 1e-12);
+  EXPECT_GT(drawbar_force_N(d, -0.001), 0.0);  // holds against backing into it
+}

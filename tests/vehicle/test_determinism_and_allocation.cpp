@@ -1,0 +1,119 @@
+// The same inputs give bit-identical time series, and the step loop allocates no heap memory once
+// warm. Allocations are counted by replacing the global operator new of this test program and by
+// ODE's allocation hooks (ODE allocates with its own allocator, not with operator new).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
+#include <ode/ode.h>
+
+#include "vehicle_test_support.h"
+
+namespace {
+std::atomic<long> g_news{0};
+std::atomic<long> g_ode_allocs{0};
+
+void* ode_alloc(dsizeint n) {
+  ++g_ode_allocs;
+  return std::malloc(n);
+}
+void* ode_realloc(void* p, dsizeint, dsizeint n) {
+  ++g_ode_allocs;
+  return std::realloc(p, n);
+}
+void ode_free(void* p, dsizeint) { std::free(p); }
+
+// Installed before main, so that every ODE allocation of this program goes through the hooks.
+const bool g_hooks = [] {
+  dSetAllocHandler(&ode_alloc);
+  dSetReallocHandler(&ode_realloc);
+  dSetFreeHandler(&ode_free);
+  return true;
+}();
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_news;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+  ++g_news;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace offroad;
+using namespace offroad::test;
+
+namespace {
+
+// A manoeuvre that exercises steering, throttle, brakes and gear: the controls are a pure
+// function of the step number.
+vehicle::TractorControls controls_at(int step) {
+  vehicle::TractorControls c;
+  const double t = step * 1e-3;
+  c.drive.gear = 4;
+  c.drive.throttle = t < 1.0 ? t : 1.0;
+  c.steer_rad = t > 2.0 ? 0.3 * std::sin(0.8 * (t - 2.0)) : 0.0;
+  c.drive.brake_left = t > 4.0 && t < 4.5 ? 0.3 : 0.0;
+  return c;
+}
+
+// FNV-1a over the bytes of the state after every step.
+std::uint64_t run_hash(const std::string& model, int steps) {
+  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model(model, vehicle::TyreMapMode::automatic),
+          vehicle::Placement{0, 0, 0.3, 1.0});
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](double x) {
+    unsigned char b[sizeof(double)];
+    std::memcpy(b, &x, sizeof x);
+    for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+  };
+  for (int i = 0; i < steps; ++i) {
+    rig.tractor->step(controls_at(i));
+    const Eigen::Vector3d p = rig.tractor->position();
+    const Eigen::Vector3d v = rig.tractor->velocity();
+    for (int k = 0; k < 3; ++k) {
+      mix(p[k]);
+      mix(v[k]);
+    }
+    for (int w = 0; w < 4; ++w) {
+      mix(rig.tractor->wheel_speed_radps(w));
+      const Eigen::Vector3d f = rig.tractor->wheel(w).forces().force_tyre_frame;
+      for (int k = 0; k < 3; ++k) mix(f[k]);
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+TEST(Determinism, SameInputsGiveBitIdenticalTimeSeries) {
+  for (const char* model : {"empirical", "jurkat-brady", "extended"}) {
+    const std::uint64_t a = run_hash(model, 5000);
+    const std::uint64_t b = run_hash(model, 5000);
+    EXPECT_EQ(a, b) << model;
+  }
+}
+
+TEST(Allocation, StepLoopAllocatesNothingOnceWarm) {
+  for (const char* model : {"empirical", "jurkat-brady", "extended"}) {
+    Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model(model, vehicle::TyreMapMode::automatic),
+            vehicle::Placement{0, 0, 0.0, 1.0});
+    for (int i = 0; i < 200; ++i) rig.tractor->step(controls_at(i));  // warm: ODE reserves its step memory
+    const long news = g_news.load(), ode = g_ode_allocs.load();
+    for (int i = 200; i < 5200; ++i) rig.tractor->step(controls_at(i));
+    EXPECT_EQ(g_news.load() - news, 0) << model << ": operator new calls in 5000 steps";
+    EXPECT_EQ(g_ode_allocs.load() - ode, 0) << model << ": ODE allocations in 5000 steps";
+  }
+  EXPECT_TRUE(g_hooks);
+}

@@ -1,0 +1,69 @@
+// The shipped tractor file: it loads, agrees with TractorSpec's defaults, and bad input fails
+// with one line naming file, key, value and rule.
+#include "scenarios/tractor_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "scenarios/parameter_files.h"
+
+using namespace offroad;
+
+TEST(TractorFile, ShippedDefaultAgreesWithTheSpecDefaults) {
+  const scenarios::TractorWithTyres t = scenarios::load_tractor_with_tyres("default-2wd");
+  const vehicle::TractorSpec d;
+  const vehicle::TractorSpec& f = t.tractor;
+  constexpr double kRel = 1e-3;  // the file writes rpm and deg with 4 digits
+  auto near = [&](double a, double b) { return std::abs(a - b) <= kRel * std::abs(b) + 1e-12; };
+  EXPECT_EQ(f.name, d.name);
+  EXPECT_TRUE(near(f.mass_kg, d.mass_kg));
+  EXPECT_TRUE(near(f.wheelbase_m, d.wheelbase_m));
+  EXPECT_TRUE(near(f.cg_ahead_of_rear_axle_m, d.cg_ahead_of_rear_axle_m));
+  EXPECT_TRUE(near(f.cg_height_m, d.cg_height_m));
+  EXPECT_TRUE(near(f.roll_inertia_kg_m2, d.roll_inertia_kg_m2));
+  EXPECT_TRUE(near(f.yaw_inertia_kg_m2, d.yaw_inertia_kg_m2));
+  EXPECT_TRUE(near(f.front.track_m, d.front.track_m));
+  EXPECT_TRUE(near(f.rear.track_m, d.rear.track_m));
+  EXPECT_TRUE(near(f.rear.tyre_vertical_stiffness_N_per_m, d.rear.tyre_vertical_stiffness_N_per_m));
+  EXPECT_TRUE(near(f.front.tyre_vertical_stiffness_N_per_m, d.front.tyre_vertical_stiffness_N_per_m));
+  EXPECT_TRUE(near(f.rear.wheel_inertia_kg_m2, d.rear.wheel_inertia_kg_m2));
+  EXPECT_TRUE(near(f.front_axle.pivot_height_m, d.front_axle.pivot_height_m));
+  EXPECT_TRUE(near(f.front_axle.oscillation_stop_rad, d.front_axle.oscillation_stop_rad));
+  EXPECT_TRUE(near(f.driveline.engine.rated_speed_radps, d.driveline.engine.rated_speed_radps));
+  EXPECT_TRUE(near(f.driveline.engine.clutch_slip_speed_radps, d.driveline.engine.clutch_slip_speed_radps));
+  EXPECT_EQ(f.driveline.forward_ratios, d.driveline.forward_ratios);
+  EXPECT_EQ(f.driveline.reverse_ratios, d.driveline.reverse_ratios);
+  EXPECT_TRUE(near(f.driveline.brakes.parking_brake_torque_Nm, d.driveline.brakes.parking_brake_torque_Nm));
+  EXPECT_TRUE(near(f.steering.max_rate_radps, d.steering.max_rate_radps));
+  EXPECT_TRUE(near(f.hitch_x_m, d.hitch_x_m));
+  EXPECT_EQ(t.front_tyre.name, "7.50x18-table-4.1");
+  EXPECT_EQ(t.rear_tyre.name, "13.6-38-estimate");
+  EXPECT_NEAR(t.rear_tyre.unloaded_radius_m, 0.775, 1e-12);
+}
+
+TEST(TractorFile, UnknownKeysAndBadValuesAreOneLineErrors) {
+  const std::string path = ::testing::TempDir() + "bad-tractor.yaml";
+  {
+    std::ofstream out(path);
+    out << "kind: tractor\nname: x\nmass: -3 t\n";
+  }
+  try {
+    scenarios::load_tractor(path);
+    FAIL() << "no error";
+  } catch (const scenarios::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":3:7: error: mass = '-3 t': must be > 0 kg");
+  }
+  {
+    std::ofstream out(path);
+    out << "kind: tractor\nname: x\nfront:\n  trak: 1.5 m\n";
+  }
+  try {
+    scenarios::load_tractor(path);
+    FAIL() << "no error";
+  } catch (const scenarios::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("trak"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}

@@ -1,0 +1,70 @@
+// Shared set-up of the vehicle tests: the shipped default tractor with its tyres, soils, and a
+// way to run a tractor for a while.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <numbers>
+
+#include "scenarios/tractor_file.h"
+#include "sim/terrain.h"
+#include "sim/world.h"
+#include "vehicle/tractor.h"
+
+namespace offroad::test {
+
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+
+inline const scenarios::TractorWithTyres& default_tractor() {
+  static const scenarios::TractorWithTyres t = scenarios::load_tractor_with_tyres("default-2wd");
+  return t;
+}
+
+// A hard surface of friction coefficient mu, with the 1 mm build-up distance of the shipped ones.
+inline tyre::Soil hard_soil(double mu) {
+  tyre::Soil s;
+  s.name = "hard";
+  s.is_hard = true;
+  s.friction_coefficient = mu;
+  s.shear_deformation_modulus_m = 0.001;
+  s.cohesion_Pa = 0.0;
+  s.friction_angle_rad = std::atan(mu);
+  s.adhesion_Pa = 0.0;
+  s.rubber_friction_angle_rad = s.friction_angle_rad;
+  s.cohesive_modulus = 0.0;
+  s.frictional_modulus = 0.0;
+  return s;
+}
+
+// The default tractor with one tyre model on both axles.
+inline vehicle::TractorSpec spec_with_model(const std::string& model, vehicle::TyreMapMode map = vehicle::TyreMapMode::off) {
+  vehicle::TractorSpec s = default_tractor().tractor;
+  s.front.tyre_model = s.rear.tyre_model = model;
+  s.front.tyre_map = s.rear.tyre_map = map;
+  return s;
+}
+
+struct Rig {
+  sim::World world;
+  sim::Terrain terrain;
+  std::unique_ptr<vehicle::Tractor> tractor;
+
+  Rig(sim::Terrain t, const vehicle::TractorSpec& spec, const vehicle::Placement& p = {}, sim::WorldParams wp = {})
+      : world(wp), terrain(std::move(t)) {
+    tractor = std::make_unique<vehicle::Tractor>(world, terrain, spec, default_tractor().front_tyre,
+                                                 default_tractor().rear_tyre, p);
+  }
+  // Runs for `seconds` with fixed controls; stops early if the run stops. Returns steps taken.
+  int run(double seconds, const vehicle::TractorControls& c,
+          const std::function<void(const vehicle::Tractor&)>& each = nullptr) {
+    const int n = static_cast<int>(std::lround(seconds / world.step_s()));
+    for (int i = 0; i < n; ++i) {
+      if (!tractor->step(c)) return i;
+      if (each) each(*tractor);
+    }
+    return n;
+  }
+};
+
+}  // namespace offroad::test

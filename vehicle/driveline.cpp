@@ -1,0 +1,195 @@
+#include "vehicle/driveline.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+namespace offroad::vehicle {
+
+double engine_torque(const EngineSpec& e, double throttle, double speed_radps, double* slope) {
+  const double t_peak = e.rated_torque_Nm * (1.0 + e.torque_backup);
+  const double span = e.rated_speed_radps - e.peak_torque_speed_radps;
+  // Full-load curve: a parabola with its top at the peak-torque speed, through the rated point.
+  const double k = (t_peak - e.rated_torque_Nm) / (span * span);
+  // Below the clutch-slip speed the engine is held there and the clutch passes its torque.
+  const bool slipping = speed_radps < e.clutch_slip_speed_radps;
+  const double w = slipping ? e.clutch_slip_speed_radps : speed_radps;
+  const double full_load = std::max(0.0, t_peak - k * (w - e.peak_torque_speed_radps) * (w - e.peak_torque_speed_radps));
+  const double full_load_slope = full_load > 0.0 ? -2.0 * k * (w - e.peak_torque_speed_radps) : 0.0;
+  // Governor: the no-load (governed) speed runs from idle to high idle with the throttle; the fuel
+  // fraction falls from 1 to 0 over the droop band below it.
+  const double high_idle = e.rated_speed_radps * (1.0 + e.governor_droop);
+  const double governed = e.idle_speed_radps + std::clamp(throttle, 0.0, 1.0) * (high_idle - e.idle_speed_radps);
+  const double band = e.rated_speed_radps * e.governor_droop;
+  const double fuel_raw = (governed - w) / band;
+  const double fuel = std::clamp(fuel_raw, 0.0, 1.0);
+  const double friction = e.friction_torque_Nm * speed_radps / e.rated_speed_radps;
+  if (slope != nullptr) {
+    double d = 0.0;
+    if (!slipping) {
+      d = fuel * full_load_slope;
+      if (fuel_raw > 0.0 && fuel_raw < 1.0) d -= full_load / band;
+    }
+    *slope = d - e.friction_torque_Nm / e.rated_speed_radps;
+  }
+  return fuel * full_load - friction;
+}
+
+Driveline::Driveline(DrivelineSpec spec, double rear_over_front_radius)
+    : spec_(std::move(spec)), rear_over_front_radius_(rear_over_front_radius) {
+  if (spec_.forward_ratios.empty()) throw std::invalid_argument("Driveline: at least one forward gear is needed");
+  state_.engine_speed_radps = spec_.engine.idle_speed_radps;
+}
+
+double Driveline::overall_ratio(int gear) const {
+  if (gear > 0 && gear <= static_cast<int>(spec_.forward_ratios.size()))
+    return spec_.forward_ratios[gear - 1] * spec_.final_drive_ratio;
+  if (gear < 0 && -gear <= static_cast<int>(spec_.reverse_ratios.size()))
+    return -spec_.reverse_ratios[-gear - 1] * spec_.final_drive_ratio;
+  return 0.0;
+}
+
+void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling, 4>& wheels, double dt,
+                     std::array<double, 4>& omega_out) {
+  using Mat4 = Eigen::Matrix4d;
+  using Vec4 = Eigen::Vector4d;
+  const EngineSpec& e = spec_.engine;
+  const double n = overall_ratio(c.gear);
+  const bool in_gear = n != 0.0;
+  const bool front_driven = spec_.front_drive_available && c.front_drive && in_gear;
+
+  // Generalised speeds q = (rear carrier, rear half-difference, front 1, front 2); wheel speeds
+  // omega = G q. A locked differential drops the half-difference; front drive ties the front
+  // carrier to the rear one by rho and leaves one front half-difference.
+  Eigen::Matrix<double, 4, 4> g = Eigen::Matrix<double, 4, 4>::Zero();
+  const bool locked = c.diff_lock;
+  g(2, 0) = 1.0;
+  g(3, 0) = 1.0;
+  if (!locked) {
+    g(2, 1) = 1.0;
+    g(3, 1) = -1.0;
+  }
+  // rho: front carrier speed over rear, so that the front rim runs front_lead times faster.
+  const double rho = front_driven ? spec_.front_lead * rear_over_front_radius_ : 0.0;
+  if (front_driven) {
+    g(0, 0) = rho;
+    g(1, 0) = rho;
+    g(0, 2) = 1.0;
+    g(1, 2) = -1.0;
+  } else {
+    g(0, 2) = 1.0;
+    g(1, 3) = 1.0;
+  }
+
+  Vec4 omega0;
+  for (int i = 0; i < 4; ++i) omega0[i] = wheels[i].omega_radps;
+  // Speeds of the new coordinates from the wheel speeds (least squares, exact when consistent).
+  Vec4 q0 = Vec4::Zero();
+  q0[0] = 0.5 * (omega0[2] + omega0[3]);
+  if (!locked) q0[1] = 0.5 * (omega0[2] - omega0[3]);
+  if (front_driven) q0[2] = 0.5 * (omega0[0] - omega0[1]);
+  else {
+    q0[2] = omega0[0];
+    q0[3] = omega0[1];
+  }
+
+  Mat4 m = Mat4::Zero();
+  Mat4 d = Mat4::Zero();
+  Vec4 q_force = Vec4::Zero();
+  for (int i = 0; i < 4; ++i) {
+    const auto gi = g.row(i);
+    m += wheels[i].inertia_kg_m2 * gi.transpose() * gi;
+    d += wheels[i].tyre_damping_Nms * gi.transpose() * gi;
+    q_force += wheels[i].tyre_torque_Nm * gi.transpose();
+  }
+  // Coordinates that no wheel uses (locked differential, driven front's second slot) keep a unit
+  // mass so that the system stays regular; they carry no force and stay at zero.
+  for (int k = 0; k < 4; ++k)
+    if (g.col(k).squaredNorm() == 0.0) m(k, k) = 1.0;
+
+  double engine_speed = state_.engine_speed_radps;
+  if (in_gear) {
+    engine_speed = n * q0[0];
+    double slope = 0.0;
+    const double te = engine_torque(e, c.throttle, engine_speed, &slope);
+    m(0, 0) += e.inertia_kg_m2 * n * n;
+    q_force[0] += spec_.efficiency * n * te;
+    d(0, 0) += -spec_.efficiency * n * n * slope;  // the governor's slope, taken implicitly
+    state_.engine_torque_Nm = te;
+  } else {
+    // Neutral: the engine runs on its own towards its governed speed (explicit; its time constant
+    // J / |dT/dw| is about 0.1 s, a hundred steps).
+    const double te = engine_torque(e, c.throttle, engine_speed);
+    state_.engine_torque_Nm = te;
+    state_.engine_speed_radps = std::max(0.0, engine_speed + dt * te / e.inertia_kg_m2);
+  }
+
+  // Brake capacities; only the rear wheels have brakes.
+  std::array<double, 4> capacity{};
+  const BrakeSpec& b = spec_.brakes;
+  const double pedal_left = std::clamp(std::max(c.brake_left, c.service_brake), 0.0, 1.0);
+  const double pedal_right = std::clamp(std::max(c.brake_right, c.service_brake), 0.0, 1.0);
+  capacity[2] = pedal_left * b.rear_brake_torque_max_Nm + (c.parking_brake ? b.parking_brake_torque_Nm : 0.0);
+  capacity[3] = pedal_right * b.rear_brake_torque_max_Nm + (c.parking_brake ? b.parking_brake_torque_Nm : 0.0);
+
+  // Active set over the brakes: a wheel either sticks (a damper of rate capacity / lock_speed,
+  // so that the torque it needs stays below the capacity) or slides at full capacity against
+  // its spin. Start from the state the wheel is in and switch until consistent.
+  enum class Mode { none, stick, slide };
+  std::array<Mode, 4> mode{};
+  std::array<double, 4> sense{};
+  for (int i = 0; i < 4; ++i) {
+    if (capacity[i] <= 0.0) continue;
+    const double rate = capacity[i] / b.lock_speed_radps;
+    if (std::abs(rate * omega0[i]) <= capacity[i]) mode[i] = Mode::stick;
+    else {
+      mode[i] = Mode::slide;
+      sense[i] = omega0[i] > 0.0 ? 1.0 : -1.0;
+    }
+  }
+  Vec4 q1 = q0;
+  Vec4 omega1 = omega0;
+  constexpr int kMaxSwitches = 8;  // four brakes, each may switch once each way
+  for (int iter = 0; iter <= kMaxSwitches; ++iter) {
+    Mat4 a = m + dt * d;
+    Vec4 rhs = q_force;
+    for (int i = 0; i < 4; ++i) {
+      const auto gi = g.row(i);
+      if (mode[i] == Mode::stick) {
+        const double rate = capacity[i] / b.lock_speed_radps;
+        a += dt * rate * gi.transpose() * gi;
+        rhs -= rate * omega0[i] * gi.transpose();
+      } else if (mode[i] == Mode::slide) {
+        rhs -= capacity[i] * sense[i] * gi.transpose();
+      }
+    }
+    // Backward Euler, linearised: (M + dt D) (q1 - q0) = dt Q(q0).
+    q1 = q0 + a.ldlt().solve(dt * rhs);
+    omega1 = g * q1;
+    bool changed = false;
+    for (int i = 0; i < 4; ++i) {
+      const double rate = capacity[i] / b.lock_speed_radps;
+      if (mode[i] == Mode::stick && std::abs(rate * omega1[i]) > capacity[i] * (1.0 + 1e-12)) {
+        mode[i] = Mode::slide;
+        sense[i] = omega1[i] > 0.0 ? 1.0 : -1.0;
+        changed = true;
+      } else if (mode[i] == Mode::slide && omega1[i] * sense[i] < 0.0) {
+        mode[i] = Mode::stick;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  for (int i = 0; i < 4; ++i) {
+    omega_out[i] = omega1[i];
+    const double rate = capacity[i] / b.lock_speed_radps;
+    state_.brake_torque_Nm[i] =
+        mode[i] == Mode::stick ? -rate * omega1[i] : (mode[i] == Mode::slide ? -capacity[i] * sense[i] : 0.0);
+  }
+  if (in_gear) state_.engine_speed_radps = std::abs(n * q1[0]);
+}
+
+}  // namespace offroad::vehicle

@@ -1,0 +1,127 @@
+// The tractor in ODE: two rigid bodies and one joint.
+//   chassis     everything but the front axle: frame, engine, cab, rear axle, rear wheels;
+//   front axle  beam, hubs, front wheels; joined to the chassis by a hinge along the chassis x at
+//               the pivot height, with stops at +-oscillation_stop (the oscillating front axle).
+// The wheels are not bodies: their spin is a state integrated by the driveline together with the
+// tyre forces (see driveline.h), the wheel masses ride in their carriers, and a wheel's forces
+// reach its carrier at the contact point (tyre forces, Mz), at the wheel centre (rolling
+// resistance) and as the reaction -I domega/dt of its spin. Wheel gyroscopics are neglected.
+#pragma once
+
+#include <ode/ode.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "sim/events.h"
+#include "sim/terrain.h"
+#include "sim/world.h"
+#include "tyre/tyre_model.h"
+#include "tyre/tyre_spec.h"
+#include "vehicle/drawbar.h"
+#include "vehicle/driveline.h"
+#include "vehicle/steering.h"
+#include "vehicle/tractor_spec.h"
+#include "vehicle/wheel_ground.h"
+
+namespace offroad::vehicle {
+
+enum Wheel { front_left = 0, front_right = 1, rear_left = 2, rear_right = 3 };
+
+struct Placement {
+  double x_m = 0.0, y_m = 0.0;       // world position of the vehicle origin (ground under the rear axle centre)
+  double heading_rad = 0.0;          // of the vehicle x axis, from world +x towards +y
+  double forward_speed_mps = 0.0;    // initial speed, wheels rolling freely
+};
+
+struct TractorControls {
+  double steer_rad = 0.0;            // mean steer command (> 0 left)
+  DrivelineControls drive;
+};
+
+// The model chosen for an axle when its spec leaves it open: spoke once registered, else extended.
+std::string default_tyre_model();
+
+class Tractor {
+ public:
+  // Builds bodies, joint, tyre models (one per axle and soil of the terrain), maps and tables.
+  // Throws std::invalid_argument for an unknown tyre model or an inconsistent spec.
+  Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec, const tyre::TyreSpec& front_tyre,
+          const tyre::TyreSpec& rear_tyre, const Placement& placement = {});
+  ~Tractor();
+  Tractor(const Tractor&) = delete;
+  Tractor& operator=(const Tractor&) = delete;
+
+  // One step: forces and wheel spin (apply_forces), the ODE step, checks (finish_step).
+  // Returns false once the run has stopped (rollover or numerical trouble in the bodies).
+  bool step(const TractorControls& c);
+  void apply_forces(const TractorControls& c);
+  bool finish_step();
+
+  bool stopped() const { return stopped_; }
+  const sim::EventLog& events() const { return events_; }
+  double time_s() const { return world_.time_s(); }
+
+  void set_drawbar(const DrawbarSpec& d) { drawbar_ = d; }
+  double drawbar_force_N() const { return drawbar_force_; }  // signed along the heading (< 0 resisting)
+
+  const WheelGround& wheel(int i) const { return *wheels_[static_cast<std::size_t>(i)]; }
+  double wheel_speed_radps(int i) const { return omega_[static_cast<std::size_t>(i)]; }
+  double static_wheel_load_N(int i) const { return static_load_[static_cast<std::size_t>(i)]; }
+  const Driveline& driveline() const { return driveline_; }
+  double steer_angle_rad() const { return steering_.angle_rad(); }
+  WheelSteer wheel_steer() const { return wheel_steer_; }
+
+  Eigen::Vector3d position() const;          // of the chassis body's centre of mass
+  Eigen::Vector3d cg_position() const;       // of the whole tractor
+  Eigen::Vector3d velocity() const;          // of the chassis centre of mass
+  Eigen::Matrix3d rotation() const;          // chassis axes in the world
+  Eigen::Vector3d angular_velocity() const;  // chassis, world frame
+  double forward_speed_mps() const;          // chassis velocity along its x
+  double yaw_rate_radps() const;             // about the world z
+  double front_axle_angle_rad() const;       // oscillation relative to the chassis
+  double tilt_from_normal_rad() const;       // chassis z against the ground normal
+
+  const TractorSpec& spec() const { return spec_; }
+  const tyre::TyreModel& model(int axle, int soil) const;  // axle 0 front, 1 rear (the one used, maybe a map)
+  const tyre::TyreModel& direct_model(int axle, int soil) const;
+
+  // The chassis tilt past which the run stops with a rollover event (60 deg: well past the
+  // tipping point of any tractor of this class, static angles 30-45 deg).
+  static constexpr double kRolloverTiltRad = 1.0471975511965976;
+
+ private:
+  sim::World& world_;
+  const sim::Terrain& terrain_;
+  TractorSpec spec_;
+  dBodyID chassis_ = nullptr;
+  dBodyID axle_ = nullptr;
+  dJointID pivot_ = nullptr;
+  double mass_chassis_ = 0.0;
+  Eigen::Vector3d chassis_cg_vehicle_, axle_cg_vehicle_;
+
+  std::vector<std::unique_ptr<tyre::TyreModel>> direct_models_;  // [axle * soils + soil]
+  std::vector<std::unique_ptr<tyre::TyreModel>> maps_;           // same index, null when direct
+  std::array<std::unique_ptr<WheelGround>, 4> wheels_;
+  std::array<Eigen::Vector3d, 4> wheel_local_;  // wheel centres in the carrier body's frame
+  std::array<double, 4> omega_{};
+  std::array<double, 4> inertia_{};
+  std::array<double, 4> static_load_{};
+  std::array<WheelCoupling, 4> coupling_{};
+  std::array<double, 4> omega_new_{};
+  Eigen::Vector3d hitch_local_;
+
+  Driveline driveline_;
+  Steering steering_;
+  WheelSteer wheel_steer_;
+  DrawbarSpec drawbar_;
+  double drawbar_force_ = 0.0;
+  sim::EventLog events_;
+  bool stopped_ = false;
+  int soil_count_ = 1;
+};
+
+}  // namespace offroad::vehicle

@@ -1,0 +1,83 @@
+// The description of a tractor: plain data, SI units. Defaults are the project's default 2WD
+// tractor of about 50 kW (facts.md section 5), the same values as the shipped
+// scenarios/tractors/default-2wd.yaml (a test checks that the two agree). Where facts.md gives no
+// published figure the value is an estimate, and says so.
+//
+// Vehicle frame: origin on the ground under the middle of the rear axle, x forward, y left, z up.
+#pragma once
+
+#include <string>
+
+#include "vehicle/drawbar.h"
+#include "vehicle/driveline.h"
+#include "vehicle/steering.h"
+
+namespace offroad::vehicle {
+
+enum class TyreMapMode {
+  automatic,  // tabulate the models too slow to call every step (extended, schwanghart, spoke, simple)
+  on,         // always tabulate
+  off,        // call the model every step
+};
+
+struct AxleSpec {
+  std::string tyre;            // tyre file name (scenarios/tyres) or path
+  std::string tyre_model;      // model of tyre/model_registry.h; "" = spoke when registered, else extended
+  TyreMapMode tyre_map = TyreMapMode::automatic;
+  double track_m = 1.5;        // wheel centre to wheel centre; > 0
+  double wheel_inertia_kg_m2 = 3.0;  // spin inertia of one wheel and tyre; > 0
+  double tyre_vertical_stiffness_N_per_m = 130.0e3;  // k_t, tyre alone (the soil adds its sinkage); > 0
+  double tyre_vertical_damping_ratio = 0.15;  // of critical, for the static load on the wheel; in [0, 2]
+};
+
+struct FrontAxleSpec {
+  double pivot_height_m = 0.60;     // h_p, oscillation pivot above the ground (estimate); in (0, cg height)
+  double oscillation_stop_rad = 0.19198621771937624;  // 11 deg each way (estimate, typical 10-12 deg); in (0, 45 deg)
+  double mass_kg = 250.0;           // beam, hubs, front wheels and tyres (estimate); in (0, tractor mass)
+  double roll_inertia_kg_m2 = 80.0;   // about its own x through its centre of mass (estimate); > 0
+  double pitch_inertia_kg_m2 = 15.0;  // (estimate); > 0
+  double yaw_inertia_kg_m2 = 80.0;    // (estimate); > 0
+};
+
+struct LowSpeedSpec {
+  // Damping of the tyre deflection states (the bristle damper of the standstill spring), as a
+  // fraction of critical for the wheel's static load on the deflection spring C/sigma (estimate:
+  // critical, so that a parked tractor settles in a few oscillations); >= 0.
+  double deflection_damping_ratio = 1.0;
+  // The damper fades as speed rises, V_f / (V_f + V_r): above a few V_f the relaxation lag of
+  // eq. 2.13 alone shapes the transient (estimate); > 0.
+  double deflection_damping_fade_speed_mps = 0.5;
+  // Speed below which rolling resistance is scaled down linearly, so that it vanishes at rest
+  // instead of switching sign with the slightest creep; > 0.
+  double rolling_resistance_hold_speed_mps = 0.05;
+};
+
+struct TractorSpec {
+  std::string name = "default-2wd";
+
+  double mass_kg = 3000.0;       // operating mass, everything included (facts.md: 2600-3500 kg); > 0
+  double wheelbase_m = 2.30;     // L (facts.md: 2.22-2.43 m); > 0
+  // Centre of mass ahead of the rear axle, b: chosen so that each front tyre carries 5.2 kN
+  // (Table 4.1), 35.3 % of the weight on the front axle (facts.md: about 30/70 to 35/65).
+  double cg_ahead_of_rear_axle_m = 0.8128;  // in (0, L)
+  double cg_height_m = 0.98;     // h: about 0.25 m above the rear axle (facts.md); > 0
+  // Inertia of the whole tractor about its centre of mass (estimates: radii of gyration 0.71 m in
+  // roll, 1.13 m in pitch, 1.08 m in yaw; not found published, facts.md).
+  double roll_inertia_kg_m2 = 1500.0;   // > 0
+  double pitch_inertia_kg_m2 = 3800.0;  // > 0
+  double yaw_inertia_kg_m2 = 3500.0;    // > 0
+
+  AxleSpec front{"7.50x18-table-4.1", "", TyreMapMode::automatic, 1.50, 3.0, 130.0e3, 0.15};
+  AxleSpec rear{"13.6-38-estimate", "", TyreMapMode::automatic, 1.60, 40.0, 240.0e3, 0.15};
+  FrontAxleSpec front_axle;
+
+  DrivelineSpec driveline;
+  SteeringSpec steering;
+  // Hitch point in the vehicle frame (estimate: drawbar 0.45 m behind the rear axle, 0.45 m high,
+  // within the 0.33-0.56 m drawbar heights of the tractor standards).
+  double hitch_x_m = -0.45;
+  double hitch_height_m = 0.45;
+  LowSpeedSpec low_speed;
+};
+
+}  // namespace offroad::vehicle

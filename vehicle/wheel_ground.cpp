@@ -1,0 +1,322 @@
+#include "vehicle/wheel_ground.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+namespace offroad::vehicle {
+
+namespace {
+
+// Below this transient slip distance from -1 the wheel is taken as locked and the model's
+// locked-wheel branch is used: the deflection approaches -sigma_x exponentially in distance slid,
+// and 1e-6 is reached after 14 relaxation lengths of sliding.
+constexpr double kLockedSnap = 1e-6;
+
+// For the mass that a wheel's static load stands for (damping rates only).
+constexpr double kStandardGravity = 9.80665;
+
+tyre::TyreForces forces_at(const tyre::TyreModel& m, double slip, double alpha, double load) {
+  return m.evaluate(tyre::OperatingPoint{slip, alpha, load, 1.0});
+}
+
+// Bekker's compaction resistance of a wheel at sinkage z (facts.md section 3):
+// R_c = b (k_c/b + k_phi) z^(n+1) / (n+1). Used when a model gives no rolling resistance.
+double compaction_resistance(const tyre::Soil& soil, double width_m, double sinkage_m) {
+  if (soil.is_hard || sinkage_m <= 0.0) return 0.0;
+  const double n = soil.sinkage_exponent;
+  return width_m * (soil.cohesive_modulus / width_m + soil.frictional_modulus) * std::pow(sinkage_m, n + 1.0) / (n + 1.0);
+}
+
+bool finite(double x) { return std::isfinite(x); }
+
+}  // namespace
+
+double slip_stiffness_N(const tyre::TyreModel& m, double load) {
+  constexpr double h = 1e-4;
+  return (forces_at(m, h, 0.0, load).fx_N.value_or(0.0) - forces_at(m, -h, 0.0, load).fx_N.value_or(0.0)) / (2.0 * h);
+}
+
+double cornering_stiffness_N_per_rad(const tyre::TyreModel& m, double load) {
+  constexpr double h = 1e-4;
+  return (forces_at(m, 0.0, h, load).fy_N.value_or(0.0) - forces_at(m, 0.0, -h, load).fy_N.value_or(0.0)) / (2.0 * h);
+}
+
+// ---------------------------------------------------------------------------------------------
+TyreMap::TyreMap(const tyre::TyreModel& model, const TyreMapGrid& grid)
+    : name_(std::string(model.name()) + " (map)"), grid_(grid), ns_(grid.slips), na_(grid.slip_angles), nw_(grid.loads) {
+  if (ns_ < 5 || ns_ % 2 == 0 || na_ < 3 || nw_ < 2 || !(grid.load_max_N > 0.0) ||
+      !(grid.slip_angle_max_rad > 0.0 && grid.slip_angle_max_rad < 1.5707963267948966))
+    throw std::invalid_argument("TyreMap: grid out of range");
+  slip_nodes_.resize(static_cast<std::size_t>(ns_));
+  for (int i = 0; i < ns_; ++i) {
+    const double t = -1.0 + 2.0 * i / (ns_ - 1.0);
+    slip_nodes_[i] = (t < 0.0 ? -1.0 : 1.0) * t * t;
+  }
+  slip_nodes_[(ns_ - 1) / 2] = 0.0;
+  angle_nodes_.resize(static_cast<std::size_t>(na_));
+  for (int j = 0; j < na_; ++j) {
+    const double r = j / (na_ - 1.0);
+    angle_nodes_[j] = grid.slip_angle_max_rad * r * r;
+  }
+  load_nodes_.resize(static_cast<std::size_t>(nw_));
+  for (int k = 0; k < nw_; ++k) {
+    const double r = k / (nw_ - 1.0);
+    load_nodes_[k] = grid.load_max_N * r * r;
+  }
+  table_.assign(static_cast<std::size_t>(nw_) * na_ * ns_ * kQuantities, 0.0);
+  const tyre::TyreForces probe = forces_at(model, 0.1, 0.1, 0.5 * grid.load_max_N);
+  defined_ = {probe.fx_N.has_value(), probe.fy_N.has_value(), probe.mz_Nm.has_value(),
+              probe.rolling_resistance_N.has_value(), probe.sinkage_m.has_value()};
+  for (int w = 1; w < nw_; ++w) {  // node 0 is W = 0: no forces
+    for (int a = 0; a < na_; ++a) {
+      tyre::WarmStart warm;
+      for (int s = 0; s < ns_; ++s) {
+        const tyre::TyreForces f =
+            model.evaluate(tyre::OperatingPoint{slip_nodes_[s], angle_nodes_[a], load_nodes_[w], 1.0}, &warm);
+        const double q[kQuantities] = {f.fx_N.value_or(0.0), f.fy_N.value_or(0.0), f.mz_Nm.value_or(0.0),
+                                       f.rolling_resistance_N.value_or(0.0), f.sinkage_m.value_or(0.0)};
+        for (int k = 0; k < kQuantities; ++k) {
+          if (!std::isfinite(q[k]))
+            throw std::runtime_error("TyreMap: model '" + std::string(model.name()) + "' gives a non-finite value at a node");
+          at(w, a, s, k) = q[k];
+        }
+      }
+    }
+  }
+}
+
+tyre::TyreForces TyreMap::evaluate(const tyre::OperatingPoint& op, tyre::WarmStart*) const {
+  assert(op.load_N >= 0.0);
+  const double s = std::clamp(op.slip, -1.0, 1.0);
+  const double t = (s < 0.0 ? -1.0 : 1.0) * std::sqrt(std::abs(s));
+  const int i = std::clamp(static_cast<int>((t + 1.0) * 0.5 * (ns_ - 1)), 0, ns_ - 2);
+  const double fs = (s - slip_nodes_[i]) / (slip_nodes_[i + 1] - slip_nodes_[i]);
+
+  const double alpha = std::min(std::abs(op.slip_angle_rad), grid_.slip_angle_max_rad);
+  const int j = std::clamp(static_cast<int>(std::sqrt(alpha / grid_.slip_angle_max_rad) * (na_ - 1)), 0, na_ - 2);
+  const double fa = (alpha - angle_nodes_[j]) / (angle_nodes_[j + 1] - angle_nodes_[j]);
+
+  double scale = 1.0;
+  double load = op.load_N;
+  if (load > grid_.load_max_N) {
+    scale = load / grid_.load_max_N;  // beyond the map: forces taken proportional to load
+    load = grid_.load_max_N;
+  }
+  const int k = std::clamp(static_cast<int>(std::sqrt(load / grid_.load_max_N) * (nw_ - 1)), 0, nw_ - 2);
+  const double fw = (load - load_nodes_[k]) / (load_nodes_[k + 1] - load_nodes_[k]);
+
+  double q[kQuantities] = {};
+  const double ws[2] = {1.0 - fw, fw};
+  const double as[2] = {1.0 - fa, fa};
+  const double ss[2] = {1.0 - fs, fs};
+  for (int dw = 0; dw < 2; ++dw)
+    for (int da = 0; da < 2; ++da)
+      for (int ds = 0; ds < 2; ++ds) {
+        const double weight = ws[dw] * as[da] * ss[ds];
+        const double* node = &table_[((static_cast<std::size_t>(k + dw) * na_ + j + da) * ns_ + i + ds) * kQuantities];
+        for (int n = 0; n < kQuantities; ++n) q[n] += weight * node[n];
+      }
+  const double side = op.slip_angle_rad < 0.0 ? -1.0 : 1.0;
+  tyre::TyreForces out;
+  out.fz_N = op.load_N;
+  if (defined_[0]) out.fx_N = scale * q[0];
+  if (defined_[1]) out.fy_N = side * scale * q[1];
+  if (defined_[2]) out.mz_Nm = side * scale * q[2];
+  if (defined_[3]) out.rolling_resistance_N = scale * q[3];
+  if (defined_[4]) out.sinkage_m = q[4];
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+VerticalLoadTable::VerticalLoadTable(const tyre::TyreModel& model, const tyre::Soil& soil, double b, double l,
+                                     double k_t, double load_max, int nodes) {
+  if (nodes < 3 || !(k_t > 0.0) || !(load_max > 0.0)) throw std::invalid_argument("VerticalLoadTable: bad arguments");
+  load_.resize(static_cast<std::size_t>(nodes));
+  deflection_.resize(load_.size());
+  sinkage_.resize(load_.size());
+  for (int i = 0; i < nodes; ++i) {
+    const double w = load_max * i / (nodes - 1.0);
+    double z = 0.0;
+    if (i > 0) {
+      const tyre::TyreForces f = forces_at(model, 0.0, 0.0, w);
+      z = f.sinkage_m ? *f.sinkage_m : tyre::bekker_sinkage(soil, b, w / (b * l));
+      if (!std::isfinite(z) || z < 0.0) throw std::runtime_error("VerticalLoadTable: model gives a bad sinkage");
+    }
+    load_[i] = w;
+    sinkage_[i] = z;
+    deflection_[i] = w / k_t + z;
+    if (i > 0 && !(deflection_[i] > deflection_[i - 1]))
+      throw std::runtime_error("VerticalLoadTable: deflection does not grow with load");
+  }
+}
+
+double VerticalLoadTable::load_N(double d) const {
+  if (d <= 0.0) return 0.0;
+  const std::size_t n = deflection_.size();
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(deflection_.begin(), deflection_.end(), d) - deflection_.begin());
+  i = std::clamp<std::size_t>(i, 1, n - 1);  // beyond the table: the last segment continues
+  const double f = (d - deflection_[i - 1]) / (deflection_[i] - deflection_[i - 1]);
+  return load_[i - 1] + f * (load_[i] - load_[i - 1]);
+}
+
+double VerticalLoadTable::deflection_m(double w) const {
+  if (w <= 0.0) return 0.0;
+  const std::size_t n = load_.size();
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(load_.begin(), load_.end(), w) - load_.begin());
+  i = std::clamp<std::size_t>(i, 1, n - 1);
+  const double f = (w - load_[i - 1]) / (load_[i] - load_[i - 1]);
+  return deflection_[i - 1] + f * (deflection_[i] - deflection_[i - 1]);
+}
+
+double VerticalLoadTable::sinkage_m(double w) const {
+  if (w <= 0.0) return 0.0;
+  const std::size_t n = load_.size();
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(load_.begin(), load_.end(), w) - load_.begin());
+  i = std::clamp<std::size_t>(i, 1, n - 1);
+  const double f = (w - load_[i - 1]) / (load_[i] - load_[i - 1]);
+  return sinkage_[i - 1] + f * (sinkage_[i] - sinkage_[i - 1]);
+}
+
+// ---------------------------------------------------------------------------------------------
+ContactGeometry contact_geometry(const Eigen::Vector3d& c, const Eigen::Vector3d& axle, double radius,
+                                 const sim::GroundPoint& ground) {
+  ContactGeometry g;
+  g.centre_world = c;
+  g.soil = ground.soil;
+  const Eigen::Vector3d& n = ground.normal_world;
+  const Eigen::Vector3d a = axle.normalized();
+  const Eigen::Vector3d w = n - n.dot(a) * a;  // the normal's part in the wheel plane
+  const double w_norm = w.norm();
+  const auto frame = sim::make_contact_frame(n, a);
+  // Height of the centre above the ground plane through the query point (x, y, h).
+  const Eigen::Vector3d on_ground(c.x(), c.y(), ground.height_m);
+  const double centre_height = (c - on_ground).dot(n);
+  if (!frame || !(w_norm > 0.0)) {  // the wheel lies flat: no rolling contact
+    g.penetration_m = -centre_height;
+    return g;
+  }
+  const Eigen::Vector3d lowest = c - radius * w / w_norm;
+  g.penetration_m = radius * w_norm - centre_height;  // how far the lowest point is below the ground
+  g.point_world = lowest + g.penetration_m * n;        // moved along the normal onto the surface
+  g.frame = *frame;
+  g.in_contact = g.penetration_m > 0.0;
+  return g;
+}
+
+// ---------------------------------------------------------------------------------------------
+WheelGround::WheelGround(const WheelGroundParams& params, std::vector<WheelSoil> soils)
+    : params_(params), soils_(std::move(soils)), transient_(params.transient) {
+  if (soils_.empty()) throw std::invalid_argument("WheelGround: no soils");
+  for (const WheelSoil& s : soils_)
+    if (s.model == nullptr || s.soil == nullptr) throw std::invalid_argument("WheelGround: a soil has no model");
+}
+
+const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::Vector3d& v_contact_world, double omega,
+                                         double time_s, double dt_s, sim::EventLog& log) {
+  const WheelGroundParams& p = params_;
+  geometry_ = g;
+  forces_ = WheelForces{};
+  motion_ = tyre::ContactMotion{0.0, 0.0, omega * p.rolling_radius_m};
+  if (!g.in_contact) {
+    if (was_in_contact_) log.record({sim::EventKind::wheel_lift_off, p.index, time_s, -g.penetration_m, "clearance"});
+    was_in_contact_ = false;
+    transient_.reset(0.0, 0.0);  // off the ground the tread springs back
+    last_good_ = forces_;
+    return forces_;
+  }
+  if (!was_in_contact_) {
+    log.record({sim::EventKind::wheel_touch_down, p.index, time_s, g.penetration_m, "penetration"});
+    was_in_contact_ = true;
+  }
+  assert(g.soil >= 0 && static_cast<std::size_t>(g.soil) < soils_.size());
+  const WheelSoil& ws = soils_[static_cast<std::size_t>(g.soil)];
+
+  const Eigen::Vector3d v = sim::world_to_tyre(g.frame, v_contact_world);
+  motion_.forward_speed_mps = v.x();
+  motion_.lateral_speed_mps = v.y();
+  const double penetration_rate = -v.z();
+  const double fz = std::max(0.0, ws.vertical.load_N(g.penetration_m) + p.vertical_damping_N_s_per_m * penetration_rate);
+
+  const tyre::DeflectionRates rates = transient_.rates(motion_);
+  const double dir = tyre::TransientSlip::direction(motion_);
+  double slip = transient_.model_slip(motion_);
+  if (slip < -1.0 + kLockedSnap) slip = -1.0;
+  const double alpha = transient_.slip_angle_rad();
+
+  double fx_model = 0.0, fy_model = 0.0, mz = 0.0, rr = 0.0, sinkage = 0.0;
+  if (fz > 0.0) {
+    const tyre::TyreForces f =
+        ws.model->evaluate(tyre::OperatingPoint{slip, alpha, fz, std::abs(motion_.forward_speed_mps)}, &warm_);
+    fx_model = dir * f.fx_N.value_or(0.0);
+    fy_model = f.fy_N.value_or(0.0);
+    mz = dir * f.mz_Nm.value_or(0.0);
+    sinkage = f.sinkage_m ? *f.sinkage_m : ws.vertical.sinkage_m(fz);
+    rr = f.rolling_resistance_N ? *f.rolling_resistance_N : compaction_resistance(*ws.soil, p.contact_width_m, sinkage);
+    if (f.status != tyre::SolveStatus::ok)
+      log.record({sim::EventKind::solver_warning, p.index, time_s, static_cast<double>(f.status), "tyre model solve"});
+  }
+  // Numerical trouble: report where, when and what, and hold the last good forces for this step.
+  const double checks[] = {fz, fx_model, fy_model, mz, rr};
+  static constexpr std::string_view kNames[] = {"Fz", "Fx", "Fy", "Mz", "rolling resistance"};
+  for (int k = 0; k < 5; ++k) {
+    if (!finite(checks[k])) {
+      log.record({sim::EventKind::numerical_trouble, p.index, time_s, checks[k], kNames[k]});
+      forces_ = last_good_;
+      forces_.tyre_damping_Nms = std::max(forces_.tyre_damping_Nms, 0.0);
+      return forces_;
+    }
+  }
+
+  const double sigma_x = transient_.params().longitudinal_relaxation_length_m;
+  const double sigma_y = transient_.params().lateral_relaxation_length_m;
+  // Secant stiffness of the deflection springs, F/u and F/v, bounded by the initial slopes
+  // C_s/sigma_x and C_alpha/sigma_y (the models' curves are concave, so the secant is the
+  // larger of secant and tangent) and kept above 1 % of them so that a sliding tyre stays damped.
+  const double u = transient_.deflection_x_m();
+  const double v_defl = transient_.deflection_y_m();
+  const double kx_lin = std::max(ws.slip_stiffness_N, 1.0) / sigma_x;
+  const double ky_lin = std::max(ws.cornering_stiffness_N_per_rad, 1.0) / sigma_y;
+  const double kx = std::abs(u) > 1e-9 * sigma_x ? std::clamp(fx_model / u, 0.01 * kx_lin, kx_lin) : kx_lin;
+  const double ky = std::abs(v_defl) > 1e-9 * sigma_y ? std::clamp(fy_model / v_defl, 0.01 * ky_lin, ky_lin) : ky_lin;
+  const double rolling_speed = std::max(std::abs(motion_.tread_speed_mps), std::abs(motion_.forward_speed_mps));
+  const double fade = p.deflection_damping_fade_speed_mps / (p.deflection_damping_fade_speed_mps + rolling_speed);
+  const double load_share = std::min(1.0, fz / p.static_load_N);
+  const double mass = p.static_load_N / kStandardGravity;
+  const double scale = 2.0 * p.deflection_damping_ratio * fade * load_share;
+  const double cx = scale * std::sqrt(kx * mass);
+  const double cy = scale * std::sqrt(ky * mass);
+  const double fx = fx_model + cx * rates.du_dt_mps;
+  const double fy = fy_model + cy * rates.dv_dt_mps;
+
+  // Implicit coupling: d(Fx)/d(omega) over the step. The deflection rate moves with omega R times
+  // (1 - s') when the tread runs faster than the ground (V_r then moves with omega too), else R.
+  const double k_secant = kx;
+  double factor = 1.0;
+  const double tread = motion_.tread_speed_mps;
+  if (tread != 0.0 && std::abs(tread) >= std::abs(motion_.forward_speed_mps))
+    factor = std::clamp(1.0 - (tread > 0.0 ? 1.0 : -1.0) * u / sigma_x, 0.0, 2.0);
+  const double r = p.rolling_radius_m;
+
+  forces_.force_tyre_frame = Eigen::Vector3d(fx, fy, fz);
+  forces_.mz_Nm = mz;
+  forces_.rolling_resistance_N =
+      -rr * std::clamp(motion_.forward_speed_mps / p.rolling_resistance_hold_speed_mps, -1.0, 1.0);
+  forces_.tyre_torque_Nm = -r * fx;
+  forces_.tyre_damping_Nms = r * r * factor * (k_secant * dt_s + cx);
+  forces_.slip = slip;
+  forces_.slip_angle_rad = alpha;
+  forces_.forward_speed_mps = motion_.forward_speed_mps;
+  forces_.sinkage_m = sinkage;
+  last_good_ = forces_;
+  return forces_;
+}
+
+void WheelGround::advance(double omega_new, double dt_s) {
+  if (!geometry_.in_contact) return;
+  motion_.tread_speed_mps = omega_new * params_.rolling_radius_m;
+  transient_.advance(motion_, dt_s);
+}
+
+}  // namespace offroad::vehicle

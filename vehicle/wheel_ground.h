@@ -1,0 +1,167 @@
+// The per-wheel coupling called every step:
+//   ground query -> contact geometry (lowest point of the wheel disc, contact frame of
+//   sim/contact_frame.h) -> contact velocity in the tyre frame -> vertical load from the
+//   load-deflection table (tyre deflection plus the model's own sinkage) with damping ->
+//   transient slip and slip angle (tyre/transient_slip.h; the seed's s and alpha in steady state)
+//   -> tyre model (any of tyre/, per axle and soil, tabulated if slow) -> forces and Mz at the
+//   contact point, rolling resistance at the wheel centre.
+// A wheel off the ground carries nothing and its deflections spring back; a locked wheel
+// (transient slip at -1) is given the model's locked-wheel limit.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "sim/contact_frame.h"
+#include "sim/events.h"
+#include "sim/terrain.h"
+#include "tyre/soil.h"
+#include "tyre/transient_slip.h"
+#include "tyre/tyre_model.h"
+
+namespace offroad::vehicle {
+
+// A tyre model tabulated once over slip, |slip angle| and load, interpolated linearly (trilinear)
+// in each. Nodes: slip s_k = sign(t) t^2 for t uniform in [-1, 1] (dense near free rolling),
+// |alpha|_k = alpha_max (k/N)^2, load W_k = load_max (k/N)^2 (dense at light loads, where soil
+// cohesion makes the forces rise steeply from zero); above load_max the forces scale with the load. Fy and Mz are taken odd in alpha, the rest even (true of every model of tyre/;
+// a test checks it). Undefined quantities of the model stay undefined.
+struct TyreMapGrid {
+  int slips = 41;            // >= 5, odd so that s = 0 is a node
+  int slip_angles = 25;      // >= 3
+  int loads = 11;            // >= 2
+  double slip_angle_max_rad = 1.5533430342749532;  // 89 deg
+  double load_max_N = 40.0e3;  // > 0
+};
+
+class TyreMap final : public tyre::TyreModel {
+ public:
+  TyreMap(const tyre::TyreModel& model, const TyreMapGrid& grid);
+  std::string_view name() const override { return name_; }
+  tyre::TyreForces evaluate(const tyre::OperatingPoint& op, tyre::WarmStart* warm = nullptr) const override;
+
+ private:
+  static constexpr int kQuantities = 5;  // Fx, Fy, Mz, rolling resistance, sinkage
+  double& at(int w, int a, int s, int q) { return table_[((static_cast<std::size_t>(w) * na_ + a) * ns_ + s) * kQuantities + q]; }
+  double at(int w, int a, int s, int q) const { return table_[((static_cast<std::size_t>(w) * na_ + a) * ns_ + s) * kQuantities + q]; }
+
+  std::string name_;
+  TyreMapGrid grid_;
+  int ns_, na_, nw_;
+  std::vector<double> slip_nodes_, angle_nodes_, load_nodes_;
+  std::array<bool, kQuantities> defined_{};
+  std::vector<double> table_;
+};
+
+// Vertical load against total deflection d (tyre deflection plus soil sinkage):
+// d(W) = W / k_t + z(W), z from the tyre model's own sinkage at free rolling (or Bekker's plate
+// sinkage under W/(b l) if the model gives none), tabulated over [0, load_max] and inverted.
+class VerticalLoadTable {
+ public:
+  VerticalLoadTable() = default;
+  VerticalLoadTable(const tyre::TyreModel& model, const tyre::Soil& soil, double contact_width_m,
+                    double contact_length_m, double tyre_stiffness_N_per_m, double load_max_N, int nodes = 64);
+  double load_N(double deflection_m) const;       // 0 for d <= 0
+  double deflection_m(double load_N) const;       // the inverse
+  double sinkage_m(double load_N) const;          // z(W)
+
+ private:
+  std::vector<double> load_, deflection_, sinkage_;
+};
+
+// What a wheel needs for one soil: the model (owned elsewhere) and tables derived from it.
+struct WheelSoil {
+  const tyre::TyreModel* model = nullptr;
+  const tyre::Soil* soil = nullptr;
+  VerticalLoadTable vertical;
+  double slip_stiffness_N = 0.0;        // C_s = dFx/ds at s = 0, static load
+  double cornering_stiffness_N_per_rad = 0.0;  // C_alpha = dFy/dalpha at alpha = 0, static load
+};
+
+struct WheelGroundParams {
+  int index = 0;                       // wheel number for events
+  double unloaded_radius_m = 0.42;     // R of the tyre; > 0
+  // Radius for slip (eq. 4.8 / 4.9) and for the torque of Fx: the unloaded radius, as the seed's
+  // models use R (interpretation: on soil the tyre rolls on its sunk circumference).
+  double rolling_radius_m = 0.42;
+  double contact_width_m = 0.204;      // b, for the compaction resistance fallback
+  double static_load_N = 5.2e3;        // for damping rates; > 0
+  double vertical_damping_N_s_per_m = 0.0;
+  tyre::TransientSlipParams transient;
+  // Bristle damper of the deflections u and v: this fraction of critical damping for the wheel's
+  // static mass on the deflection spring at its present (secant) stiffness F/u, so that the
+  // standstill spring settles as fast on a soft soil, where it is soft, as on a hard surface.
+  double deflection_damping_ratio = 1.0;
+  double deflection_damping_fade_speed_mps = 0.5;
+  double rolling_resistance_hold_speed_mps = 0.05;
+};
+
+struct ContactGeometry {
+  bool in_contact = false;
+  double penetration_m = 0.0;          // total deflection d (> 0 in contact); < 0 clearance
+  Eigen::Vector3d point_world = Eigen::Vector3d::Zero();  // contact centre on the ground
+  Eigen::Vector3d centre_world = Eigen::Vector3d::Zero();
+  sim::ContactFrame frame;
+  int soil = 0;
+};
+
+// The lowest point of the wheel disc (centre c, spin axis a, radius R) against the ground plane
+// at the query point: the disc's lowest point is c - R w/|w|, w = n - (n.a) a.
+ContactGeometry contact_geometry(const Eigen::Vector3d& centre_world, const Eigen::Vector3d& axle_left_world,
+                                 double radius_m, const sim::GroundPoint& ground);
+
+struct WheelForces {
+  Eigen::Vector3d force_tyre_frame = Eigen::Vector3d::Zero();  // Fx, Fy, Fz at the contact (world via the frame)
+  double mz_Nm = 0.0;                  // about the ground normal
+  double rolling_resistance_N = 0.0;   // signed along the tyre x, applied at the wheel centre
+  double tyre_torque_Nm = 0.0;         // -R Fx, on the wheel about its axle
+  double tyre_damping_Nms = 0.0;       // -d(tyre torque)/d(omega), for the implicit spin step
+  double slip = 0.0;                   // s given to the model (forward convention)
+  double slip_angle_rad = 0.0;         // alpha given to the model
+  double forward_speed_mps = 0.0;      // U
+  double sinkage_m = 0.0;
+};
+
+class WheelGround {
+ public:
+  // `soils` is indexed like the terrain's soils.
+  WheelGround(const WheelGroundParams& params, std::vector<WheelSoil> soils);
+
+  // Evaluates the forces at the start of a step. v_contact_world: velocity of the carrier body's
+  // material point at the contact. Records events (lift-off, touch-down, trouble) into `log`.
+  const WheelForces& evaluate(const ContactGeometry& g, const Eigen::Vector3d& v_contact_world, double omega_radps,
+                              double time_s, double dt_s, sim::EventLog& log);
+  // Advances the deflection states over the step with the new wheel speed.
+  void advance(double omega_new_radps, double dt_s);
+
+  // Sets the deflection states (e.g. to the steady state at the start of a run).
+  void reset_transient(double slip, double slip_angle_rad) { transient_.reset(slip, slip_angle_rad); }
+
+  const WheelForces& forces() const { return forces_; }
+  const ContactGeometry& geometry() const { return geometry_; }
+  const tyre::TransientSlip& transient() const { return transient_; }
+  const WheelGroundParams& params() const { return params_; }
+  const WheelSoil& soil(int i) const { return soils_[static_cast<std::size_t>(i)]; }
+  bool in_contact() const { return geometry_.in_contact; }
+
+ private:
+  WheelGroundParams params_;
+  std::vector<WheelSoil> soils_;
+  tyre::TransientSlip transient_;
+  tyre::WarmStart warm_;
+  ContactGeometry geometry_;
+  tyre::ContactMotion motion_;
+  WheelForces forces_;
+  WheelForces last_good_;
+  bool was_in_contact_ = true;
+};
+
+// C_s and C_alpha of a model at a load, by central differences of +-1e-4 (slip, rad): the models'
+// curves are smooth there and the step is far above rounding.
+double slip_stiffness_N(const tyre::TyreModel& m, double load_N);
+double cornering_stiffness_N_per_rad(const tyre::TyreModel& m, double load_N);
+
+}  // namespace offroad::vehicle
