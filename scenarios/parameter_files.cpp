@@ -1,5 +1,7 @@
 #include "scenarios/parameter_files.h"
 
+#include "scenarios/tractor_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -24,8 +26,8 @@ std::string folder_of(std::string_view kind) { return std::string(kind) + "s"; }
 
 // The document's kind, checked against what the caller expects ("" accepts any shipped kind).
 std::string read_kind(MapReader& reader, std::string_view expected) {
-  const std::vector<std::string_view> kinds = {"soil", "tyre"};
-  if (!reader.has("kind")) reader.fail("kind", "(missing)", "required key, one of soil, tyre");
+  const std::vector<std::string_view> kinds = {"soil", "tyre", "tractor"};
+  if (!reader.has("kind")) reader.fail("kind", "(missing)", "required key, one of soil, tyre, tractor");
   const std::string kind = reader.choice("kind", kinds, "");
   if (!expected.empty() && kind != expected) reader.fail("kind", kind, "must be " + std::string(expected) + " here");
   return kind;
@@ -216,7 +218,8 @@ std::string check_file(const std::string& path) {
   MapReader r(root, path);
   const std::string kind = read_kind(r, "");
   if (kind == "soil") return "soil '" + read_soil(r).name + "'";
-  return "tyre '" + read_tyre(r).name + "'";
+  if (kind == "tyre") return "tyre '" + read_tyre(r).name + "'";
+  return "tractor '" + read_tractor(r).name + "'";
 }
 
 }  // namespace offroad::scenarios

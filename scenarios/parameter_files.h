@@ -36,7 +36,7 @@ tyre::TyreSpec read_tyre(MapReader& reader);
 tyre::Soil load_soil(std::string_view name_or_path, const std::vector<Override>& overrides = {});
 tyre::TyreSpec load_tyre(std::string_view name_or_path, const std::vector<Override>& overrides = {});
 
-// Validates any shipped kind of file; returns e.g. "soil 'dry-sand-lll'". Throws InputError.
+// Validates any shipped kind of file (soil, tyre, tractor); returns e.g. "soil 'dry-sand-lll'". Throws InputError.
 std::string check_file(const std::string& path);
 
 }  // namespace offroad::scenarios

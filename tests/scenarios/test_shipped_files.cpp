@@ -25,8 +25,8 @@ std::vector<fs::path> shipped(const std::string& folder) {
 }
 }  // namespace
 
-TEST(ShippedFiles, EverySoilAndTyreFileValidatesAndIsNamedLikeItsFile) {
-  for (const std::string folder : {"soils", "tyres"}) {
+TEST(ShippedFiles, EverySoilTyreAndTractorFileValidatesAndIsNamedLikeItsFile) {
+  for (const std::string folder : {"soils", "tyres", "tractors"}) {
     const auto files = shipped(folder);
     EXPECT_FALSE(files.empty()) << folder;
     for (const fs::path& f : files) {
