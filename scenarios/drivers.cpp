@@ -34,23 +34,51 @@ Eigen::Vector2d PathFollower::point_at(double s) const {
   return path_[i] + f * (path_[i + 1] - path_[i]);
 }
 
-double PathFollower::project(const Eigen::Vector2d& p) const {
-  double best_s = progress_m_, best_d = 1e300;
+std::pair<std::size_t, double> PathFollower::nearest_segment(const Eigen::Vector2d& p) const {
+  // The window ahead: far enough for any step's travel and the preview, short of the next lap.
+  const double window = std::max(20.0, 3.0 * p_.preview_m);
+  std::size_t best_i = 0;
+  double best_f = 0.0, best_d = 1e300;
+  const std::size_t last = path_.size() - 2;
   for (std::size_t i = 0; i + 1 < path_.size(); ++i) {
     if (cumulative_[i + 1] < progress_m_ - 1e-9) continue;  // behind the progress already made
+    if (cumulative_[i] > progress_m_ + window) break;
     const Eigen::Vector2d a = path_[i], b = path_[i + 1];
-    const double len2 = (b - a).squaredNorm();
-    const double f = std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0);
+    double f = (p - a).dot(b - a) / (b - a).squaredNorm();
+    f = std::min(f, i == last ? 1e300 : 1.0);
+    f = std::max(f, i == 0 ? -1e300 : 0.0);
     const double d = (a + f * (b - a) - p).squaredNorm();
     if (d < best_d) {
       best_d = d;
-      best_s = cumulative_[i] + f * std::sqrt(len2);
+      best_i = i;
+      best_f = f;
     }
   }
-  return std::max(best_s, progress_m_);
+  return {best_i, best_f};
 }
 
-double PathFollower::steer(const Eigen::Vector2d& rear_axle, double heading) {
+double PathFollower::project(const Eigen::Vector2d& p) const {
+  const auto [i, f] = nearest_segment(p);
+  const double s = cumulative_[i] + f * (cumulative_[i + 1] - cumulative_[i]);
+  return std::max(s, progress_m_);
+}
+
+double PathFollower::heading_at(double s) const {
+  const Eigen::Vector2d d = point_at(s + 0.5) - point_at(s - 0.5);
+  return std::atan2(d.y(), d.x());
+}
+
+double PathFollower::steer(const Eigen::Vector2d& rear_axle, double heading, double speed) {
+  if (p_.law == PathLaw::stanley) {
+    const Eigen::Vector2d front = rear_axle + p_.wheelbase_m * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    progress_m_ = project(front);
+    const double e = cross_track_error(front);  // > 0 left of the path: steer right
+    double heading_error = heading_at(progress_m_ + p_.preview_m) - heading;
+    heading_error = std::atan2(std::sin(heading_error), std::cos(heading_error));
+    // The speed floor keeps the gain finite when starting from rest.
+    const double steer = heading_error + std::atan(-p_.stanley_gain * e / std::max(speed, 0.5));
+    return std::clamp(steer, -p_.max_steer_rad, p_.max_steer_rad);
+  }
   progress_m_ = project(rear_axle);
   const Eigen::Vector2d goal = point_at(progress_m_ + p_.preview_m);
   const Eigen::Vector2d d = goal - rear_axle;
@@ -63,19 +91,11 @@ double PathFollower::steer(const Eigen::Vector2d& rear_axle, double heading) {
 }
 
 double PathFollower::cross_track_error(const Eigen::Vector2d& p) const {
-  double best_d = 1e300, best_sign = 1.0;
-  for (std::size_t i = 0; i + 1 < path_.size(); ++i) {
-    const Eigen::Vector2d a = path_[i], b = path_[i + 1];
-    const double f = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-    const Eigen::Vector2d q = a + f * (b - a);
-    const double d = (p - q).norm();
-    if (d < best_d) {
-      best_d = d;
-      const Eigen::Vector2d t = b - a;
-      best_sign = (t.x() * (p - q).y() - t.y() * (p - q).x()) >= 0.0 ? 1.0 : -1.0;
-    }
-  }
-  return best_sign * best_d;
+  const auto [i, f] = nearest_segment(p);
+  const Eigen::Vector2d a = path_[i], t = path_[i + 1] - a;
+  const Eigen::Vector2d q = a + f * t;
+  const double d = (p - q).norm();
+  return (t.x() * (p - q).y() - t.y() * (p - q).x()) >= 0.0 ? d : -d;
 }
 
 }  // namespace offroad::scenarios

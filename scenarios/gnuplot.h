@@ -15,4 +15,8 @@ void run_gnuplot(const std::string& script, const std::string& png_path);
 // A string quoted for a gnuplot script.
 std::string gnuplot_quote(const std::string& text);
 
+// Free text (names, titles) quoted so that the enhanced-text terminals print it as written: an
+// underscore would otherwise start a subscript.
+std::string gnuplot_text(const std::string& text);
+
 }  // namespace offroad::scenarios

@@ -1,5 +1,6 @@
 #include "scenarios/parameter_files.h"
 
+#include "scenarios/scenario_file.h"
 #include "scenarios/tractor_file.h"
 
 #include <algorithm>
@@ -22,12 +23,13 @@ tyre::ShearLaw read_shear_law(MapReader& r) {
                                                                                        : tyre::ShearLaw::exponential;
 }
 
-std::string folder_of(std::string_view kind) { return std::string(kind) + "s"; }
+// Shipped files of a kind live in a folder named for it; scenarios in the data folder itself.
+std::string folder_of(std::string_view kind) { return kind == "scenario" ? std::string(".") : std::string(kind) + "s"; }
 
 // The document's kind, checked against what the caller expects ("" accepts any shipped kind).
 std::string read_kind(MapReader& reader, std::string_view expected) {
-  const std::vector<std::string_view> kinds = {"soil", "tyre", "tractor"};
-  if (!reader.has("kind")) reader.fail("kind", "(missing)", "required key, one of soil, tyre, tractor");
+  const std::vector<std::string_view> kinds = {"soil", "tyre", "tractor", "scenario"};
+  if (!reader.has("kind")) reader.fail("kind", "(missing)", "required key, one of soil, tyre, tractor, scenario");
   const std::string kind = reader.choice("kind", kinds, "");
   if (!expected.empty() && kind != expected) reader.fail("kind", kind, "must be " + std::string(expected) + " here");
   return kind;
@@ -219,7 +221,17 @@ std::string check_file(const std::string& path) {
   const std::string kind = read_kind(r, "");
   if (kind == "soil") return "soil '" + read_soil(r).name + "'";
   if (kind == "tyre") return "tyre '" + read_tyre(r).name + "'";
-  return "tractor '" + read_tractor(r).name + "'";
+  if (kind == "tractor") return "tractor '" + read_tractor(r).name + "'";
+  // A scenario is checked as a run would load it, with the files it names.
+  const Scenario s = load_scenario(path);
+  for (const std::string& soil : [&] {
+         std::vector<std::string> names{s.terrain.soil};
+         for (const ZoneSpec& z : s.terrain.zones) names.push_back(z.soil);
+         return names;
+       }())
+    load_soil(soil);
+  load_tractor_with_tyres(s.tractor, s.tractor_overrides);
+  return "scenario '" + s.name + "'";
 }
 
 }  // namespace offroad::scenarios

@@ -176,7 +176,7 @@ std::string tyre_characteristics_script(const std::vector<TyreTableRow>& rows, c
   s << "set terminal pngcairo size " << 600 * columns << "," << 560 * rows_of_panels << " enhanced font 'Sans,10'\n"
     << "set output @OUTPUT@\nset grid\nset key top left box opaque\n"
     << "set multiplot layout " << rows_of_panels << "," << columns << " title "
-    << gnuplot_quote(labels.model + " model, tyre " + labels.tyre + ", soil " + labels.soil) << "\n";
+    << gnuplot_text(labels.model + " model, tyre " + labels.tyre + ", soil " + labels.soil) << "\n";
   for (std::size_t i = 0; i < panels.size(); ++i) s << panel_script(panels[i], static_cast<int>(i));
   s << "unset multiplot\n";
   return s.str();

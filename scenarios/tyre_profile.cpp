@@ -60,7 +60,7 @@ std::string profile_plot_script(const ContactProfile& profile, const PlotLabels&
     << "set terminal pngcairo size 1800,560 enhanced font 'Sans,10'\nset output @OUTPUT@\nset grid\n"
     << "set key top left box opaque\n"
     << "set multiplot layout 1,3 title "
-    << gnuplot_quote(labels.model + " model, tyre " + labels.tyre + ", soil " + labels.soil + ": " + condition) << "\n"
+    << gnuplot_text(labels.model + " model, tyre " + labels.tyre + ", soil " + labels.soil + ": " + condition) << "\n"
     << "set xlabel 'position along the patch x (m), forward > 0'\n"
     << "set title 'Soil sinkage and radial spoke deflection (Fig. 3.13 / 5.12 form)'\nset ylabel 'mm'\n"
     << "plot $SPOKES using 1:2 with linespoints pt 7 ps 0.5 lw 2 title 'sinkage Z', "

@@ -145,7 +145,9 @@ Quantity parse_quantity(std::string_view text) {
   if (digits.empty() || !parse_double(digits, number, used)) throw UnitError("not a number");
   const std::string_view rest = trim(digits.substr(used));
   if (rest.empty()) return Quantity{number, dim::none, true};
-  Quantity unit = parse_unit(rest, s);
+  // "2/s" reads as 2 1/s.
+  const std::string unit_text = rest.front() == '/' ? "1" + std::string(rest) : std::string(rest);
+  Quantity unit = parse_unit(unit_text, s);
   unit.unit_factor = unit.value;
   unit.value *= number;
   return unit;

@@ -107,11 +107,15 @@ bool MapReader::has(std::string_view key) const {
   return const_map[std::string(key)].IsDefined();
 }
 
+std::string MapReader::override_label(const std::string& path) const {
+  return "--set " + (override_prefix_.empty() ? path : override_prefix_ + "." + path);
+}
+
 std::string MapReader::where(std::string_view key) const {
   if (map_.IsDefined() && map_.IsMap()) {
     for (const auto& kv : map_) {
       if (kv.first.Scalar() != key) continue;
-      if (kv.second.Mark().is_null()) return "--set " + override_prefix_ + "." + key_prefix_ + std::string(key);
+      if (kv.second.Mark().is_null()) return override_label(key_prefix_ + std::string(key));
       return position(file_, kv.second.Mark());
     }
     return position(file_, map_.Mark());
@@ -201,6 +205,75 @@ MapReader MapReader::section(std::string_view key) {
   return MapReader(node, file_, key_prefix_ + std::string(key) + ".", override_prefix_);
 }
 
+bool MapReader::is_mapping(std::string_view key) const {
+  if (!has(key)) return false;
+  const YAML::Node& const_map = map_;
+  return const_map[std::string(key)].IsMap();
+}
+
+std::vector<MapReader> MapReader::sections(std::string_view key) {
+  const YAML::Node node = value_node(key);
+  std::vector<MapReader> out;
+  if (!node.IsDefined() || node.IsNull()) return out;
+  if (!node.IsSequence()) fail(key, show(node), "must be a list of mappings");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node item = node[i];
+    if (!item.IsMap())
+      throw InputError(position(file_, item.Mark()) + ": error: " + key_prefix_ + std::string(key) + "[" +
+                       std::to_string(i) + "] = '" + show(item) + "': must be a mapping of keys");
+    out.emplace_back(item, file_, key_prefix_ + std::string(key) + "[" + std::to_string(i) + "].", override_prefix_);
+  }
+  return out;
+}
+
+std::vector<double> MapReader::row(std::string_view key, const std::vector<Dimension>& dims) {
+  const YAML::Node node = value_node(key);
+  std::vector<double> values;
+  if (!node.IsDefined() || node.IsNull()) return values;
+  if (!node.IsSequence() || node.size() != dims.size())
+    fail(key, show(node), "must be a list of " + std::to_string(dims.size()) + " values");
+  for (std::size_t k = 0; k < dims.size(); ++k) {
+    const YAML::Node v = node[k];
+    const std::string at = position(file_, v.Mark()) + ": error: " + key_prefix_ + std::string(key) + "[" + std::to_string(k) + "]";
+    if (!v.IsScalar()) throw InputError(at + " = '" + show(v) + "': must be a number with an optional unit");
+    try {
+      values.push_back(parse_si(v.Scalar(), dims[k]));
+    } catch (const UnitError& e) {
+      throw InputError(at + " = '" + v.Scalar() + "': " + e.what() + " (a number with an optional unit of " +
+                       describe(dims[k]) + ")");
+    }
+  }
+  return values;
+}
+
+std::vector<std::vector<double>> MapReader::rows(std::string_view key, const std::vector<Dimension>& dims) {
+  const YAML::Node node = value_node(key);
+  std::vector<std::vector<double>> out;
+  if (!node.IsDefined() || node.IsNull()) return out;
+  const std::string name = key_prefix_ + std::string(key);
+  if (!node.IsSequence()) fail(key, show(node), "must be a list of [" + std::to_string(dims.size()) + " values]");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node row = node[i];
+    const std::string at = position(file_, row.Mark()) + ": error: " + name + "[" + std::to_string(i) + "]";
+    if (!row.IsSequence() || row.size() != dims.size())
+      throw InputError(at + " = '" + show(row) + "': must be a list of " + std::to_string(dims.size()) + " values");
+    std::vector<double> values;
+    for (std::size_t k = 0; k < dims.size(); ++k) {
+      const YAML::Node v = row[k];
+      if (!v.IsScalar()) throw InputError(at + " = '" + show(v) + "': must be a number with an optional unit");
+      try {
+        values.push_back(parse_si(v.Scalar(), dims[k]));
+      } catch (const UnitError& e) {
+        throw InputError(position(file_, v.Mark()) + ": error: " + name + "[" + std::to_string(i) + "][" +
+                         std::to_string(k) + "] = '" + v.Scalar() + "': " + e.what() + " (a number with an optional unit of " +
+                         describe(dims[k]) + ")");
+      }
+    }
+    out.push_back(std::move(values));
+  }
+  return out;
+}
+
 void MapReader::finish() const {
   if (!map_.IsDefined() || map_.IsNull()) return;
   if (!map_.IsMap()) throw InputError(position(file_, map_.Mark()) + ": error: expected a mapping of keys");
@@ -209,8 +282,7 @@ void MapReader::finish() const {
     if (used_.count(key)) continue;
     std::string known;
     for (const std::string& k : used_) known += (known.empty() ? "" : ", ") + k;
-    const std::string at = kv.second.Mark().is_null() ? "--set " + override_prefix_ + "." + key_prefix_ + key
-                                                       : position(file_, kv.first.Mark());
+    const std::string at = kv.second.Mark().is_null() ? override_label(key_prefix_ + key) : position(file_, kv.first.Mark());
     throw InputError(at + ": error: " + key_prefix_ + key + " = '" + show(kv.second) + "': unknown key (known: " +
                      known + ")");
   }

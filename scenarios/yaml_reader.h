@@ -74,6 +74,14 @@ class MapReader {
 
   // A nested mapping; absent gives an empty reader.
   MapReader section(std::string_view key);
+  // A list of mappings (e.g. soil zones); absent gives none.
+  std::vector<MapReader> sections(std::string_view key);
+  // A list of rows of `columns` values each, e.g. points [[x, y], ...] or keyframes [[t, v], ...];
+  // column i has dimension dims[i]. Absent gives none.
+  std::vector<std::vector<double>> rows(std::string_view key, const std::vector<Dimension>& dims);
+  // One row of values, e.g. a point [x, y]; empty when absent.
+  std::vector<double> row(std::string_view key, const std::vector<Dimension>& dims);
+  bool is_mapping(std::string_view key) const;
 
   // Throws for the first key that no getter asked for.
   void finish() const;
@@ -84,6 +92,7 @@ class MapReader {
 
  private:
   YAML::Node value_node(std::string_view key) const;
+  std::string override_label(const std::string& path) const;
   std::string scalar(std::string_view key) const;
 
   YAML::Node map_;

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "scenarios/parameter_files.h"
+#include "scenarios/run_command.h"
 #include "scenarios/tyre_command.h"
 #include "scenarios/yaml_reader.h"
 #include "tyre/model_registry.h"
@@ -20,7 +21,7 @@ int list_command(const std::string& what) {
       std::printf("%-14s %s\n", std::string(m.name).c_str(), std::string(m.summary).c_str());
     return 0;
   }
-  const std::string kind = what == "soils" ? "soil" : "tyre";
+  const std::string kind = what.substr(0, what.size() - 1);  // soils -> soil
   for (const auto& e : offroad::scenarios::list_catalog(kind))
     std::printf("%-32s %s\n", e.name.c_str(), e.description.c_str());
   return 0;
@@ -49,12 +50,27 @@ int main(int argc, char** argv) {
                  "per-spoke profile along the patch at one --load/--slip/--alpha (spoke, simple)");
   tyre->add_flag("--static", tyre_options.static_tyre, "with --profile: the tyre lowered onto the soil, not rolling");
 
+  offroad::scenarios::RunCommandOptions run_options;
+  CLI::App* run = app.add_subcommand("run", "run a scenario: time series, summary, plots, optional video");
+  run->add_option("file", run_options.file, "scenario YAML file")->required();
+  run->add_option("--out", run_options.out_dir, "output folder (default out/<scenario name>)");
+  run->add_option("--set", run_options.sets, "override a key: KEY=VALUE (dotted), tractor.KEY=VALUE (repeatable)");
+  run->add_flag("--quiet", run_options.quiet, "no progress line and no closing line");
+  run->add_flag("--no-plots", run_options.no_plots, "skip the gnuplot plots");
+  run->add_option("--video", run_options.video, "MP4 file of the run (H.264)");
+  run->add_option("--frames", run_options.frames, "folder for PNG frames");
+  run->add_option("--fps", run_options.fps, "video frame rate (default the scenario's, 30)");
+  run->add_option("--size", run_options.size, "video size WIDTHxHEIGHT (default the scenario's, 1280x720)");
+  run->add_option("--camera", run_options.camera, "chase, side, top or fixed");
+
   std::string list_what;
   CLI::App* list = app.add_subcommand("list", "list the shipped soils, tyres or the tyre models");
-  list->add_option("what", list_what, "soils, tyres or models")->required()->check(CLI::IsMember({"soils", "tyres", "models"}));
+  list->add_option("what", list_what, "soils, tyres, tractors, scenarios or models")
+      ->required()
+      ->check(CLI::IsMember({"soils", "tyres", "tractors", "scenarios", "models"}));
 
   std::string check_path;
-  CLI::App* check = app.add_subcommand("check", "validate a YAML file (soil, tyre)");
+  CLI::App* check = app.add_subcommand("check", "validate a YAML file (soil, tyre, tractor, scenario)");
   check->add_option("file", check_path, "the YAML file")->required();
 
   try {
@@ -70,6 +86,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*tyre) return offroad::scenarios::run_tyre_command(tyre_options);
+    if (*run) return offroad::scenarios::run_command(run_options);
     if (*list) return list_command(list_what);
     if (*check) {
       std::printf("%s: ok (%s)\n", check_path.c_str(), offroad::scenarios::check_file(check_path).c_str());

@@ -28,6 +28,7 @@ TEST(Units, ConvertsTheSeedsUnits) {
   EXPECT_NEAR(parse_si("20 km/h", dim::speed), 20.0 / 3.6, kRel);
   EXPECT_NEAR(parse_si("10 %", dim::none), 0.1, kRel);
   EXPECT_NEAR(parse_si("64 1/m", dim::per_length), 64.0, kRel);
+  EXPECT_NEAR(parse_si("64/m", dim::per_length), 64.0, kRel);
   EXPECT_NEAR(parse_si("530 kp", dim::force), 530.0 * 9.80665, kRel * 5300);
   EXPECT_NEAR(parse_si("2.9 cm", dim::length), 0.029, kRel);
 }

@@ -1,0 +1,33 @@
+kind: scenario
+name: lane_change_soil
+description: "ISO 3888-1 double lane change on the Table 4.1 sandy loam, closed-loop driver, 25 km/h"
+tractor: default-2wd
+terrain:
+  shape: flat
+  soil: sandy-loam-table-4.1
+initial:
+  x: -40 m
+  y: 0 m
+  heading: 0 deg
+  speed: 25 km/h
+duration: 26 s
+time_step: 1 ms
+output_rate: 100 Hz
+drivers:
+  speed:
+    target: 25 km/h
+  path:
+    law: stanley      # follows the front axle along the lanes; pure pursuit cuts the S-bends
+    preview: 3 m
+    gain: 2/s
+course:
+  kind: iso3888-1
+  start: [10 m, 0 m]
+  vehicle_width: 2.1 m   # the default tractor over its rear tyres (1.60 m track + 0.345 m tyre) and mudguards
+  offset: 3.5 m
+stop:
+  cone_hit: continue
+video:
+  fps: 30
+  size: 1280x720
+  camera: chase

@@ -1,0 +1,69 @@
+#include "scenarios/run_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "render/camera.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario_file.h"
+#include "scenarios/yaml_reader.h"
+
+namespace offroad::scenarios {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+}  // namespace
+
+int run_command(const RunCommandOptions& o) {
+  std::vector<Override> overrides;
+  for (const std::string& text : o.sets) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("offroad: error: --set '" + text + "': must be KEY=VALUE, e.g. duration=5s or tractor.mass=3500kg");
+    overrides.push_back({text.substr(0, eq), text.substr(eq + 1)});
+  }
+  const Scenario scenario = load_scenario(o.file, overrides);
+
+  RunOptions ro;
+  ro.out_dir = o.out_dir.empty() ? (std::filesystem::path("out") / scenario.name).string() : o.out_dir;
+  ro.plots = !o.no_plots;
+  ro.progress = !o.quiet && ::isatty(STDERR_FILENO);
+  ro.video_path = o.video;
+  ro.frames_dir = o.frames;
+  if (o.fps != 0) {
+    if (o.fps < 1 || o.fps > 240) throw InputError("offroad: error: --fps = '" + std::to_string(o.fps) + "': must be in [1, 240]");
+    ro.fps = o.fps;
+  }
+  if (!o.size.empty() && !parse_frame_size(o.size, ro.width, ro.height))
+    throw InputError("offroad: error: --size = '" + o.size + "': must be WIDTHxHEIGHT, even, from 16x16 to 7680x4320");
+  if (!o.camera.empty()) {
+    render::CameraMode mode;
+    if (!render::parse_camera_mode(o.camera, mode))
+      throw InputError("offroad: error: --camera = '" + o.camera + "': must be one of chase, side, top, fixed");
+    ro.camera = o.camera;
+  }
+  g_interrupted.store(false);
+  ro.interrupt = &g_interrupted;
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  struct sigaction previous {};
+  sigaction(SIGINT, &action, &previous);
+  const RunSummary summary = run_scenario(scenario, ro);
+  sigaction(SIGINT, &previous, nullptr);
+  if (!o.quiet) {
+    std::printf("%s: %s at %.3f s; outputs in %s%s%s\n", scenario.name.c_str(), summary.stop_reason.c_str(),
+                summary.end_time_s, ro.out_dir.c_str(), o.video.empty() ? "" : ", video ", o.video.c_str());
+  }
+  return summary.interrupted ? 130 : 0;
+}
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,15 @@
+// Plots of a run (gnuplot, reading the run's timeseries.csv): the trajectory with the course and
+// cones, time histories, and per-wheel slip and forces.
+#pragma once
+
+#include <string>
+
+#include "scenarios/scenario.h"
+
+namespace offroad::scenarios {
+
+// Writes trajectory.png, time_histories.png, wheel_slip.png and wheel_forces.png into `plots_dir`.
+// Throws std::runtime_error when gnuplot fails.
+void draw_run_plots(const Scenario& scenario, const std::string& csv_path, const std::string& plots_dir);
+
+}  // namespace offroad::scenarios
