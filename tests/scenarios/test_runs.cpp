@@ -1,0 +1,147 @@
+// The shipped scenarios as a user runs them, and the claims issue 5 makes of them.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "command.h"
+#include "scenarios/parameter_files.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario_file.h"
+
+namespace fs = std::filesystem;
+using namespace offroad::scenarios;
+using offroad::testing::read_text;
+using offroad::testing::run_offroad;
+using offroad::testing::scratch_dir;
+using offroad::testing::write_text;
+
+namespace {
+
+std::string shipped(const std::string& name) { return std::string(OFFROAD_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
+
+RunSummary run(const std::string& name, const std::vector<Override>& overrides = {}) {
+  return run_scenario(load_scenario(shipped(name), overrides), RunOptions{});
+}
+
+}  // namespace
+
+TEST(ShippedScenarios, EachRunsToCompletionAndPassesCheck) {
+  for (const char* name : {"lane_change", "lane_change_soil", "sideslope", "stall_in_turn", "steady_circle",
+                           "step_steer", "brake_in_turn", "road_to_field"}) {
+    EXPECT_EQ(check_file(shipped(name)), std::string("scenario '") + name + "'");
+    const RunSummary s = run(name);
+    EXPECT_FALSE(s.interrupted) << name;
+    EXPECT_TRUE(s.stop_reason == "end of time" || s.stop_reason == "stall") << name << ": " << s.stop_reason;
+    for (const SummaryEvent& e : s.events) EXPECT_NE(e.kind, "numerical trouble") << name << " at " << e.time_s;
+    EXPECT_GT(s.metric("distance_m"), 1.0) << name;
+  }
+}
+
+TEST(ShippedScenarios, LaneChangeOnConcreteStaysInsideTheCones) {
+  const RunSummary concrete = run("lane_change");
+  EXPECT_EQ(concrete.metric("cones_hit"), 0.0);
+  EXPECT_EQ(concrete.stop_reason, "end of time");
+  // The course was driven: the tractor ends beyond the last section (x0 + 110 m), back on its line.
+  EXPECT_GT(concrete.metric("final_x_m"), 120.0);
+  const RunSummary soil = run("lane_change_soil");
+  EXPECT_GT(soil.metric("max_path_deviation_m"), concrete.metric("max_path_deviation_m"));
+}
+
+TEST(ShippedScenarios, SideslopeCrabAndDriftGrowWithTheSlope) {
+  double last_crab = 0.0, last_drift = 0.0;
+  for (const char* slope : {"5 deg", "10 deg", "15 deg"}) {
+    const RunSummary s = run("sideslope", {{"terrain.slope", slope}});
+    const double crab = std::abs(s.metric("second_half_crab_angle_rad"));
+    const double drift = std::abs(s.metric("lateral_drift_m"));
+    EXPECT_GT(crab, last_crab) << slope;
+    EXPECT_GT(drift, last_drift) << slope;
+    // The tractor yaws uphill to hold the line: crab towards the slope, steer into it.
+    EXPECT_LT(s.metric("second_half_crab_angle_rad"), 0.0) << slope;
+    last_crab = crab;
+    last_drift = drift;
+  }
+}
+
+TEST(ShippedScenarios, StallInTurnMorePullStallsAtASmallerSteerAngle) {
+  const RunSummary light = run("stall_in_turn", {{"inputs.drawbar_pull", "8.2 kN"}});
+  const RunSummary heavy = run("stall_in_turn", {{"inputs.drawbar_pull", "8.6 kN"}});
+  ASSERT_EQ(light.stop_reason, "stall");
+  ASSERT_EQ(heavy.stop_reason, "stall");
+  EXPECT_LT(heavy.metric("stall_steer_rad"), light.metric("stall_steer_rad"));
+  // Without a drawbar load on firm ground it does not stall at all.
+  const RunSummary firm = run("stall_in_turn", {{"inputs.drawbar_pull", "0 kN"}, {"terrain.soil", "concrete-dry"}});
+  EXPECT_EQ(firm.stop_reason, "end of time");
+  EXPECT_EQ(firm.metric("stalled"), 0.0);
+}
+
+TEST(RunCommand, WritesTimeSeriesSummaryAndPlots) {
+  const fs::path dir = scratch_dir("run");
+  const auto r = run_offroad("run '" + shipped("step_steer") + "' --out '" + dir.string() + "/o' --set duration=2s --quiet", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = read_text(dir / "o" / "timeseries.csv");
+  EXPECT_EQ(csv.rfind("time_s,x_m,y_m,z_m,heading_rad,forward_speed_mps,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 200);  // 2 s at 100 rows a second, plus the header
+  const std::string summary = read_text(dir / "o" / "summary.yaml");
+  EXPECT_NE(summary.find("stop_reason: end of time"), std::string::npos);
+  EXPECT_NE(summary.find("interrupted: false"), std::string::npos);
+  for (const char* p : {"trajectory.png", "time_histories.png", "wheel_slip.png", "wheel_forces.png"})
+    EXPECT_TRUE(fs::exists(dir / "o" / "plots" / p)) << p;
+}
+
+TEST(RunCommand, BadScenarioInputIsOneLineAndWritesNothing) {
+  const fs::path dir = scratch_dir("run-errors");
+  const std::string base = read_text(shipped("step_steer"));
+  struct Case { std::string change_from, change_to, message; };
+  const Case cases[] = {
+      {"duration: 8 s", "duration: 8 s\ncolour: red", "FILE:11:1: error: colour = 'red': unknown key (known: course, description, drawbar, drivers, duration, initial, inputs, kind, name, output_rate, stop, terrain, time_step, tractor, tractor_set, video)"},
+      {"duration: 8 s", "duration: -8 s", "FILE:10:11: error: duration = '-8 s': must be in (0 s, 3600 s]"},
+      {"duration: 8 s", "duration: 8 m", "FILE:10:11: error: duration = '8 m': unit is a length (m), expected a time (s) (a number with an optional unit of a time (s))"},
+      {"  soil: concrete-dry", "  soil: marsh", "offroad: error: --soil = 'marsh': unknown soil (known: asphalt-dry, asphalt-wet, clayey-soil-38-thailand, clayey-soil-55-thailand, concrete-dry, concrete-wet, dry-sand-lll, grenville-loam-24, heavy-clay-25-wes, heavy-clay-40-wes, lean-clay-22-wes, lean-clay-32-wes, lete-sand, north-gower-clayey-loam-46, rubicon-sandy-loam-43, sandy-loam-11-michigan, sandy-loam-15-lll, sandy-loam-22-lll, sandy-loam-23-michigan, sandy-loam-26-hanamoto, sandy-loam-32-hanamoto, sandy-loam-table-4.1, snow-sweden, snow-us, snow-us-harrison, upland-sandy-loam-51; or a path to a .yaml file)"},
+      {"keys: [[0 s, 0 deg], [2 s, 8 deg]]", "keys: [[2 s, 0 deg], [1 s, 8 deg]]", "FILE:17:11: error: inputs.steer.keys = '1 s': keyframe times must increase strictly"},
+      {"    target: 20 km/h", "    target: fast", "FILE:13:13: error: drivers.speed.target = 'fast': not a number (a number with an optional unit of a speed (m/s))"},
+  };
+  for (const Case& c : cases) {
+    std::string body = base;
+    ASSERT_NE(body.find(c.change_from), std::string::npos) << c.change_from;
+    body.replace(body.find(c.change_from), c.change_from.size(), c.change_to);
+    const fs::path file = dir / "bad.yaml";
+    write_text(file, body);
+    const auto r = run_offroad("run '" + file.string() + "' --out '" + (dir / "o").string() + "' --quiet", dir);
+    std::string expected = c.message;
+    if (expected.find("FILE") != std::string::npos) expected.replace(expected.find("FILE"), 4, file.string());
+    EXPECT_EQ(r.exit_code, 2) << c.change_to;
+    EXPECT_EQ(r.err, expected + "\n") << c.change_to;
+    EXPECT_FALSE(fs::exists(dir / "o")) << c.change_to;
+  }
+  const auto bad_set = run_offroad("run '" + shipped("step_steer") + "' --set duration --quiet", dir);
+  EXPECT_EQ(bad_set.exit_code, 2);
+  EXPECT_EQ(bad_set.err, "offroad: error: --set 'duration': must be KEY=VALUE, e.g. duration=5s or tractor.mass=3500kg\n");
+  const auto bad_size = run_offroad("run '" + shipped("step_steer") + "' --video '" + (dir / "v.mp4").string() + "' --size 1280x7 --quiet", dir);
+  EXPECT_EQ(bad_size.exit_code, 2);
+  EXPECT_EQ(bad_size.err, "offroad: error: --size = '1280x7': must be WIDTHxHEIGHT, even, from 16x16 to 7680x4320\n");
+  EXPECT_FALSE(fs::exists(dir / "v.mp4"));
+}
+
+TEST(RunCommand, AnInterruptedRunLeavesAValidCsvAndASummarySayingSo) {
+  const fs::path dir = scratch_dir("interrupt");
+  // SIGINT two seconds into an hour-long run (a few hundred times real time, so still running);
+  // the outputs must be complete files up to the cut.
+  const std::string cmd = std::string(OFFROAD_BINARY) + " run '" + shipped("steady_circle") + "' --set duration=3600s --out '" +
+                          (dir / "o").string() + "' --no-plots --quiet & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo $? > '" +
+                          (dir / "rc").string() + "'";
+  write_text(dir / "interrupt.sh", cmd + "\n");
+  ASSERT_EQ(std::system(("bash '" + (dir / "interrupt.sh").string() + "'").c_str()), 0);
+  EXPECT_EQ(read_text(dir / "rc"), "130\n");
+  const std::string summary = read_text(dir / "o" / "summary.yaml");
+  EXPECT_NE(summary.find("stop_reason: interrupted"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("interrupted: true"), std::string::npos);
+  const std::string csv = read_text(dir / "o" / "timeseries.csv");
+  ASSERT_GT(csv.size(), 100u);
+  EXPECT_EQ(csv.back(), '\n');  // the last row is whole
+  const auto header_commas = std::count(csv.begin(), csv.begin() + csv.find('\n'), ',');
+  const std::string last_row = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  EXPECT_EQ(std::count(last_row.begin(), last_row.end(), ','), header_commas);
+}
