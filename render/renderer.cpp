@@ -277,11 +277,17 @@ void Renderer::extend_ruts(const TractorView& t) {
   constexpr double kStep = 0.10;
   for (int i = 0; i < 4; ++i) {
     const WheelView& w = t.wheels[i];
-    if (!w.in_contact) continue;
+    // No rut where the wheel leaves none: off the ground, or on a surface it does not sink into
+    // (2 mm: below that a rut would not show at any camera distance).
+    constexpr double kVisibleSinkage = 0.002;
+    if (!w.in_contact || w.sinkage_m < kVisibleSinkage) {
+      if (!ruts_[i].empty() && ruts_[i].back().shade >= 0.0) ruts_[i].push_back({{}, {}, -1.0f});  // a break in the strip
+      continue;
+    }
     const Eigen::Vector3d side = 0.5 * w.width_m * w.axle_left_world.normalized();
     const Eigen::Vector3d at = w.contact_world + Eigen::Vector3d(0, 0, 0.005);
     auto& rut = ruts_[i];
-    if (!rut.empty() && (0.5 * (rut.back().left + rut.back().right) - at).norm() < kStep) continue;
+    if (!rut.empty() && rut.back().shade >= 0.0 && (0.5 * (rut.back().left + rut.back().right) - at).norm() < kStep) continue;
     // Shade: a 10 cm rut is as dark as it gets.
     const float shade = static_cast<float>(std::clamp(0.25 + w.sinkage_m / 0.10, 0.25, 1.0));
     rut.push_back({at + side, at - side, shade});
@@ -294,6 +300,11 @@ void Renderer::draw_ruts() const {
     glBegin(GL_TRIANGLE_STRIP);
     glNormal3f(0, 0, 1);
     for (const RutPoint& p : rut) {
+      if (p.shade < 0.0f) {  // the wheel left the soil here: end this strip, start the next
+        glEnd();
+        glBegin(GL_TRIANGLE_STRIP);
+        continue;
+      }
       const float k = 1.0f - 0.6f * p.shade;
       glColor3f(0.35f * k, 0.26f * k, 0.17f * k);
       glVertex3d(p.left.x(), p.left.y(), p.left.z());

@@ -50,7 +50,7 @@ class Renderer {
   };
   struct RutPoint {
     Eigen::Vector3d left, right;  // the rut's two edges on the ground
-    float shade;                  // 0 light .. 1 dark (deep)
+    float shade;                  // 0 light .. 1 dark (deep); < 0 marks a break in the rut
   };
 
   void build_terrain(const sim::Terrain& terrain);

@@ -39,15 +39,36 @@ struct SoftSpoke {
   const SpokeTyre& t;
   const Soil& soil;
   const KinematicGradient& g;
-  double cos1 = 1.0, theta = 0.0, x_touch = 0.0, dy = 0.0;
+  double cos1 = 1.0, theta = 0.0, sin_t = 0.0, cos_t = 1.0, x_touch = 0.0, dy = 0.0;
   bool compacted = false;
   double z_compacted = 0.0;
   double z_guess = 0.0, lambda_guess = 0.0;
+  double cohesion_fraction = 1.0;  // of this spoke's strip on the soil, for the cohesion c CAH
+  double tan_phi = 0.0;            // tan(phi) of the soil, once a march
+
+  // The rear end of a rolling patch, theta2, lies between two spokes: where the undeflected tip
+  // meets the surface it runs on (the undisturbed ground, or the rut at Z_max, eq. 3.22). The
+  // frictional strength p tan(phi) CAH = f_g tan(phi) vanishes with the spoke force as a tip
+  // reaches theta2, but the cohesion c CAH does not: it holds the last tip, bent by K4 eta_x, with a
+  // load of up to 3 % of W that vanished at once when the tip left, so F_z(theta1) jumped and the
+  // load search could not meet the load on cohesive soil. Cohesion needs area in contact: the
+  // spoke's strip is taken as fully on the soil while the rear half of it, [theta - dtheta/2,
+  // theta], lies ahead of theta2, and its cohesive area falls linearly to 0 as theta2 crosses that
+  // half. F_z(theta1) is then continuous, and on cohesionless soil nothing changes.
+  double theta2 = 0.0;  // rear end of the surface the tips run on: -theta1, or the rut's (eq. 3.22)
+  void set_rear_end(double theta1) {
+    theta2 = compacted ? -std::acos(std::min(cos1 + z_compacted / t.radius_m, 1.0)) : -theta1;
+  }
+  void set_cohesion_fraction(bool rolling) {
+    cohesion_fraction = 1.0;
+    if (!rolling || theta >= 0.0) return;
+    cohesion_fraction = std::clamp(2.0 * (theta - theta2) / t.spacing_rad, 0.0, 1.0);
+  }
 
   void tip_angle(SpokeState& st, double eta) const {
     st.eta_x = eta;
-    st.sin_tip = std::sin(theta);
-    st.cos_tip = std::cos(theta);
+    st.sin_tip = sin_t;
+    st.cos_tip = cos_t;
   }
   double cah(const SpokeState& st) const {
     return t.width_m * t.radius_m * t.spacing_rad * st.cos_tip;  // CAH, the arc's horizontal projection
@@ -58,7 +79,8 @@ struct SoftSpoke {
     const double R = t.radius_m, k4 = t.circumferential_N_per_m;
     const double s = st.sin_tip, c = st.cos_tip, eta_in = st.eta_x;
     const double ky = t.lateral_stiffness(st.dr);
-    const double strength = shear_strength(soil, st.p) * cah(st);  // tau_max CAH of eq. 5.7 / 5.17
+    // tau_max CAH of eq. 5.7 / 5.17, with the cohesion acting on the part of the strip in contact.
+    const double strength = (shear_strength(soil, st.p) - (1.0 - cohesion_fraction) * soil.cohesion_Pa) * cah(st);
     const double eta_balance = st.fr * s / (k4 * c);  // eta_x at which K4 eta_x cos = f_r sin
     // Horizontal tip position (eq. 3.19) and its rate with eta_x; the spoke's horizontal force per
     // metre of horizontal tip movement is then K4.
@@ -79,8 +101,24 @@ struct SoftSpoke {
                               lambda_guess);
       st.ok = st.ok && st.shear.converged;
     }
-    st.eta_y = (ky > 0.0) ? st.shear.fy / ky : 0.0;  // eq. 5.12 / 5.19
     st.eta_x = st.shear.fx / (k4 * c) + eta_balance;  // eq. 5.11 / 5.18: K4 eta_x cos - f_r sin = f_sx
+    // Unilateral contact. Cohesion gives the soil strength c CAH even where the tip presses with no
+    // pressure, so near the ends of the patch (small f_r) the shear can bend the spoke so far that
+    // K4 eta_x sin(theta) outweighs f_r cos(theta): the vertical force of eq. 5.25 would turn
+    // negative, the soil holding the tip down in tension. It cannot: the tip then rests on the
+    // surface with no vertical force and slides over it, and the shear is what keeps f_z at zero,
+    // eta_x = -f_r cos / (K4 sin). That force lies on the same side of the balance as the Janosi
+    // force and is smaller (f_z is linear in eta_x and positive, f_r / cos, at eta_balance), so the
+    // shear keeps its direction and is scaled. Without this the per-spoke map has a jump where the
+    // tip lets go and no fixed point (docs, "Unilateral contact").
+    if (st.fr * c + k4 * st.eta_x * s < 0.0) {
+      const double eta_limit = -st.fr * c / (k4 * s);
+      const double scale = (eta_limit - eta_balance) / (st.eta_x - eta_balance);
+      st.shear.fx *= scale;
+      st.shear.fy *= scale;
+      st.eta_x = eta_limit;
+    }
+    st.eta_y = (ky > 0.0) ? st.shear.fy / ky : 0.0;  // eq. 5.12 / 5.19
   }
 
   SpokeState deformable(double eta) const {
@@ -90,12 +128,12 @@ struct SoftSpoke {
     const double s = st.sin_tip, c = st.cos_tip, area = cah(st);
     // Sinkage with the spoke undeflected radially; eq. 5.15 gives DR = (zg - Z) / cos(theta).
     const double zg = R * c - R * cos1;
-    // Out of contact the spoke is unloaded and springs back: eta_x = 0.
-    st.eta_x = 0.0;
-    if (zg <= 0.0) return st;
+    // Out of contact (the undeflected tip above the surface) the spoke is unloaded and springs back.
+    if (zg <= 0.0) {
+      st.eta_x = 0.0;
+      return st;
+    }
     const double carried_by_bending = k4 * eta * s;  // the eta_x K4 sin part of eq. 5.25
-    if (-t.radial_force(zg / c) * c - carried_by_bending >= 0.0) return st;  // tip not pressing
-    st.eta_x = eta;
     const double n = soil.sinkage_exponent;
     auto vertical = [&](double z) -> std::pair<double, double> {
       const double dr = (zg - z) / c;
@@ -106,10 +144,17 @@ struct SoftSpoke {
       const double dp = (z > 0.0) ? n * p / z : 1e300;
       return {value, dp * area + t.radial_slope(dr)};
     };
-    if (vertical(zg).first <= 0.0) {
+    if (vertical(0.0).first >= 0.0) {
+      st.z = 0.0;  // the spoke presses with no force: the tip rests on the surface (see shear())
+    } else if (vertical(zg).first <= 0.0) {
       st.z = zg;  // the soil carries less than the bending term even at DR = 0
     } else {
-      const RootResult r = newton_bracketed(vertical, 0.0, zg, std::clamp(z_guess, 0.0, zg), 1e-15 * zg, 200);
+      // No step tolerance: the residual test in vertical() ends the solve. On stiff clay (n = 0.13)
+      // Z is 1e-18 m, far below any fixed fraction of zg, and p ~ Z^n still depends on it. For
+      // n < 1 Newton overshoots below such a root, so bisection may have to halve zg down to it:
+      // 1100 steps reach the smallest normal double from 1 m.
+      const RootResult r = newton_bracketed(vertical, 0.0, zg, std::clamp(z_guess, 0.0, zg),
+                                            std::numeric_limits<double>::min(), 1100);
       st.z = r.x;
       st.ok = r.converged;
     }
@@ -130,16 +175,208 @@ struct SoftSpoke {
     st.z = z_compacted;
     st.dr = R - (R * cos1 + z_compacted) / c;  // eq. 5.23: the tip on the compacted surface
     st.fr = t.radial_force(st.dr);
-    st.normal = st.fr * c + k4 * eta * s;  // eq. 5.16: P_g A_c
-    if (st.dr <= 0.0 || st.normal <= 0.0) {
-      st.eta_x = 0.0;  // out of contact the spoke is unloaded and springs back
-      st.normal = 0.0;
+    if (st.dr <= 0.0) {
+      st.eta_x = 0.0;  // the tip has left the rut: unloaded, it springs back
       return st;
     }
+    // Eq. 5.16: P_g A_c. It is negative only while eta_x is away from its fixed point: shear()
+    // keeps the converged tip from pulling on the soil.
+    st.normal = std::max(st.fr * c + k4 * eta * s, 0.0);
     st.p = st.normal / cah(st);
     st.contact = true;
     shear(st);
     return st;
+  }
+
+  // Fast path for one spoke (rolling or static, not locked): Newton's method on the same
+  // equations as deformable() / compacted_region() + shear(), with the analytic Jacobian and the
+  // neighbouring spokes' solution as the start, instead of the nested fixed point. Since the tip's
+  // eta_x does not move it vertically (interpretation 3), the displacement shared by spoke and soil,
+  // d_x = x_touch - (R - DR) sin - f_r sin / K4, depends on eta_x only through DR; eliminating
+  // eta_x = (f_r sin + f_sx) / (K4 cos) leaves two equations (one in the compacted region):
+  //   R1 = T(p) (1 - e^(-j/K)) / j - lambda = 0          (eq. 5.7 with f_s = lambda j, 5.39)
+  //   R2 = p CAH - f_r / cos - f_sx tan = 0              (eq. 5.4 / 5.25: f_z = f_r / cos + f_sx tan)
+  // in u = ln Z and lambda = |f_s| / j. With p = k e^(n u), ln f_g is affine in u, so Newton's
+  // method is the same as on ln f_g, the ground force, which runs smoothly along the patch and over
+  // decades of soil stiffness (on stiff clay, n = 0.13, Z falls to 1e-18 m while f_g is a spoke's
+  // share of the load); and no power of Z is taken. In the compacted region Z is Z_max and
+  // p CAH = f_z (eq. 5.16), so only R1 remains, with T depending on lambda through p.
+  // A tip out of contact is returned as such. Returns false whenever a case needs the robust
+  // solve: the unilateral limit (f_z < 0), Z at either end of [0, zg], no shear displacement, or
+  // no convergence in 12 steps. `tolerance` is the relative residual accepted; below
+  // `last_step_residual` the last Newton step is taken to first order instead of evaluating again
+  // (see march()). On return u and lambda hold the solution, the next spoke's start.
+  bool fast_solve(SpokeState& st, double& u, double& lambda, double tolerance, double last_step_residual) const {
+    const double R = t.radius_m, k4 = t.circumferential_N_per_m, s = sin_t, c = cos_t, tan_t = s / c;
+    const double area = t.width_m * R * t.spacing_rad * c;  // CAH
+    const double n = soil.sinkage_exponent, K = soil.shear_deformation_modulus_m;
+    const double modulus = soil.cohesive_modulus / t.width_m + soil.frictional_modulus;  // eq. 5.3
+    const double cohesion_force = soil.cohesion_Pa * cohesion_fraction * area;
+    const double d_y = t.lateral ? dy : 0.0;
+    const double zg = R * c - R * cos1;
+    if (zg <= 0.0 && !compacted) {
+      st = SpokeState{};  // the undeflected tip above the ground: out of contact, unloaded
+      st.sin_tip = s;
+      st.cos_tip = c;
+      return true;
+    }
+    // Radial law (eq. 3.6 / 5.2) and lateral stiffness (eq. 5.10) with their DR-derivatives.
+    auto radial = [&](double dr, double& fr, double& dfr) {
+      if (t.linear_radial) {
+        fr = t.radial_linear_N_per_m * dr;
+        dfr = t.radial_linear_N_per_m;
+      } else {
+        const double em1 = std::expm1(-t.radial_shape_per_m * dr);
+        fr = -t.radial_force_max_N * em1;
+        dfr = t.radial_force_max_N * t.radial_shape_per_m * (1.0 + em1);
+      }
+    };
+    auto lateral = [&](double dr, double& ky, double& dky) {
+      ky = 0.0;
+      dky = 0.0;
+      if (!t.lateral) return;
+      const double q = t.lateral_softening * std::exp(t.lateral_softening_exponent * std::log(dr));
+      if (q >= 1.0) return;  // clamped at zero (lateral_stiffness)
+      ky = t.lateral_N_per_m * (1.0 - q);
+      dky = -t.lateral_N_per_m * t.lateral_softening_exponent * q / dr;
+    };
+    // The shear law's secant modulus S = (1 - e^(-j/K)) / j and dS/dj (series below j/K = 1e-4,
+    // as in split_janosi, where the closed form cancels).
+    auto secant = [&](double j, double& S, double& dS) {
+      const double r = j / K;
+      if (r < 1e-4) {
+        S = (1.0 - 0.5 * r) / K;
+        dS = -0.5 / (K * K);
+      } else {
+        const double m = -std::expm1(-r);
+        S = m / j;
+        dS = ((1.0 - m) / K - S) / j;
+      }
+    };
+    double z = 0.0, dr = 0.0, fr = 0.0, dfr = 0.0, ky = 0.0, dky = 0.0, dx = 0.0, p = 0.0;
+    double jx = 0.0, jy = 0.0;
+    if (compacted) {
+      z = z_compacted;
+      dr = R - (R * cos1 + z) / c;  // eq. 5.23
+      if (dr <= 0.0) {
+        st = SpokeState{};  // the tip has left the rut: out of contact, unloaded
+        st.sin_tip = s;
+        st.cos_tip = c;
+        st.z = z;
+        st.dr = dr;
+        return true;
+      }
+      radial(dr, fr, dfr);
+      lateral(dr, ky, dky);
+      dx = x_touch - (R - dr) * s - fr * s / k4;
+      if (dx == 0.0 && d_y == 0.0) return false;
+      for (int it = 0; it < 12; ++it) {
+        if (!(lambda > 0.0)) return false;
+        jx = k4 * dx / (k4 + lambda);
+        jy = ky > 0.0 ? ky * d_y / (ky + lambda) : 0.0;
+        const double j = std::sqrt(jx * jx + jy * jy);
+        const double djx = -jx / (k4 + lambda), djy = ky > 0.0 ? -jy / (ky + lambda) : 0.0;
+        const double dj = (jx * djx + jy * djy) / j;
+        const double normal = fr / c + lambda * jx * tan_t;  // eq. 5.16: p CAH = f_z
+        if (normal < 0.0) return false;
+        const double T = cohesion_force + tan_phi * normal;
+        double S, dS;
+        secant(j, S, dS);
+        const double r1 = T * S - lambda;
+        if (std::abs(r1) <= tolerance * (T * S + lambda)) {
+          p = normal / area;
+          break;
+        }
+        const double dT = tan_phi * tan_t * (jx + lambda * djx);
+        const double d1 = dT * S + T * dS * dj - 1.0;
+        double next = lambda - r1 / d1;
+        if (!(next > 0.0)) next = 0.5 * lambda;
+        lambda = next;
+        if (it == 11) return false;
+      }
+    } else {
+      // u = ln Z, so that f_g = k CAH e^(n u) (eq. 5.3 / 5.4) and ln f_g is affine in u.
+      double z_last = 0.5 * zg;
+      for (int it = 0;; ++it) {
+        if (it == 12 || !(lambda > 0.0) || !std::isfinite(u)) return false;
+        z = std::exp(u);
+        if (!(z < zg * (1.0 - 1e-12))) {  // Z must stay below zg: halve the way back
+          u = std::log(0.5 * (z_last + zg));
+          continue;
+        }
+        z_last = z;
+        p = modulus * std::exp(n * u);  // eq. 5.3
+        const double normal = p * area;
+        dr = (zg - z) / c;  // eq. 5.15
+        radial(dr, fr, dfr);
+        lateral(dr, ky, dky);
+        dx = x_touch - (R - dr) * s - fr * s / k4;
+        jx = k4 * dx / (k4 + lambda);
+        jy = ky > 0.0 ? ky * d_y / (ky + lambda) : 0.0;
+        const double j = std::sqrt(jx * jx + jy * jy);
+        if (j == 0.0) return false;
+        const double T = cohesion_force + tan_phi * normal;  // tau_max CAH, eq. 5.7
+        double S, dS;
+        secant(j, S, dS);
+        const double r1 = T * S - lambda;
+        const double fsx = lambda * jx;
+        const double r2 = normal - fr / c - fsx * tan_t;
+        const double residual =
+            std::max(std::abs(r1) / (T * S + lambda), std::abs(r2) / (normal + fr / c + std::abs(fsx * tan_t)));
+        if (residual <= tolerance) break;
+        // Jacobian in (u, lambda).
+        const double ddr = -z / c, dfr_u = dfr * ddr;
+        const double ddx = ddr * s - dfr_u * s / k4;
+        const double djx_u = k4 * ddx / (k4 + lambda), djx_l = -jx / (k4 + lambda);
+        const double djy_u = ky > 0.0 ? d_y * lambda * dky * ddr / ((ky + lambda) * (ky + lambda)) : 0.0;
+        const double djy_l = ky > 0.0 ? -jy / (ky + lambda) : 0.0;
+        const double dj_u = (jx * djx_u + jy * djy_u) / j, dj_l = (jx * djx_l + jy * djy_l) / j;
+        const double a11 = tan_phi * n * normal * S + T * dS * dj_u, a12 = T * dS * dj_l - 1.0;
+        const double a21 = n * normal - dfr_u / c - lambda * tan_t * djx_u;
+        const double a22 = -tan_t * (jx + lambda * djx_l);
+        const double det = a11 * a22 - a12 * a21;
+        if (!(det != 0.0)) return false;
+        double du = (-r1 * a22 + r2 * a12) / det;
+        const double dl = (-r2 * a11 + r1 * a21) / det;
+        if (residual <= last_step_residual && std::abs(n * du) < 0.01 && std::abs(dl) < 0.01 * lambda) {
+          // Close enough that this step's error, ~residual^2 (quadratic convergence; the observed
+          // constant is below 0.1), is within the tolerance: take it to first order in the state
+          // instead of evaluating again (f_g = e^u, Z, DR, f_r, K_y and j move linearly).
+          u += du;
+          lambda += dl;
+          p *= 1.0 + n * du;
+          z *= 1.0 + du;
+          dr += ddr * du;
+          fr += dfr_u * du;
+          ky += dky * ddr * du;
+          jx += djx_u * du + djx_l * dl;
+          jy += djy_u * du + djy_l * dl;
+          break;
+        }
+        // Safeguards: at most a factor e^2 in f_g per step, lambda positive (Z < zg: loop top).
+        u += std::clamp(du, -2.0 / n, 2.0 / n);
+        lambda = (lambda + dl > 0.0) ? lambda + dl : 0.5 * lambda;
+      }
+    }
+    const double fsx = lambda * jx;
+    if (fr / c + fsx * tan_t < 0.0) return false;  // the unilateral limit: robust path
+    st = SpokeState{};
+    st.contact = true;
+    st.sin_tip = s;
+    st.cos_tip = c;
+    st.z = z;
+    st.dr = dr;
+    st.fr = fr;
+    st.p = p;
+    st.normal = p * area;
+    st.shear.jx = jx;
+    st.shear.jy = jy;
+    st.shear.fx = fsx;
+    st.shear.fy = lambda * jy;
+    st.shear.lambda = lambda;
+    st.eta_x = (fr * s + fsx) / (k4 * c);  // eq. 5.11 / 5.18
+    st.eta_y = ky > 0.0 ? st.shear.fy / ky : 0.0;  // eq. 5.12 / 5.19
+    return true;
   }
 
   SpokeState solve(double eta_guess, bool& converged) const {
@@ -157,31 +394,138 @@ struct SoftSpoke {
   }
 };
 
+// Where the fast per-spoke Newton starts: the previous march's first spoke (u = ln Z, lambda),
+// carried from one entry-angle trial to the next. Plain doubles, on the caller's stack.
+struct MarchSeed {
+  bool valid = false;
+  double u = 0.0, lambda = 0.0;
+};
+
+// Relative residual at which the fast per-spoke Newton stops. Rolling: 1e-7 of the spoke's
+// forces, so the sums carry an error below 1e-7 W, 100 times below the 1e-5 W load tolerance, and
+// F_z(theta1) stays smooth to that level for the secant search; Newton's quadratic convergence
+// takes the extrapolated start (residual ~1e-3) there in two steps, where 1e-10 needs a third.
+// Static: 1e-13, because the static profile's two halves are solved independently and must mirror
+// each other to 1e-9 of the peak sinkage, and Z moves by 1/n times the pressure's relative error.
+constexpr double kRollingSpokeTolerance = 1e-7;
+// Below this residual (rolling) the last Newton step is taken to first order: its error is about
+// 0.1 residual^2 (the constant seen on every shipped soil), below 1e-8 here, well inside the
+// tolerance above; it saves the second evaluation that the extrapolated start would need.
+constexpr double kRollingLastStepResidual = 3e-4;
+constexpr double kStaticSpokeTolerance = 1e-13;
+
 Sums march(const SpokeTyre& t, const Soil& soil, double theta1, const KinematicGradient& g, bool is_static,
-           std::vector<SpokeSample>* profile) {
+           std::vector<SpokeSample>* profile, MarchSeed* seed = nullptr, double coarse = 1.0) {
   Sums sums;
   const double R = t.radius_m, dth = t.spacing_rad, cos1 = std::cos(theta1), sin1 = std::sin(theta1);
   const double k4 = t.circumferential_N_per_m;
   const double first = is_static ? (std::floor(theta1 / dth - 0.5) + 0.5) * dth : theta1 - 0.5 * dth;
   SoftSpoke sp{t, soil, g};
   sp.cos1 = cos1;
+  sp.tan_phi = std::tan(soil.friction_angle_rad);
+  sp.set_rear_end(theta1);
   double eta_guess = 0.0;
+  const bool fast = !g.locked;  // a locked wheel slides everywhere: no shear split to solve
+  // `coarse` >= 1 loosens both for an entry-angle trial far from the load (see the search).
+  const double tolerance = is_static ? kStaticSpokeTolerance : kRollingSpokeTolerance * coarse;
+  const double last_step = is_static ? 0.0 : kRollingLastStepResidual * std::sqrt(coarse);
+  double u_solved = 0.0;  // ln Z of the last spoke the fast path solved, deformable region
+  // Last three converged spokes, for a quadratic extrapolation of the next one's (u, lambda).
+  double u1 = 0.0, u2 = 0.0, u3 = 0.0, l1 = 0.0, l2 = 0.0, l3 = 0.0, dr1 = 0.0, dr2 = 0.0, dr3 = 0.0, z1 = 0.0;
+  int n_u = 0, n_l = 0;
+  // Spoke angles by rotation (sin, cos of theta - dtheta from those of theta): 4 multiplications
+  // instead of a sincos a spoke; the rounding grows by ~1e-16 a spoke, 1e-14 over a patch.
+  const double sin_d = std::sin(dth), cos_d = std::cos(dth);
+  double sin_th = std::sin(first), cos_th = std::cos(first);
   for (int i = 0; i < kMaxSpokesInContact; ++i) {
     const double th = first - i * dth;
     if (th <= -M_PI / 2.0) break;
+    if (i > 0) {
+      const double s_next = sin_th * cos_d - cos_th * sin_d;
+      cos_th = cos_th * cos_d + sin_th * sin_d;
+      sin_th = s_next;
+    }
     sp.theta = th;
+    sp.sin_t = sin_th;
+    sp.cos_t = cos_th;
     const double arc = R * (theta1 - th);  // tread travelled since entry, x of eq. 5.35-5.38
-    sp.x_touch = is_static ? R * std::sin(th) : R * sin1 - arc * (1.0 - g.gx);
+    sp.x_touch = is_static ? R * sin_th : R * sin1 - arc * (1.0 - g.gx);
     sp.dy = is_static ? 0.0 : g.gy * arc;  // eq. 5.36 / 5.38
     bool converged = true;
-    SpokeState st = sp.solve(eta_guess, converged);
+    sp.set_cohesion_fraction(!is_static);
+    SpokeState st;
+    u_solved = std::numeric_limits<double>::quiet_NaN();
+    // The fast path's start: extrapolated from the last three spokes, or the previous march's first
+    // spoke, or (first spoke, cold) the vertical balance without shear, lambda at its j -> 0 limit.
+    auto fast_spoke = [&]() {
+      if (!fast) return false;
+      double u, lambda;
+      if (!sp.compacted && n_u == 0) {
+        if (seed && seed->valid) {
+          u = seed->u;
+          lambda = seed->lambda;
+        } else {
+          const double c = cos_th, zg = R * c - R * cos1, area = t.width_m * R * dth * c;
+          if (zg <= 0.0) return sp.fast_solve(st, u1, l1, tolerance, last_step);  // out of contact
+          const double modulus = soil.cohesive_modulus / t.width_m + soil.frictional_modulus;
+          const double z = std::min(std::pow(t.radial_force(zg / c) / (c * modulus * area), 1.0 / soil.sinkage_exponent),
+                                    0.5 * zg);
+          u = std::log(z);
+          const double strength = (shear_strength(soil, modulus * std::pow(z, soil.sinkage_exponent)) -
+                                   (1.0 - sp.cohesion_fraction) * soil.cohesion_Pa) * area;
+          lambda = 0.99 * strength / soil.shear_deformation_modulus_m;
+        }
+      } else {
+        auto extrapolate = [](int count, double y1, double y2, double y3) {
+          return count >= 3 ? 3.0 * (y1 - y2) + y3 : count == 2 ? 2.0 * y1 - y2 : y1;
+        };
+        u = extrapolate(n_u, u1, u2, u3);
+        lambda = extrapolate(n_l, l1, l2, l3);
+        if (!(lambda > 0.0)) lambda = l1;
+        if (!sp.compacted && n_u >= 2 && dr1 < z1) {
+          // A tyre stiffer than the soil: Z is nearly zg and f_g hangs on the small DR, which is
+          // what runs smoothly along the patch. Extrapolate DR and take f_g from Z = zg - DR cos.
+          const double c = cos_th, z = R * c - R * cos1 - extrapolate(n_u, dr1, dr2, dr3) * c;
+          if (z > 0.0) u = std::log(z);
+        }
+      }
+      if (!sp.fast_solve(st, u, lambda, tolerance, last_step)) return false;
+      if (!sp.compacted) u_solved = u;
+      return true;
+    };
+    if (!fast_spoke()) st = sp.solve(eta_guess, converged);
     if (!sp.compacted && !is_static && st.contact && st.z < sums.z_max) {
       // Past the deepest point the soil is unloaded and, with no elastic recovery, stays at Z_max
       // (section 3.3): the compacted region of eq. 5.16-5.23 begins at this spoke. Its rear end is
       // where the tip leaves that surface, theta2 of eq. 3.22 for an undeflected spoke.
       sp.compacted = true;
       sp.z_compacted = sums.z_max;
-      st = sp.solve(eta_guess, converged);
+      sp.set_rear_end(theta1);
+      sp.set_cohesion_fraction(true);
+      if (!fast_spoke()) st = sp.solve(eta_guess, converged);
+    }
+    if (st.contact) {
+      if (!sp.compacted && st.z > 0.0) {
+        if (seed && n_u == 0) {
+          seed->valid = true;
+          seed->u = std::isfinite(u_solved) ? u_solved : std::log(st.z);
+          seed->lambda = st.shear.lambda;
+        }
+        u3 = u2;
+        u2 = u1;
+        u1 = std::isfinite(u_solved) ? u_solved : std::log(st.z);
+        dr3 = dr2;
+        dr2 = dr1;
+        dr1 = st.dr;
+        z1 = st.z;
+        ++n_u;
+      }
+      if (st.shear.lambda > 0.0 && std::isfinite(st.shear.lambda)) {
+        l3 = l2;
+        l2 = l1;
+        l1 = st.shear.lambda;
+        ++n_l;
+      }
     }
     if (!converged) sums.ok = false;
     if (!st.contact) {
@@ -235,10 +579,15 @@ TyreForces soft_soil_spoke_forces(const SpokeTyre& t, const Soil& soil, const Op
   const double load = op.load_N;
   const KinematicGradient g = is_static ? KinematicGradient{} : kinematic_gradient(op.slip, op.slip_angle_rad);
   Sums sums;
+  MarchSeed seed;
+  double coarse = 1.0;  // spoke tolerance factor of the next trial (1: full accuracy)
   auto h = [&](double theta1) {
-    sums = march(t, soil, theta1, g, is_static, nullptr);
+    sums = march(t, soil, theta1, g, is_static, nullptr, &seed, coarse);
     const double r = sums.fz - load;
-    return (std::abs(r) <= kLoadTolerance * load) ? 0.0 : r;
+    // A loosened trial carries an F_z error up to coarse x 1e-7 W: it may end the search only if
+    // that is within a tenth of the load tolerance.
+    const bool exact_enough = coarse * kRollingSpokeTolerance <= 0.1 * kLoadTolerance;
+    return (exact_enough && std::abs(r) <= kLoadTolerance * load) ? 0.0 : r;
   };
   // Fz grows about as theta1^(2n+1) for a rigid wheel in Bekker soil: the second guess.
   const double exponent = 1.0 / (2.0 * soil.sinkage_exponent + 1.0);
@@ -246,8 +595,28 @@ TyreForces soft_soil_spoke_forces(const SpokeTyre& t, const Soil& soil, const Op
     const double fz = f0 + load;
     return fz > 0.0 ? x0 * std::pow(load / fz, exponent) : 2.0 * x0;
   };
+  // The entry angle is found by secant steps on ln F_z(ln theta1), which that power law makes
+  // nearly straight: from a good first point they meet the load tolerance in two to four marches.
+  // The first point is the previous call's entry angle moved along its slope by the change of load
+  // (WarmStart), or else the Bekker rigid-wheel sinkage plus the spoke deflection. Should a step
+  // leave [1e-6, 80 deg] or F_z stop rising with theta1, the bracketing search below takes over
+  // from the best point so far (and reports a load out of reach as no_bracket).
+  const bool warm_ok = warm && warm->valid && warm->entry_angle_rad > 0.0 && warm->load_N > 0.0 &&
+                       warm->load_slope > 0.0;
   double guess;
-  if (warm && warm->valid && warm->entry_angle_rad > 0.0) {
+  // Warm, ln theta1 is predicted to first order in ln W (the stored slope) and in s and alpha
+  // (gradients learnt from the previous steps, below), so that a vehicle step meets the load in one
+  // march: the change of slip alone moves F_z at a fixed entry angle by about the load tolerance.
+  const double d_slip = warm_ok ? op.slip - warm->slip : 0.0;
+  const double d_alpha = warm_ok ? op.slip_angle_rad - warm->slip_angle_rad : 0.0;
+  const bool small_step = std::abs(d_slip) <= 0.05 && std::abs(d_alpha) <= 0.05;
+  double predicted_by_load = 0.0;
+  if (warm_ok) {
+    predicted_by_load = std::log(load / warm->load_N) / warm->load_slope;
+    double predicted = predicted_by_load;
+    if (small_step) predicted += warm->entry_angle_per_slip * d_slip + warm->entry_angle_per_slip_angle * d_alpha;
+    guess = warm->entry_angle_rad * std::exp(std::clamp(predicted, -0.5, 0.5));
+  } else if (warm && warm->valid && warm->entry_angle_rad > 0.0) {
     guess = warm->entry_angle_rad;
   } else {
     // Rigid-wheel sinkage (Bekker): z0 = [3W / ((3 - n)(k_c + b k_phi) sqrt(D))]^(2/(2n+1)),
@@ -257,10 +626,53 @@ TyreForces soft_soil_spoke_forces(const SpokeTyre& t, const Soil& soil, const Op
     const double z0 = std::pow(3.0 * load / ((3.0 - n) * k * std::sqrt(2.0 * t.radius_m)), 2.0 / (2.0 * n + 1.0));
     guess = entry_angle_guess(t.radius_m, z0 + rigid_plane_deflection_guess(t, load));
   }
-  const RootResult r = solve_bracketed_secant(h, guess, next, 1e-6, kMaxEntryAngle, 1e-13, 80);
+  guess = std::clamp(guess, 1e-6, kMaxEntryAngle);
+  RootResult r{guess, 0, false};
+  double slope = warm_ok ? warm->load_slope : 1.0 / exponent;  // d ln F_z / d ln theta1
+  {
+    double x0 = std::log(guess), y0 = 0.0;
+    // Cold, the first trial is some per cent off the load (Bekker's rigid-wheel estimate): 1e-4
+    // of the spoke forces is enough for it.
+    coarse = warm_ok ? 1.0 : 1e3;
+    const double f0 = h(guess);
+    ++r.iterations;
+    if (f0 == 0.0) {
+      r.converged = true;
+    } else if (f0 + load > 0.0) {
+      y0 = std::log((f0 + load) / load);
+      for (int k = 0; k < 8; ++k) {
+        const double x1 = x0 - y0 / slope;
+        if (!(x1 > std::log(1e-6) && x1 < std::log(kMaxEntryAngle))) break;
+        // A trial expected to land far from the load needs F_z to a fraction of that distance
+        // only: after a load error above 3e-3, loosen the spoke tolerance to 1 % of it (at most
+        // 1e-3, a factor 1e4). Closer in, the next trial may meet the load, so it is exact.
+        coarse = std::abs(y0) > 3e-3 ? std::clamp(0.01 * std::abs(y0) / kRollingSpokeTolerance, 1.0, 1e4) : 1.0;
+        const double f1 = h(std::exp(x1));
+        ++r.iterations;
+        r.x = std::exp(x1);
+        if (f1 == 0.0) {
+          r.converged = true;
+          break;
+        }
+        if (!(f1 + load > 0.0)) break;
+        const double y1 = std::log((f1 + load) / load);
+        const double secant_slope = (y1 - y0) / (x1 - x0);
+        if (!(secant_slope > 0.0)) break;  // F_z not rising: leave it to the bracketing search
+        slope = secant_slope;
+        x0 = x1;
+        y0 = y1;
+      }
+    }
+    if (!r.converged) {
+      coarse = 1.0;
+      const int used = r.iterations;
+      r = solve_bracketed_secant(h, std::exp(x0), next, 1e-6, kMaxEntryAngle, 1e-13, 80);
+      r.iterations += used;
+    }
+  }
   if (profile) {
     profile->clear();
-    sums = march(t, soil, r.x, g, is_static, profile);
+    sums = march(t, soil, r.x, g, is_static, profile, &seed);
   }
   TyreForces out;
   // The search stops on the load tolerance (1e-5); a result within 1e-3 of the load is accepted.
@@ -285,10 +697,32 @@ TyreForces soft_soil_spoke_forces(const SpokeTyre& t, const Soil& soil, const Op
   out.rolling_resistance_N = sums.rr;
   out.sinkage_m = sums.z_max;
   out.contact_length_m = sums.spokes > 0 ? sums.x_front - sums.x_rear + t.radius_m * t.spacing_rad : 0.0;
+  out.contact_offset_m = x_centre;  // where the vehicle applies Fx, Fy and Mz (docs, interpretation 6)
   if (warm) {
+    // Secant (Broyden) update of d ln theta1 / ds and / d alpha from this step: the part of the
+    // change of ln theta1 that the load does not explain, spread along (ds, d alpha). Large steps
+    // (a new manoeuvre, a cold start) reset them.
+    double per_slip = 0.0, per_alpha = 0.0;
+    if (warm_ok && small_step && r.x > 0.0) {
+      per_slip = warm->entry_angle_per_slip;
+      per_alpha = warm->entry_angle_per_slip_angle;
+      const double norm2 = d_slip * d_slip + d_alpha * d_alpha;
+      if (norm2 > 0.0) {
+        const double miss = std::log(r.x / warm->entry_angle_rad) - predicted_by_load - per_slip * d_slip -
+                            per_alpha * d_alpha;
+        per_slip += miss * d_slip / norm2;
+        per_alpha += miss * d_alpha / norm2;
+      }
+    }
     warm->valid = true;
     warm->entry_angle_rad = r.x;
     warm->sinkage_m = sums.z_max;
+    warm->load_N = sums.fz;
+    warm->load_slope = slope;
+    warm->slip = op.slip;
+    warm->slip_angle_rad = op.slip_angle_rad;
+    warm->entry_angle_per_slip = per_slip;
+    warm->entry_angle_per_slip_angle = per_alpha;
   }
   return out;
 }
@@ -303,7 +737,7 @@ void require(bool ok, const char* field, double value, const char* rule) {
                                 rule);
 }
 
-constexpr int kQuantities = 7;  // Fx, Fy, Mz, rolling resistance, sinkage, contact length, status
+constexpr int kQuantities = 8;  // Fx, Fy, Mz, rolling resistance, sinkage, contact length, offset, status
 
 // Weights of the four nodes around x for a cubic Hermite interpolant whose node slopes are the
 // three-point (non-uniform) finite differences; one-sided at the ends. idx receives node indices.
@@ -447,7 +881,8 @@ void SpokeModel::build_table() {
         q[3] = f.rolling_resistance_N.value_or(0.0);
         q[4] = f.sinkage_m.value_or(0.0);
         q[5] = f.contact_length_m.value_or(0.0);
-        q[6] = static_cast<double>(static_cast<int>(f.status));
+        q[6] = f.contact_offset_m.value_or(0.0);
+        q[7] = static_cast<double>(static_cast<int>(f.status));
       }
     }
   }
@@ -484,6 +919,7 @@ TyreForces SpokeModel::evaluate_table(const OperatingPoint& op) const {
   out.rolling_resistance_N = acc[3];
   out.sinkage_m = acc[4];
   out.contact_length_m = acc[5];
+  out.contact_offset_m = acc[6];  // even in alpha, like the contact length
   out.status = static_cast<SolveStatus>(static_cast<int>(worst));
   return out;
 }

@@ -70,7 +70,7 @@ class SpokeModel final : public TyreModel {
   Soil soil_;
   SpokeTyre tyre_;
   // The map: node coordinates and, per node, Fx, Fy, Mz, rolling resistance, sinkage, contact
-  // length (in that order), stored [load][slip angle][slip][quantity].
+  // length, contact offset and status (in that order), stored [load][slip angle][slip][quantity].
   std::vector<double> slip_nodes_, angle_nodes_, load_nodes_, table_;
 };
 

@@ -262,10 +262,12 @@ TyreForces solve(const SpokeTyre& t, double mu, double load, const KinematicGrad
   out.rolling_resistance_N = sums.rr;
   out.sinkage_m = 0.0;
   out.contact_length_m = sums.spokes > 0 ? sums.x_front - sums.x_rear + t.radius_m * t.spacing_rad : 0.0;
+  out.contact_offset_m = x_centre;  // where the vehicle applies Fx, Fy and Mz (docs, interpretation 6)
   if (warm) {
     warm->valid = true;
     warm->entry_angle_rad = r.x;
     warm->sinkage_m = 0.0;
+    warm->load_slope = 0.0;  // the soft-soil search's predictor (spoke.cpp) is not kept here
   }
   return out;
 }

@@ -58,6 +58,13 @@ struct WarmStart {
   bool valid = false;
   double entry_angle_rad = 0.0;
   double sinkage_m = 0.0;
+  // Spoke models: the point solved and the entry angle's sensitivities, for the next first guess.
+  double load_N = 0.0;                      // vertical load of that solution
+  double load_slope = 0.0;                  // d ln(Fz) / d ln(entry angle) there; 0 = unknown
+  double slip = 0.0;                        // s of that solution
+  double slip_angle_rad = 0.0;              // alpha of that solution
+  double entry_angle_per_slip = 0.0;        // d ln(entry angle) / ds, learnt from previous steps
+  double entry_angle_per_slip_angle = 0.0;  // d ln(entry angle) / d alpha, 1/rad, likewise
 };
 
 class TyreModel {

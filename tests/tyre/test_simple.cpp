@@ -151,5 +151,31 @@ TEST(SimpleHard, HardSurfaceNoSinkageFrictionBound) {
   }
 }
 
+// The contact centre (the middle of the contact line, docs interpretation 6) lies ahead of the
+// point below the wheel centre on soft soil, by contact_offset_m; the wheel centre is therefore at
+// -contact_offset_m in the profile's frame, whichever sample it is recovered from. On a hard
+// surface the static tyre is symmetric and the offset is 0.
+TEST(SimpleContactOffset, RecoveredFromEverySampleAndZeroForStaticTyreOnHardSurface) {
+  for (double slip : {-0.5, 0.0, 0.3}) {
+    std::vector<SpokeSample> p;
+    const TyreForces f = model().evaluate_profile(rolling(slip), p);
+    ASSERT_EQ(f.status, SolveStatus::ok);
+    ASSERT_TRUE(f.contact_offset_m.has_value());
+    for (size_t i = 0; i < p.size(); ++i) {
+      std::vector<SpokeSample> one(p.begin() + i, p.begin() + i + 1);
+      // Both sides are sums of terms of 0.1-0.2 m: equal to rounding, 1e-12 m.
+      EXPECT_NEAR(-wheel_centre_x(one, 0.42), *f.contact_offset_m, 1e-12) << "slip " << slip << " spoke " << i;
+    }
+    EXPECT_GT(*f.contact_offset_m, 0.02) << "slip " << slip;  // the soft patch reaches forward
+  }
+  Soil hard;
+  hard.is_hard = true;
+  hard.friction_coefficient = 0.8;
+  std::vector<SpokeSample> p;
+  const TyreForces f = model(hard).evaluate_static_profile(5.2e3, p);
+  ASSERT_EQ(f.status, SolveStatus::ok);
+  EXPECT_NEAR(*f.contact_offset_m, 0.0, 1e-15);  // mirror spokes: 0 to the rounding of the tips
+}
+
 }  // namespace
 }  // namespace offroad::tyre

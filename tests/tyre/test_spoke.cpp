@@ -357,6 +357,51 @@ TEST(SpokeTable, TabulatedWithinOnePercentOfPeakForce) {
   std::printf("tabulated: worst |dFx| %.4f and |dFy| %.4f of the peak force\n", worst_fx, worst_fy);
 }
 
+// Interpretation 6 (docs): Mz and SpokeSample::x_m refer to the contact centre, the middle of the
+// contact line, and contact_offset_m says how far that lies ahead of the point below the wheel
+// centre. A tip is (R - DR) sin(theta) + eta_x cos(theta) ahead of the wheel centre and x_m ahead of
+// the contact centre, so their difference is the offset, for every sample. The moment about the
+// point below the hub, which a vehicle applying the forces there needs, is then Mz + Fy x_c. On
+// Table 4.1 soil the patch reaches far forward (front tip 0.23 m ahead, rear tip 0.02 m behind), so
+// the offset is about 0.1 m; on a hard surface the static tyre is symmetric and the offset is 0.
+TEST(SpokeContactOffset, RecoveredFromEverySampleAndAheadOnSoftSoil) {
+  const SpokeModel m = model();
+  const double R = m.tyre().radius_m;
+  for (double s : {-0.3, 0.1, 0.5}) {
+    for (double a : {0.0, 10.0}) {
+      std::vector<SpokeSample> p;
+      const TyreForces f = m.evaluate_profile(point(s, a), p);
+      ASSERT_EQ(f.status, SolveStatus::ok);
+      ASSERT_TRUE(f.contact_offset_m.has_value());
+      const double xc = *f.contact_offset_m;
+      double x_min = 1e300, x_max = -1e300, mz_below_hub = 0.0;
+      for (const SpokeSample& q : p) {
+        const double tip = (R - q.radial_deflection_m) * std::sin(q.theta_rad) + q.eta_x_m * std::cos(q.theta_rad);
+        // Both sides are the same sum of terms of 0.1-0.2 m: equal to rounding, 1e-12 m.
+        EXPECT_NEAR(tip - q.x_m, xc, 1e-12) << "s " << s << " a " << a << " theta " << q.theta_rad;
+        x_min = std::min(x_min, q.x_m);
+        x_max = std::max(x_max, q.x_m);
+        mz_below_hub += tip * q.fy_N - q.eta_y_m * q.fx_N;
+      }
+      EXPECT_NEAR(0.5 * (x_min + x_max), 0.0, 1e-12);  // x_m is measured from the middle of the line
+      // Sums of 30-40 spoke moments of up to 100 N m each: 1e-9 N m of rounding.
+      EXPECT_NEAR(mz_below_hub, *f.mz_Nm + *f.fy_N * xc, 1e-9) << "s " << s << " a " << a;
+      EXPECT_GT(xc, 0.05) << "s " << s << " a " << a;
+      EXPECT_LT(xc, 0.15) << "s " << s << " a " << a;
+      // evaluate() reports the same offset as the profile (both stop on the same load tolerance).
+      EXPECT_NEAR(*m.evaluate(point(s, a)).contact_offset_m, xc, 1e-4);
+    }
+  }
+  const SpokeModel hard = model(hard_surface(0.8));
+  for (double load : {2e3, 5.2e3, 12e3}) {
+    std::vector<SpokeSample> p;
+    const TyreForces f = hard.evaluate_static_profile(load, p);
+    ASSERT_EQ(f.status, SolveStatus::ok);
+    // Mirror spokes at +-(k + 1/2) dtheta: the offset is 0 to the rounding of the tip positions.
+    EXPECT_NEAR(*f.contact_offset_m, 0.0, 1e-15) << "load " << load;
+  }
+}
+
 TEST(SpokeParams, InvalidParameterThrowsNamingField) {
   SpokeParams p;
   p.stiffness.radial_force_max_N = -1.0;

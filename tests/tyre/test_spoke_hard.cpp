@@ -85,5 +85,28 @@ TEST(SpokeHardRolling, LateralForceRisesAndSaturatesBelowFriction) {
   EXPECT_LT(fy[29] - fy[19], fy[9] - fy[0]);
 }
 
+// Contact offset (docs, interpretation 6): 0 for the static tyre by symmetry; rolling, the tip
+// position ahead of the wheel centre less x_m gives it back for every sample.
+TEST(SpokeHardContactOffset, ZeroWhenStaticAndRecoveredFromProfileWhenRolling) {
+  const SpokeTyre t;
+  for (double load : {1e3, 5.2e3, 15e3}) {
+    const TyreForces f = hard_surface_spoke_static(t, 0.8, load);
+    ASSERT_EQ(f.status, SolveStatus::ok);
+    EXPECT_NEAR(*f.contact_offset_m, 0.0, 1e-15) << "load " << load;  // mirror spokes, rounding only
+  }
+  for (double s : {-0.3, 0.0, 0.2}) {
+    std::vector<SpokeSample> p;
+    const TyreForces f = hard_surface_spoke_forces(t, 0.8, point(s, 5.0), nullptr, &p);
+    ASSERT_EQ(f.status, SolveStatus::ok);
+    for (const SpokeSample& q : p) {
+      const double tip =
+          (t.radius_m - q.radial_deflection_m) * std::sin(q.theta_rad) + q.eta_x_m * std::cos(q.theta_rad);
+      EXPECT_NEAR(tip - q.x_m, *f.contact_offset_m, 1e-12);  // the same sums: rounding, 1e-12 m
+    }
+    // The stiff spokes deflect ~2 mm: the patch is nearly symmetric about the hub, within 1 cm.
+    EXPECT_LT(std::abs(*f.contact_offset_m), 0.01) << "s " << s;
+  }
+}
+
 }  // namespace
 }  // namespace offroad::tyre
