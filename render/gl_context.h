@@ -44,7 +44,7 @@ class OffscreenContext {
   void* context_ = nullptr;             // OSMesaContext
   std::vector<std::uint8_t> backing_;   // OSMesa's own colour buffer (RGBA), the resolve target
   unsigned msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
-  unsigned resolve_fbo_ = 0, resolve_colour_ = 0;
+  unsigned resolve_fbo_ = 0, resolve_colour_ = 0, resolve_program_ = 0;
   std::vector<std::uint8_t> rgba_;      // scratch for glReadPixels
 };
 

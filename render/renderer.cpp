@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -34,6 +35,47 @@ void add_vertex(std::vector<float>& p, std::vector<float>& n, std::vector<float>
   p.insert(p.end(), {float(at.x()), float(at.y()), float(at.z())});
   n.insert(n.end(), {float(normal.x()), float(normal.y()), float(normal.z())});
   c.insert(c.end(), {colour.r, colour.g, colour.b});
+}
+
+// Ear clipping of a simple polygon (either winding): index triples into `poly`.
+std::vector<std::array<unsigned, 3>> triangulate(const std::vector<Eigen::Vector2d>& poly) {
+  std::vector<std::array<unsigned, 3>> out;
+  std::vector<unsigned> left(poly.size());
+  for (unsigned i = 0; i < poly.size(); ++i) left[i] = i;
+  double area = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const auto& a = poly[i];
+    const auto& b = poly[(i + 1) % poly.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  const double orientation = area >= 0.0 ? 1.0 : -1.0;
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  while (left.size() > 3) {
+    bool clipped = false;
+    for (std::size_t k = 0; k < left.size(); ++k) {
+      const unsigned ia = left[(k + left.size() - 1) % left.size()], ib = left[k], ic = left[(k + 1) % left.size()];
+      if (orientation * cross(poly[ia], poly[ib], poly[ic]) <= 0.0) continue;  // reflex corner
+      bool empty = true;
+      for (unsigned j : left) {
+        if (j == ia || j == ib || j == ic) continue;
+        if (orientation * cross(poly[ia], poly[ib], poly[j]) >= 0.0 && orientation * cross(poly[ib], poly[ic], poly[j]) >= 0.0 &&
+            orientation * cross(poly[ic], poly[ia], poly[j]) >= 0.0) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      out.push_back({ia, ib, ic});
+      left.erase(left.begin() + static_cast<long>(k));
+      clipped = true;
+      break;
+    }
+    if (!clipped) break;  // degenerate polygon: what is left is not drawn
+  }
+  if (left.size() == 3) out.push_back({left[0], left[1], left[2]});
+  return out;
 }
 
 }  // namespace
@@ -195,6 +237,7 @@ Renderer::Renderer(const sim::Terrain& terrain, RenderSettings settings)
   build_terrain(terrain);
   upload(terrain_);
   upload(apron_);
+  if (!zones_.indices.empty()) upload(zones_);
   parts_->implement.box(Eigen::Vector3d(-1.8, -1.1, -0.6), Eigen::Vector3d(-0.3, 1.1, 0.1), {0.15f, 0.35f, 0.65f});
 }
 
@@ -220,22 +263,48 @@ void Renderer::build_terrain(const sim::Terrain& terrain) {
       }
     }
   };
-  fill(terrain_, e.x_min_m, e.x_max_m, e.y_min_m, e.y_max_m, nx, ny, 0.0, true);
+  const bool planar = terrain.shape() != sim::Terrain::Shape::heightfield;
+  if (planar) {
+    // A plane is exact in two triangles; the soil zones are drawn over it as polygons of their
+    // own, so their edges are sharp and the mesh stays tiny (llvmpipe's cost is per vertex).
+    fill(terrain_, e.x_min_m, e.x_max_m, e.y_min_m, e.y_max_m, 2, 2, 0.0, false);
+    const int base = terrain.zones().default_soil();
+    const Rgb c = soil_colour(terrain.soils()[base], base);
+    for (std::size_t i = 0; i < terrain_.colours.size(); i += 3) {
+      terrain_.colours[i] = c.r;
+      terrain_.colours[i + 1] = c.g;
+      terrain_.colours[i + 2] = c.b;
+    }
+    for (const sim::SoilZone& z : terrain.zones().zones()) {
+      const Rgb zc = soil_colour(terrain.soils()[z.soil], z.soil);
+      const unsigned first = static_cast<unsigned>(zones_.positions.size() / 3);
+      for (const Eigen::Vector2d& v : z.polygon) {
+        const sim::GroundPoint g = terrain.query(v.x(), v.y());
+        add_vertex(zones_.positions, zones_.normals, zones_.colours, Eigen::Vector3d(v.x(), v.y(), g.height_m),
+                   g.normal_world, zc);
+      }
+      for (const auto& [a, b, c3] : triangulate(z.polygon)) zones_.indices.insert(zones_.indices.end(), {first + a, first + b, first + c3});
+    }
+  } else {
+    fill(terrain_, e.x_min_m, e.x_max_m, e.y_min_m, e.y_max_m, nx, ny, 0.0, true);
+  }
   // The apron reaches 3 km out; 2 cm lower than the detailed mesh so that the latter wins where both lie.
   const double cx = 0.5 * (e.x_min_m + e.x_max_m), cy = 0.5 * (e.y_min_m + e.y_max_m);
   fill(apron_, cx - 3000.0, cx + 3000.0, cy - 3000.0, cy + 3000.0, 61, 61, 0.02, false);
-  // Ground grid every 5 m, 1 cm above the ground, so that motion and slope are visible.
+  // Ground grid every 5 m, 1 cm above the ground, so that motion and slope are visible. On a plane
+  // a grid line is straight: its two ends are enough.
   constexpr double kGrid = 5.0;
+  const double along = planar ? std::max(e.x_max_m - e.x_min_m, e.y_max_m - e.y_min_m) : e.spacing_m;
   for (double x = std::ceil(e.x_min_m / kGrid) * kGrid; x <= e.x_max_m; x += kGrid) {
-    for (double y = e.y_min_m; y + e.spacing_m <= e.y_max_m + 1e-9; y += e.spacing_m) {
-      for (double yy : {y, y + e.spacing_m}) {
+    for (double y = e.y_min_m; y < e.y_max_m - 1e-9; y += along) {
+      for (double yy : {y, std::min(y + along, e.y_max_m)}) {
         grid_lines_.insert(grid_lines_.end(), {float(x), float(yy), float(terrain.query(x, yy).height_m + 0.01)});
       }
     }
   }
   for (double y = std::ceil(e.y_min_m / kGrid) * kGrid; y <= e.y_max_m; y += kGrid) {
-    for (double x = e.x_min_m; x + e.spacing_m <= e.x_max_m + 1e-9; x += e.spacing_m) {
-      for (double xx : {x, x + e.spacing_m}) {
+    for (double x = e.x_min_m; x < e.x_max_m - 1e-9; x += along) {
+      for (double xx : {x, std::min(x + along, e.x_max_m)}) {
         grid_lines_.insert(grid_lines_.end(), {float(xx), float(y), float(terrain.query(xx, y).height_m + 0.01)});
       }
     }
@@ -504,6 +573,13 @@ void Renderer::render(const SceneView& scene, const Camera& camera, Frame& out) 
   glEnableClientState(GL_COLOR_ARRAY);
   draw_mesh(apron_);
   draw_mesh(terrain_);
+  if (!zones_.indices.empty()) {
+    // Zones lie in the plane of the ground: pulled towards the camera in depth so that they win.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.0f, -2.0f);
+    draw_mesh(zones_);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
   glDisable(GL_LIGHTING);

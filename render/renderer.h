@@ -69,6 +69,7 @@ class Renderer {
   OffscreenContext context_;
   Mesh terrain_;
   Mesh apron_;
+  Mesh zones_;  // soil zones over a planar terrain
   std::vector<float> grid_lines_;  // x y z pairs of GL_LINES
   std::array<std::vector<RutPoint>, 4> ruts_;
   struct PartCache;  // meshes of the tractor's parts by size, built on first use

@@ -4,7 +4,7 @@
 // (3.3: deformable region 3.16-3.21, compacted region 3.22-3.28, no elastic recovery of the soil).
 // Planar: it gives the vertical and longitudinal forces only, so Fy and Mz are left empty.
 // It is the planar, linear-spring case of the chapter 5 engine (tyre/spoke.h); on a hard surface it
-// uses the Sharp and El-Nashar spoke model (tyre/spoke_hard.h). See docs/spoke-and-simple.md.
+// uses the Sharp and El-Nashar spoke model (tyre/spoke_hard.h). See docs/models.md (section 10).
 #pragma once
 
 #include <string_view>

@@ -5,7 +5,7 @@
 // 5.15; behind the point of greatest sinkage the soil is compacted and does not spring back
 // (5.16-5.23). The entry angle theta1 is found so that the vertical sum (5.25) equals the load.
 // On a hard surface (soil.is_hard) the Sharp and El-Nashar model of spoke_hard.h is used instead.
-// docs/spoke-and-simple.md gives the equations in full and every interpretation of the seed.
+// docs/models.md (section 10) gives the equations in full and every interpretation of the seed.
 #pragma once
 
 #include <string_view>

@@ -4,7 +4,7 @@
 // SimpleModel call it when the soil is hard. The per-spoke pieces the soft-soil models share (the
 // split of a kinematic displacement between spoke deflection and ground shear, the bracketed
 // secant search, the entry-angle search) are declared here too, in namespace detail.
-// docs/spoke-and-simple.md gives the equations and every interpretation.
+// docs/models.md (section 10) gives the equations and every interpretation.
 #pragma once
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // What the spoke models (chapter 3 "simple", chapter 5 "spoke", and the Sharp and El-Nashar hard
 // surface model of section 2.1.4) share: the description of a spoked tyre and the per-spoke record
-// of a contact-patch profile. See docs/spoke-and-simple.md for the equations and interpretations.
+// of a contact-patch profile. See docs/models.md (section 10) for the equations and interpretations.
 #pragma once
 
 #include <cmath>
