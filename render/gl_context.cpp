@@ -1,10 +1,13 @@
 #include "render/gl_context.h"
 
+#include "render/edge_filter.h"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace offroad::render {
@@ -29,32 +32,35 @@ GLuint compile(GLenum kind, const char* source) {
   if (!ok) {
     char log[1024];
     glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("OpenGL: the resolve shader does not compile: ") + log);
+    throw std::runtime_error(std::string("OpenGL: a resolve shader does not compile: ") + log);
   }
   return shader;
 }
 
-// A full-screen triangle from gl_VertexID (no vertex arrays), and the mean of a pixel's samples.
-GLuint make_resolve_program() {
-  static const char* vertex =
-      "#version 150\n"
-      "void main() {\n"
-      "  vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);\n"
-      "  gl_Position = vec4(p, 0.0, 1.0);\n"
-      "}\n";
-  static const char* fragment =
-      "#version 150\n"
-      "uniform sampler2DMS image;\n"
-      "uniform int samples;\n"
-      "out vec4 colour;\n"
-      "void main() {\n"
-      "  ivec2 p = ivec2(gl_FragCoord.xy);\n"
-      "  vec4 sum = vec4(0.0);\n"
-      "  for (int i = 0; i < samples; ++i) sum += texelFetch(image, p, i);\n"
-      "  colour = sum / float(samples);\n"
-      "}\n";
+// A full-screen triangle from gl_VertexID (no vertex arrays needed).
+const char* kFullScreenVertex =
+    "#version 150\n"
+    "void main() {\n"
+    "  vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);\n"
+    "  gl_Position = vec4(p, 0.0, 1.0);\n"
+    "}\n";
+
+// The mean of a pixel's samples.
+const char* kMultisampleResolve =
+    "#version 150\n"
+    "uniform sampler2DMS image;\n"
+    "uniform int samples;\n"
+    "out vec4 colour;\n"
+    "void main() {\n"
+    "  ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    "  vec4 sum = vec4(0.0);\n"
+    "  for (int i = 0; i < samples; ++i) sum += texelFetch(image, p, i);\n"
+    "  colour = sum / float(samples);\n"
+    "}\n";
+
+GLuint make_program(const char* fragment) {
   const GLuint program = glCreateProgram();
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
+  const GLuint vs = compile(GL_VERTEX_SHADER, kFullScreenVertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
   glAttachShader(program, vs);
   glAttachShader(program, fs);
   glLinkProgram(program);
@@ -62,7 +68,7 @@ GLuint make_resolve_program() {
   glDeleteShader(fs);
   GLint ok = 0;
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("OpenGL: the resolve shader does not link");
+  if (!ok) throw std::runtime_error("OpenGL: a resolve shader does not link");
   return program;
 }
 
@@ -73,9 +79,10 @@ void check_gl(const char* where) {
   if (e != GL_NO_ERROR) throw std::runtime_error(std::string("OpenGL error ") + gl_error_name(e) + " in " + where);
 }
 
-OffscreenContext::OffscreenContext(FrameSize size, int samples) : size_(size), samples_(samples) {
-  // A compatibility profile: the fixed-function pipeline draws the scene, and GL 3.0 framebuffer
-  // objects give multisampling.
+OffscreenContext::OffscreenContext(FrameSize size, Antialiasing aa, int samples)
+    : size_(size), aa_(aa), samples_(aa == Antialiasing::multisample ? samples : 1) {
+  // A compatibility profile: the fixed-function pipeline draws the scene; framebuffer objects and
+  // two small shaders do the anti-aliasing.
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
                             0};
   OSMesaContext ctx = OSMesaCreateContextAttribs(attributes, nullptr);
@@ -86,78 +93,77 @@ OffscreenContext::OffscreenContext(FrameSize size, int samples) : size_(size), s
     OSMesaDestroyContext(ctx);
     throw std::runtime_error("OSMesa: cannot bind the off-screen buffer");
   }
-  GLint max_samples = 0;
-  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  if (samples_ > max_samples) samples_ = max_samples;
-  if (samples_ > 1) {
-    // The samples go to a multisample texture, resolved by a small shader (resolve_samples):
-    // llvmpipe's glBlitFramebuffer resolve costs about 7 ms a 1280 x 720 frame, the shader well
-    // under one.
-    glGenTextures(1, &msaa_colour_);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, msaa_colour_);
-    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples_, GL_RGBA8, size.width, size.height, GL_TRUE);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-    glGenFramebuffers(1, &msaa_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, msaa_colour_, 0);
-    glGenRenderbuffers(1, &msaa_depth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  auto fail = [&](const char* what) {
+    OSMesaDestroyContext(ctx);
+    context_ = nullptr;
+    throw std::runtime_error(what);
+  };
+  if (aa_ == Antialiasing::multisample) {
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    samples_ = std::max(2, std::min(samples_, static_cast<int>(max_samples)));
+  }
+  if (aa_ == Antialiasing::multisample) {
+    const GLenum target = GL_TEXTURE_2D_MULTISAMPLE;
+    glGenTextures(1, &scene_colour_);
+    glBindTexture(target, scene_colour_);
+    glTexImage2DMultisample(target, samples_, GL_RGBA8, size.width, size.height, GL_TRUE);
+    glBindTexture(target, 0);
+    glGenFramebuffers(1, &scene_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, target, scene_colour_, 0);
+    glGenRenderbuffers(1, &scene_depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, scene_depth_);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, size.width, size.height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      OSMesaDestroyContext(ctx);
-      throw std::runtime_error("OSMesa: the multisampled framebuffer is incomplete");
-    }
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, scene_depth_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("OSMesa: the scene framebuffer is incomplete");
     glGenFramebuffers(1, &resolve_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
     glGenRenderbuffers(1, &resolve_colour_);
     glBindRenderbuffer(GL_RENDERBUFFER, resolve_colour_);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.width, size.height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      OSMesaDestroyContext(ctx);
-      throw std::runtime_error("OSMesa: the resolve framebuffer is incomplete");
-    }
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("OSMesa: the resolve framebuffer is incomplete");
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    resolve_program_ = make_resolve_program();
+    resolve_program_ = make_program(kMultisampleResolve);
   }
   check_gl("creating the off-screen context");
   rgba_.resize(backing_.size());
 }
 
 OffscreenContext::~OffscreenContext() {
-  if (context_ != nullptr) {
-    if (msaa_fbo_ != 0) {
-      glDeleteProgram(resolve_program_);
-      glDeleteFramebuffers(1, &msaa_fbo_);
-      glDeleteTextures(1, &msaa_colour_);
-      glDeleteRenderbuffers(1, &msaa_depth_);
-      glDeleteFramebuffers(1, &resolve_fbo_);
-      glDeleteRenderbuffers(1, &resolve_colour_);
-    }
-    OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+  if (context_ == nullptr) return;
+  if (scene_fbo_ != 0) {
+    glDeleteProgram(resolve_program_);
+    glDeleteFramebuffers(1, &scene_fbo_);
+    glDeleteTextures(1, &scene_colour_);
+    glDeleteRenderbuffers(1, &scene_depth_);
+    glDeleteFramebuffers(1, &resolve_fbo_);
+    glDeleteRenderbuffers(1, &resolve_colour_);
   }
+  OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
 }
 
 void OffscreenContext::begin_frame() {
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
   glViewport(0, 0, size_.width, size_.height);
 }
 
 void OffscreenContext::read_frame(Frame& out) {
-  if (msaa_fbo_ != 0) {
-    // Average the samples of each pixel into the resolve buffer: one full-screen triangle.
+  if (scene_fbo_ != 0) {
+    // One full-screen triangle through the resolve shader into the resolve buffer.
+    const GLenum target = GL_TEXTURE_2D_MULTISAMPLE;
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
     glPushAttrib(GL_ENABLE_BIT);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glUseProgram(resolve_program_);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, msaa_colour_);
-    glUniform1i(glGetUniformLocation(resolve_program_, "samples"), samples_);
+    glBindTexture(target, scene_colour_);
     glUniform1i(glGetUniformLocation(resolve_program_, "image"), 0);
+    glUniform1i(glGetUniformLocation(resolve_program_, "samples"), samples_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glBindTexture(target, 0);
     glUseProgram(0);
     glPopAttrib();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
@@ -166,19 +172,21 @@ void OffscreenContext::read_frame(Frame& out) {
   glReadPixels(0, 0, size_.width, size_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("reading the frame");
-  // GL rows run bottom to top; flip into `out`.
+  // GL rows run bottom to top; flip into `out` (or into the edge filter's source).
+  std::vector<std::uint8_t>& flipped = aa_ == Antialiasing::edge_filter ? unfiltered_ : out.rgb;
   out.width = size_.width;
   out.height = size_.height;
-  out.rgb.resize(static_cast<std::size_t>(size_.width) * size_.height * 3);
+  flipped.resize(static_cast<std::size_t>(size_.width) * size_.height * 3);
   for (int y = 0; y < size_.height; ++y) {
     const std::uint8_t* src = &rgba_[static_cast<std::size_t>(size_.height - 1 - y) * size_.width * 4];
-    std::uint8_t* dst = &out.rgb[static_cast<std::size_t>(y) * size_.width * 3];
+    std::uint8_t* dst = &flipped[static_cast<std::size_t>(y) * size_.width * 3];
     for (int x = 0; x < size_.width; ++x) {
       dst[3 * x + 0] = src[4 * x + 0];
       dst[3 * x + 1] = src[4 * x + 1];
       dst[3 * x + 2] = src[4 * x + 2];
     }
   }
+  if (aa_ == Antialiasing::edge_filter) smooth_edges(unfiltered_, size_.width, size_.height, luma_, out);
 }
 
 }  // namespace offroad::render

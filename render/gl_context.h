@@ -22,16 +22,27 @@ struct Frame {
   const std::uint8_t* pixel(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
 };
 
+// How edges are smoothed. llvmpipe rasterises every sample of a multisampled buffer, so
+// multisampling costs about as much as the rest of a frame; the edge filter (render/edge_filter.h, a
+// post-process on the finished frame on the CPU) costs a small part of that (docs/performance.md).
+enum class Antialiasing {
+  none,
+  edge_filter,
+  multisample,
+};
+
 class OffscreenContext {
  public:
-  // Throws std::runtime_error when OSMesa cannot make the context or the framebuffer.
-  OffscreenContext(FrameSize size, int samples = 4);
+  // `samples` applies to multisampling (2-8). Throws std::runtime_error when OSMesa cannot make the
+  // context or the framebuffer.
+  OffscreenContext(FrameSize size, Antialiasing aa = Antialiasing::edge_filter, int samples = 4);
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
   FrameSize size() const { return size_; }
   int samples() const { return samples_; }
+  Antialiasing antialiasing() const { return aa_; }
 
   // Binds the multisampled framebuffer for drawing.
   void begin_frame();
@@ -40,12 +51,17 @@ class OffscreenContext {
 
  private:
   FrameSize size_;
+  Antialiasing aa_ = Antialiasing::none;
   int samples_ = 0;
   void* context_ = nullptr;             // OSMesaContext
   std::vector<std::uint8_t> backing_;   // OSMesa's own colour buffer (RGBA), the resolve target
-  unsigned msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
+  // The scene is drawn into scene_fbo_ (a colour texture, multisampled or not, and a depth buffer)
+  // and resolved by a full-screen pass into resolve_fbo_, which is read back.
+  unsigned scene_fbo_ = 0, scene_colour_ = 0, scene_depth_ = 0;
   unsigned resolve_fbo_ = 0, resolve_colour_ = 0, resolve_program_ = 0;
   std::vector<std::uint8_t> rgba_;      // scratch for glReadPixels
+  std::vector<std::uint8_t> unfiltered_;  // the edge filter's input
+  std::vector<float> luma_;               // the edge filter's scratch
 };
 
 // Throws std::runtime_error naming `where` and the GL error if one is pending.

@@ -233,7 +233,7 @@ struct Renderer::PartCache {
 };
 
 Renderer::Renderer(const sim::Terrain& terrain, RenderSettings settings)
-    : settings_(settings), context_(settings.size, settings.samples), parts_(std::make_unique<PartCache>()) {
+    : settings_(settings), context_(settings.size, settings.antialiasing, settings.samples), parts_(std::make_unique<PartCache>()) {
   build_terrain(terrain);
   upload(terrain_);
   upload(apron_);

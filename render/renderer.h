@@ -25,7 +25,8 @@ struct TerrainExtent {
 
 struct RenderSettings {
   FrameSize size;
-  int samples = 4;  // multisampling for anti-aliasing; 1 = none
+  Antialiasing antialiasing = Antialiasing::edge_filter;
+  int samples = 4;  // with multisampling: samples a pixel, 2-8
   TerrainExtent extent;
 };
 

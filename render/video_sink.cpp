@@ -30,7 +30,7 @@ VideoSink::VideoSink(VideoSettings settings) : settings_(std::move(settings)) {
   // pipe so that ffmpeg finalises the frames so far.
   const std::string cmd = "exec ffmpeg -hide_banner -loglevel error -nostdin -y -f rawvideo -pix_fmt rgb24 -s " +
                           std::to_string(settings_.size.width) + "x" + std::to_string(settings_.size.height) +
-                          " -r " + std::to_string(settings_.fps) + " -i - -an -c:v libx264 -preset veryfast -crf " +
+                          " -r " + std::to_string(settings_.fps) + " -i - -an -c:v libx264 -preset ultrafast -crf " +
                           std::to_string(settings_.crf) + " -pix_fmt yuv420p " + shell_quote(temporary_);
   // Block SIGINT in the child only: popen forks a shell that execs ffmpeg.
   sigset_t block, old;

@@ -208,6 +208,9 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
   if (rendering) {
     render::RenderSettings rs;
     rs.size = video.size;
+    rs.antialiasing = s.video.antialiasing == "multisample" ? render::Antialiasing::multisample
+                      : s.video.antialiasing == "none"      ? render::Antialiasing::none
+                                                            : render::Antialiasing::edge_filter;
     rs.samples = s.video.samples;
     // Detail around the start and the course; the apron does the rest.
     double x0 = s.initial.x_m - 30, x1 = s.initial.x_m + 30, y0 = s.initial.y_m - 30, y1 = s.initial.y_m + 30;

@@ -89,7 +89,8 @@ struct VideoSpec {
   int width = 1280, height = 720;
   std::string camera = "chase";
   bool force_arrows = false;
-  int samples = 4;
+  std::string antialiasing = "edge-filter";  // edge-filter, multisample, none
+  int samples = 4;                           // with multisample
 };
 
 struct Scenario {

@@ -155,7 +155,8 @@ void read_video(MapReader r, VideoSpec& v) {
   if (!parse_frame_size(size, v.width, v.height)) r.fail("size", size, "must be WIDTHxHEIGHT, each in [16, 7680]");
   v.camera = r.choice("camera", {"chase", "side", "top", "fixed"}, "chase");
   v.force_arrows = r.boolean("force_arrows", false);
-  v.samples = r.integer("samples", v.samples, 1, 8);
+  v.antialiasing = r.choice("antialiasing", {"edge-filter", "multisample", "none"}, "edge-filter");
+  v.samples = r.integer("samples", v.samples, 2, 8);
   r.finish();
 }
 

@@ -6,3 +6,7 @@ target_link_libraries(bench_tyre PRIVATE offroad_tyre benchmark::benchmark_main)
 # The vehicle run benchmark (real-time factor per tyre model); reads the shipped tractor file.
 add_executable(bench_vehicle bench_vehicle.cpp)
 target_link_libraries(bench_vehicle PRIVATE offroad_vehicle offroad_scenarios benchmark::benchmark_main)
+
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE offroad_scenarios benchmark::benchmark_main)
+target_compile_definitions(bench_render PRIVATE OFFROAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

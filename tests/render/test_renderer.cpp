@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "render/image_io.h"
 
@@ -23,6 +24,7 @@ sim::Terrain field() {
 render::RenderSettings small() {
   render::RenderSettings s;
   s.size = {320, 180};
+  s.antialiasing = render::Antialiasing::multisample;
   s.samples = 4;
   s.extent = {-20, 60, -20, 20, 1.0};
   return s;
@@ -117,6 +119,38 @@ TEST(Renderer, FramesAreDeterministic) {
   render::Renderer(terrain, small()).render(scene, cam, a);
   render::Renderer(terrain, small()).render(scene, cam, b);
   EXPECT_EQ(a.rgb, b.rgb);
+}
+
+TEST(Renderer, EveryAntialiasingModeDrawsTheSameSceneAndSmoothsEdges) {
+  // The same scene in the three modes: the picture agrees away from edges, and the smoothed ones
+  // have more distinct colours along the edges (blends) than the aliased one.
+  const sim::Terrain terrain = field();
+  render::SceneView scene;
+  scene.tractor = tractor_at(0, 0);
+  render::Camera cam;
+  cam.eye_world = {-6, -2, 3};
+  cam.target_world = {1.2, 0, 0.8};
+  auto frame_with = [&](render::Antialiasing aa) {
+    render::RenderSettings s = small();
+    s.antialiasing = aa;
+    render::Frame f;
+    render::Renderer(terrain, s).render(scene, cam, f);
+    return f;
+  };
+  const render::Frame none = frame_with(render::Antialiasing::none);
+  const render::Frame edge = frame_with(render::Antialiasing::edge_filter);
+  const render::Frame msaa = frame_with(render::Antialiasing::multisample);
+  auto colours = [](const render::Frame& f) {
+    std::set<int> c;
+    for (int y = 0; y < f.height; ++y)
+      for (int x = 0; x < f.width; ++x) c.insert((f.pixel(x, y)[0] << 16) | (f.pixel(x, y)[1] << 8) | f.pixel(x, y)[2]);
+    return c.size();
+  };
+  EXPECT_GT(colours(edge), colours(none));
+  EXPECT_GT(colours(msaa), colours(none));
+  // Most pixels are untouched by edges: within a few per cent of the frame differ.
+  EXPECT_LT(differing_pixels(none, edge), none.width * none.height / 10);
+  EXPECT_LT(differing_pixels(none, msaa), none.width * none.height / 10);
 }
 
 TEST(Renderer, PngRoundTripsItsSize) {
