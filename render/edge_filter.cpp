@@ -1,6 +1,7 @@
 #include "render/edge_filter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace offroad::render {
@@ -26,8 +27,18 @@ void smooth_edges(const std::vector<std::uint8_t>& src, int w, int h, std::vecto
   out.height = h;
   out.rgb = src;  // the pixels the filter leaves, and the frame's size
   luma.resize(static_cast<std::size_t>(w) * h);
+  // Luminance by table: three lookups and two additions a pixel.
+  static const auto tables = [] {
+    std::array<std::array<float, 256>, 3> t{};
+    for (int v = 0; v < 256; ++v) {
+      t[0][v] = 0.299f * v / 255.0f;
+      t[1][v] = 0.587f * v / 255.0f;
+      t[2][v] = 0.114f * v / 255.0f;
+    }
+    return t;
+  }();
   for (std::size_t i = 0; i < luma.size(); ++i)
-    luma[i] = (0.299f * src[3 * i] + 0.587f * src[3 * i + 1] + 0.114f * src[3 * i + 2]) * (1.0f / 255.0f);
+    luma[i] = tables[0][src[3 * i]] + tables[1][src[3 * i + 1]] + tables[2][src[3 * i + 2]];
 
   auto sample = [&](float x, float y) {  // bilinear, clamped to the frame
     x = std::clamp(x, 0.0f, static_cast<float>(w - 1));
@@ -38,11 +49,10 @@ void smooth_edges(const std::vector<std::uint8_t>& src, int w, int h, std::vecto
     const std::uint8_t* p10 = p00 + 3;
     const std::uint8_t* p01 = p00 + 3 * static_cast<std::size_t>(w);
     const std::uint8_t* p11 = p01 + 3;
-    Rgb c;
-    float* dst[3] = {&c.r, &c.g, &c.b};
-    for (int k = 0; k < 3; ++k)
-      *dst[k] = (1 - fy) * ((1 - fx) * p00[k] + fx * p10[k]) + fy * ((1 - fx) * p01[k] + fx * p11[k]);
-    return c;
+    const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+    return Rgb{w00 * p00[0] + w10 * p10[0] + w01 * p01[0] + w11 * p11[0],
+               w00 * p00[1] + w10 * p10[1] + w01 * p01[1] + w11 * p11[1],
+               w00 * p00[2] + w10 * p10[2] + w01 * p01[2] + w11 * p11[2]};
   };
 
   for (int y = 1; y + 1 < h; ++y) {
