@@ -73,5 +73,6 @@ BENCHMARK_CAPTURE(run, jurkat_brady, "jurkat-brady", vehicle::TyreMapMode::off)-
 BENCHMARK_CAPTURE(run, extended_map, "extended", vehicle::TyreMapMode::automatic)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(run, extended_direct, "extended", vehicle::TyreMapMode::off)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(run, spoke_map, "spoke", vehicle::TyreMapMode::automatic)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(run, spoke_direct, "spoke", vehicle::TyreMapMode::off)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
