@@ -290,7 +290,8 @@ void Renderer::build_terrain(const sim::Terrain& terrain) {
   }
   // The apron reaches 3 km out; 2 cm lower than the detailed mesh so that the latter wins where both lie.
   const double cx = 0.5 * (e.x_min_m + e.x_max_m), cy = 0.5 * (e.y_min_m + e.y_max_m);
-  fill(apron_, cx - 3000.0, cx + 3000.0, cy - 3000.0, cy + 3000.0, 61, 61, 0.02, false);
+  const int apron_nodes = planar ? 2 : 61;  // a plane needs no more than its corners
+  fill(apron_, cx - 3000.0, cx + 3000.0, cy - 3000.0, cy + 3000.0, apron_nodes, apron_nodes, 0.02, false);
   // Ground grid every 5 m, 1 cm above the ground, so that motion and slope are visible. On a plane
   // a grid line is straight: its two ends are enough.
   constexpr double kGrid = 5.0;
