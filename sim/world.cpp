@@ -19,6 +19,17 @@ World::World(const WorldParams& params) : params_(params) {
     dAllocateODEDataForThread(dAllocateMaskAll);
   }
   world_ = dWorldCreate();
+  // Without one of its own a world steps on ODE's global default threading object, which two
+  // worlds stepping at once on two threads corrupt (an assertion in ReleaseAJob, then abort).
+  // A self-threaded implementation per world runs the step on the calling thread, as before.
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  if (threading_ == nullptr) {
+    dWorldDestroy(world_);
+    std::lock_guard<std::mutex> lock(g_ode_mutex);
+    if (--g_world_count == 0) dCloseODE();
+    throw std::runtime_error("World: ODE could not allocate a threading implementation");
+  }
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, params.gravity_mps2.x(), params.gravity_mps2.y(), params.gravity_mps2.z());
   dWorldSetERP(world_, params.erp);
   dWorldSetCFM(world_, params.cfm);
@@ -27,6 +38,7 @@ World::World(const WorldParams& params) : params_(params) {
 
 World::~World() {
   dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);
   std::lock_guard<std::mutex> lock(g_ode_mutex);
   if (--g_world_count == 0) dCloseODE();
 }

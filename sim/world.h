@@ -42,6 +42,7 @@ class World {
  private:
   WorldParams params_;
   dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;  // this world's own (see World::World)
   std::int64_t steps_ = 0;
 };
 

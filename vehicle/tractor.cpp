@@ -85,7 +85,9 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
       if (map) {
         TyreMapGrid grid;
         grid.load_max_N = 4.0 * static_load_[a == 0 ? 0 : 2];
-        maps_[k] = std::make_unique<TyreMap>(*direct_models_[k], grid);
+        // Shared with every other tractor of the process that has the same tyre, soil and grid
+        // (the cases of a sweep): the map is built once.
+        maps_[k] = shared_tyre_map(*info, *tyres[a], terrain.soils()[static_cast<std::size_t>(s)], grid);
       }
     }
   }
@@ -194,7 +196,8 @@ Tractor::~Tractor() {
 
 const tyre::TyreModel& Tractor::model(int axle, int soil) const {
   const std::size_t k = static_cast<std::size_t>(axle * soil_count_ + soil);
-  return maps_[k] ? *maps_[k] : *direct_models_[k];
+  if (maps_[k]) return *maps_[k];
+  return *direct_models_[k];
 }
 
 const tyre::TyreModel& Tractor::direct_model(int axle, int soil) const {

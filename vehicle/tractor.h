@@ -104,7 +104,7 @@ class Tractor {
   Eigen::Vector3d chassis_cg_vehicle_, axle_cg_vehicle_;
 
   std::vector<std::unique_ptr<tyre::TyreModel>> direct_models_;  // [axle * soils + soil]
-  std::vector<std::unique_ptr<tyre::TyreModel>> maps_;           // same index, null when direct
+  std::vector<std::shared_ptr<const TyreMap>> maps_;             // same index, null when direct; shared (shared_tyre_map)
   std::array<std::unique_ptr<WheelGround>, 4> wheels_;
   std::array<Eigen::Vector3d, 4> wheel_local_;  // wheel centres in the carrier body's frame
   std::array<double, 4> omega_{};

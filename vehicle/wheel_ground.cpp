@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <string>
 
 namespace offroad::vehicle {
 
@@ -127,6 +132,145 @@ tyre::TyreForces TyreMap::evaluate(const tyre::OperatingPoint& op, tyre::WarmSta
   if (defined_[3]) out.rolling_resistance_N = scale * q[3];
   if (defined_[4]) out.sinkage_m = q[4];
   return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace {
+
+// The bytes of a map's inputs. Doubles go in by bit pattern: two keys are equal only when every
+// input is bit-identical (0.0 and -0.0 differ, which costs at most a second build).
+class KeyBytes {
+ public:
+  void add(double v) {
+    char b[sizeof v];
+    std::memcpy(b, &v, sizeof v);
+    bytes_.append(b, sizeof v);
+  }
+  void add(long long v) {
+    char b[sizeof v];
+    std::memcpy(b, &v, sizeof v);
+    bytes_.append(b, sizeof v);
+  }
+  void add(std::string_view text) {
+    add(static_cast<long long>(text.size()));  // length first, so that "ab"+"c" differs from "a"+"bc"
+    bytes_.append(text);
+  }
+  std::string take() { return std::move(bytes_); }
+
+ private:
+  std::string bytes_;
+};
+
+std::string map_key(std::string_view model, const tyre::TyreSpec& t, const tyre::Soil& s, const TyreMapGrid& g) {
+#if defined(__GLIBCXX__) && defined(__x86_64__)
+  // Tripwires: a field added to one of these structs must be added to the key below, or two
+  // different inputs would share a map. (Sizes of x86-64 with libstdc++.)
+  static_assert(sizeof(tyre::TyreSpec) == 248, "TyreSpec changed: add the new field to map_key");
+  static_assert(sizeof(tyre::EmpiricalConstants) == 40, "EmpiricalConstants changed: add the new field to map_key");
+  static_assert(sizeof(tyre::SpokeStiffness) == 56, "SpokeStiffness changed: add the new field to map_key");
+  static_assert(sizeof(tyre::ModelOptions) == 32, "ModelOptions changed: add the new field to map_key");
+  static_assert(sizeof(tyre::Soil) == 136, "Soil changed: add the new field to map_key");
+  static_assert(sizeof(TyreMapGrid) == 32, "TyreMapGrid changed: add the new field to map_key");
+#endif
+  KeyBytes k;
+  k.add(model);
+  k.add(t.name);
+  for (double v : {t.unloaded_radius_m, t.section_width_m, t.section_height_m, t.contact_width_m, t.contact_length_m,
+                   t.longitudinal_stiffness_N_per_m3, t.lateral_stiffness_N_per_m3, t.tread_stiffness_N_per_m3,
+                   t.deflection_m, t.relaxation_length_m, t.longitudinal_relaxation_length_m})
+    k.add(v);
+  const tyre::EmpiricalConstants& e = t.empirical;
+  for (double v : {e.lateral_force_coefficient_max, e.lateral_shape_factor_per_rad, e.traction_coefficient_max,
+                   e.traction_shape_factor, e.krick_coefficient_per_N})
+    k.add(v);
+  const tyre::SpokeStiffness& sp = t.spoke;
+  for (double v : {sp.radial_force_max_N, sp.radial_shape_per_m, sp.circumferential_N_per_m, sp.lateral_N_per_m,
+                   sp.lateral_softening, sp.lateral_softening_exponent, sp.spacing_rad})
+    k.add(v);
+  const tyre::ModelOptions& o = t.models;
+  for (long long v : {static_cast<long long>(o.grecenko_shear_law), static_cast<long long>(o.schwanghart_pressure),
+                      static_cast<long long>(o.schwanghart_shear_law), static_cast<long long>(o.schwanghart_sidewall),
+                      static_cast<long long>(o.schwanghart_strip_count), static_cast<long long>(o.extended_strip_count),
+                      static_cast<long long>(o.empirical_combination), static_cast<long long>(o.empirical_mobility_fit)})
+    k.add(v);
+  k.add(s.name);
+  k.add(static_cast<long long>(s.is_hard));
+  for (double v : {s.cohesion_Pa, s.friction_angle_rad, s.shear_deformation_modulus_m, s.sinkage_exponent,
+                   s.cohesive_modulus, s.frictional_modulus, s.adhesion_Pa, s.rubber_friction_angle_rad,
+                   s.unit_weight_N_per_m3, s.surcharge_Pa, s.cone_index_Pa, s.friction_coefficient})
+    k.add(v);
+  for (long long v : {static_cast<long long>(g.slips), static_cast<long long>(g.slip_angles), static_cast<long long>(g.loads)})
+    k.add(v);
+  k.add(g.slip_angle_max_rad);
+  k.add(g.load_max_N);
+  return k.take();
+}
+
+struct MapCacheEntry {
+  std::mutex building;                   // held while the map is built; later askers wait on it
+  std::shared_ptr<const TyreMap> map;    // null until built (and after a build that threw)
+  std::uint64_t last_used = 0;           // guarded by the store's mutex
+};
+
+struct MapCache {
+  std::mutex mutex;  // guards everything below; never held during a build
+  std::map<std::string, std::shared_ptr<MapCacheEntry>> entries;
+  std::uint64_t clock = 0;
+  long builds = 0, hits = 0;
+};
+
+MapCache& map_cache() {
+  static MapCache cache;
+  return cache;
+}
+
+}  // namespace
+
+std::shared_ptr<const TyreMap> shared_tyre_map(const tyre::ModelInfo& model, const tyre::TyreSpec& tyre,
+                                               const tyre::Soil& soil, const TyreMapGrid& grid) {
+  MapCache& cache = map_cache();
+  std::string key = map_key(model.name, tyre, soil, grid);
+  std::shared_ptr<MapCacheEntry> entry;
+  {
+    std::lock_guard<std::mutex> lock(cache.mutex);
+    auto it = cache.entries.find(key);
+    if (it != cache.entries.end()) {
+      ++cache.hits;
+      entry = it->second;
+    } else {
+      entry = std::make_shared<MapCacheEntry>();
+      cache.entries.emplace(std::move(key), entry);
+      if (cache.entries.size() > kTyreMapCacheCapacity) {
+        auto oldest = cache.entries.end();
+        for (auto e = cache.entries.begin(); e != cache.entries.end(); ++e)
+          if (e->second != entry && (oldest == cache.entries.end() || e->second->last_used < oldest->second->last_used))
+            oldest = e;
+        cache.entries.erase(oldest);
+      }
+    }
+    entry->last_used = ++cache.clock;
+  }
+  std::lock_guard<std::mutex> building(entry->building);
+  if (!entry->map) {
+    const std::unique_ptr<tyre::TyreModel> direct = model.make(tyre, soil);
+    entry->map = std::make_shared<const TyreMap>(*direct, grid);
+    std::lock_guard<std::mutex> lock(cache.mutex);
+    ++cache.builds;
+  }
+  return entry->map;
+}
+
+TyreMapCacheStats tyre_map_cache_stats() {
+  MapCache& cache = map_cache();
+  std::lock_guard<std::mutex> lock(cache.mutex);
+  return {cache.builds, cache.hits, cache.entries.size()};
+}
+
+void clear_tyre_map_cache() {
+  MapCache& cache = map_cache();
+  std::lock_guard<std::mutex> lock(cache.mutex);
+  cache.entries.clear();
+  cache.builds = cache.hits = 0;
 }
 
 // ---------------------------------------------------------------------------------------------

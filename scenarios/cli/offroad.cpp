@@ -7,6 +7,7 @@
 
 #include "scenarios/parameter_files.h"
 #include "scenarios/run_command.h"
+#include "scenarios/study_command.h"
 #include "scenarios/tyre_command.h"
 #include "scenarios/yaml_reader.h"
 #include "tyre/model_registry.h"
@@ -63,6 +64,22 @@ int main(int argc, char** argv) {
   run->add_option("--size", run_options.size, "video size WIDTHxHEIGHT (default the scenario's, 1280x720)");
   run->add_option("--camera", run_options.camera, "chase, side, top or fixed");
 
+  offroad::scenarios::SweepCommandOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand("sweep", "run a study: a scenario over a grid of values; results table and plot");
+  sweep->add_option("file", sweep_options.file, "study YAML file (kind: study)")->required();
+  sweep->add_option("--jobs,-j", sweep_options.jobs, "threads (0: one a processor core)")->capture_default_str();
+  sweep->add_option("--shard", sweep_options.shard, "run only shard I of N (1-based): cases I, I+N, I+2N, ...");
+  sweep->add_option("--out", sweep_options.out_dir, "output folder (default out/<study name>)");
+  sweep->add_flag("--quiet", sweep_options.quiet, "no progress line and no closing line");
+  sweep->add_flag("--runs", sweep_options.runs, "also write each case's time series and summary to DIR/runs/case-NNNN");
+
+  offroad::scenarios::MergeCommandOptions merge_options;
+  CLI::App* merge = app.add_subcommand("merge", "join the shards' results of a study into its results table and plot");
+  merge->add_option("study", merge_options.study, "the study YAML file the shards ran")->required();
+  merge->add_option("shards", merge_options.shards, "results CSV files of the shards")->required();
+  merge->add_option("--out", merge_options.out_dir, "output folder (default out/<study name>)");
+  merge->add_flag("--quiet", merge_options.quiet, "no closing line");
+
   std::string list_what;
   CLI::App* list = app.add_subcommand("list", "list the shipped soils, tyres or the tyre models");
   list->add_option("what", list_what, "soils, tyres, tractors, scenarios or models")
@@ -70,7 +87,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"soils", "tyres", "tractors", "scenarios", "models"}));
 
   std::string check_path;
-  CLI::App* check = app.add_subcommand("check", "validate a YAML file (soil, tyre, tractor, scenario)");
+  CLI::App* check = app.add_subcommand("check", "validate a YAML file (soil, tyre, tractor, scenario, study)");
   check->add_option("file", check_path, "the YAML file")->required();
 
   try {
@@ -87,9 +104,11 @@ int main(int argc, char** argv) {
   try {
     if (*tyre) return offroad::scenarios::run_tyre_command(tyre_options);
     if (*run) return offroad::scenarios::run_command(run_options);
+    if (*sweep) return offroad::scenarios::sweep_command(sweep_options);
+    if (*merge) return offroad::scenarios::merge_command(merge_options);
     if (*list) return list_command(list_what);
     if (*check) {
-      std::printf("%s: ok (%s)\n", check_path.c_str(), offroad::scenarios::check_file(check_path).c_str());
+      std::printf("%s: ok (%s)\n", check_path.c_str(), offroad::scenarios::check_any_file(check_path).c_str());
       return 0;
     }
   } catch (const offroad::scenarios::InputError& e) {

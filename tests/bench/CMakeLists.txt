@@ -10,3 +10,8 @@ target_link_libraries(bench_vehicle PRIVATE offroad_vehicle offroad_scenarios be
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE offroad_scenarios benchmark::benchmark_main)
 target_compile_definitions(bench_render PRIVATE OFFROAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Cases per minute of a small sweep on 1 and 2 threads (scenarios/study.h); reads the shipped scenario.
+add_executable(bench_study bench_study.cpp)
+target_link_libraries(bench_study PRIVATE offroad_scenarios benchmark::benchmark_main)
+target_compile_definitions(bench_study PRIVATE OFFROAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
