@@ -1,6 +1,6 @@
 // Studies (kind: study): one scenario run over the cartesian product of override values (a grid),
 // each case's metrics one row of a results table, and a plot of one metric against one parameter.
-// Keys and outputs: docs/studies.md. The commands that use this are in scenarios/study_command.h.
+// Keys and outputs: docs/scenarios.md (studies). The commands that use this are in scenarios/study_command.h.
 //
 // Cases are numbered from 1 in grid order, the first grid key outermost. A case is a pure function
 // of its overrides: runs share nothing mutable (each has its own sim::World and Tractor; the tyre

@@ -1,5 +1,5 @@
 // `offroad sweep STUDY.yaml` and `offroad merge STUDY.yaml SHARD.csv...`: a study's cases on threads
-// or in shards on a cluster, their results table and plot (docs/studies.md).
+// or in shards on a cluster, their results table and plot (docs/scenarios.md (studies)).
 #pragma once
 
 #include <string>
