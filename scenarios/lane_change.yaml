@@ -1,6 +1,6 @@
 kind: scenario
 name: lane_change
-description: "ISO 3888-1 double lane change on a dry concrete road, closed-loop driver, 25 km/h"
+description: "ISO 3888-1 double lane change on a dry concrete road, closed-loop driver, 20 km/h"
 tractor: default-2wd
 terrain:
   shape: flat
@@ -9,13 +9,13 @@ initial:
   x: -40 m
   y: 0 m
   heading: 0 deg
-  speed: 25 km/h
-duration: 26 s
+  speed: 20 km/h
+duration: 30 s
 time_step: 1 ms
 output_rate: 100 Hz
 drivers:
   speed:
-    target: 25 km/h
+    target: 20 km/h
   path:
     law: stanley      # follows the front axle along the lanes; pure pursuit cuts the S-bends
     preview: 3 m

@@ -72,16 +72,17 @@ TyreMap::TyreMap(const tyre::TyreModel& model, const TyreMapGrid& grid)
   }
   table_.assign(static_cast<std::size_t>(nw_) * na_ * ns_ * kQuantities, 0.0);
   const tyre::TyreForces probe = forces_at(model, 0.1, 0.1, 0.5 * grid.load_max_N);
-  defined_ = {probe.fx_N.has_value(), probe.fy_N.has_value(), probe.mz_Nm.has_value(),
-              probe.rolling_resistance_N.has_value(), probe.sinkage_m.has_value()};
+  defined_ = {probe.fx_N.has_value(),       probe.fy_N.has_value(), probe.mz_Nm.has_value(),
+              probe.rolling_resistance_N.has_value(), probe.sinkage_m.has_value(), probe.contact_offset_m.has_value()};
   for (int w = 1; w < nw_; ++w) {  // node 0 is W = 0: no forces
     for (int a = 0; a < na_; ++a) {
       tyre::WarmStart warm;
       for (int s = 0; s < ns_; ++s) {
         const tyre::TyreForces f =
             model.evaluate(tyre::OperatingPoint{slip_nodes_[s], angle_nodes_[a], load_nodes_[w], 1.0}, &warm);
-        const double q[kQuantities] = {f.fx_N.value_or(0.0), f.fy_N.value_or(0.0), f.mz_Nm.value_or(0.0),
-                                       f.rolling_resistance_N.value_or(0.0), f.sinkage_m.value_or(0.0)};
+        const double q[kQuantities] = {f.fx_N.value_or(0.0),      f.fy_N.value_or(0.0),
+                                       f.mz_Nm.value_or(0.0),     f.rolling_resistance_N.value_or(0.0),
+                                       f.sinkage_m.value_or(0.0), f.contact_offset_m.value_or(0.0)};
         for (int k = 0; k < kQuantities; ++k) {
           if (!std::isfinite(q[k]))
             throw std::runtime_error("TyreMap: model '" + std::string(model.name()) + "' gives a non-finite value at a node");
@@ -131,6 +132,7 @@ tyre::TyreForces TyreMap::evaluate(const tyre::OperatingPoint& op, tyre::WarmSta
   if (defined_[2]) out.mz_Nm = side * scale * q[2];
   if (defined_[3]) out.rolling_resistance_N = scale * q[3];
   if (defined_[4]) out.sinkage_m = q[4];
+  if (defined_[5]) out.contact_offset_m = q[5];
   return out;
 }
 
@@ -395,7 +397,10 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
         ws.model->evaluate(tyre::OperatingPoint{slip, alpha, fz, std::abs(motion_.forward_speed_mps)}, &warm_);
     fx_model = dir * f.fx_N.value_or(0.0);
     fy_model = f.fy_N.value_or(0.0);
-    mz = dir * f.mz_Nm.value_or(0.0);
+    // Forces are applied at the point below the wheel centre; a model whose contact centre lies
+    // ahead of it (the spoke models on soft soil) gives Mz about that centre, so the lateral
+    // force's lever arm is added: M = Mz + x_c Fy.
+    mz = dir * (f.mz_Nm.value_or(0.0) + f.contact_offset_m.value_or(0.0) * f.fy_N.value_or(0.0));
     sinkage = f.sinkage_m ? *f.sinkage_m : ws.vertical.sinkage_m(fz);
     rr = f.rolling_resistance_N ? *f.rolling_resistance_N : compaction_resistance(*ws.soil, p.contact_width_m, sinkage);
     if (f.status != tyre::SolveStatus::ok)

@@ -47,7 +47,7 @@ class TyreMap final : public tyre::TyreModel {
   tyre::TyreForces evaluate(const tyre::OperatingPoint& op, tyre::WarmStart* warm = nullptr) const override;
 
  private:
-  static constexpr int kQuantities = 5;  // Fx, Fy, Mz, rolling resistance, sinkage
+  static constexpr int kQuantities = 6;  // Fx, Fy, Mz, rolling resistance, sinkage, contact offset
   double& at(int w, int a, int s, int q) { return table_[((static_cast<std::size_t>(w) * na_ + a) * ns_ + s) * kQuantities + q]; }
   double at(int w, int a, int s, int q) const { return table_[((static_cast<std::size_t>(w) * na_ + a) * ns_ + s) * kQuantities + q]; }
 

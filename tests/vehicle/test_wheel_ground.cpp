@@ -43,10 +43,10 @@ TEST(VerticalLoadTable, InvertsTyreDeflectionPlusTheModelsSinkage) {
 
 TEST(TyreMap, FollowsTheDirectModelWithinOnePercentOfTheLoad) {
   const tyre::Soil soil;
-  // The models the automatic mode maps (extended; spoke and simple are too slow to map in a unit
-  // test) and a smooth one. Jurkat-Brady is not mapped: its kink where sliding starts costs the
-  // map 1.3 % of the load, and it is fast enough to call directly.
-  for (const char* name : {"extended", "empirical"}) {
+  // The models the automatic mode maps (extended, spoke: the vehicle's default) and a smooth one.
+  // Jurkat-Brady is not mapped: its kink where sliding starts costs the map 1.3 % of the load, and
+  // it is fast enough to call directly.
+  for (const char* name : {"extended", "spoke", "empirical"}) {
     const auto model = tyre::find_model(name)->make(tyre::TyreSpec{}, soil);
     vehicle::TyreMapGrid grid;
     grid.load_max_N = 20.8e3;
@@ -60,6 +60,7 @@ TEST(TyreMap, FollowsTheDirectModelWithinOnePercentOfTheLoad) {
           worst = std::max({worst, std::abs(*d.fx_N - *m.fx_N) / w, std::abs(*d.fy_N - *m.fy_N) / w});
         }
     // 1 % of the load: about 2 % of the peak force coefficient (0.27 % is seen for extended).
+    // Fz is the load itself for every model, so only Fx and Fy can differ.
     EXPECT_LT(worst, 0.01) << name;
     std::printf("map of %s: worst error %.4f of the load\n", name, worst);
   }
