@@ -9,6 +9,7 @@ add_library(offroad_tyre STATIC
   jurkat_brady.cpp
   extended.cpp
   relaxation.cpp
+  tyre_map.cpp
   transient_slip.cpp
   model_registry.cpp
   simple.cpp

@@ -737,44 +737,6 @@ void require(bool ok, const char* field, double value, const char* rule) {
                                 rule);
 }
 
-constexpr int kQuantities = 8;  // Fx, Fy, Mz, rolling resistance, sinkage, contact length, offset, status
-
-// Weights of the four nodes around x for a cubic Hermite interpolant whose node slopes are the
-// three-point (non-uniform) finite differences; one-sided at the ends. idx receives node indices.
-void cubic_weights(const std::vector<double>& nodes, double x, std::array<int, 4>& idx, std::array<double, 4>& w) {
-  const int n = static_cast<int>(nodes.size());
-  int i = static_cast<int>(std::upper_bound(nodes.begin(), nodes.end(), x) - nodes.begin()) - 1;
-  i = std::clamp(i, 0, n - 2);
-  const double x0 = nodes[i], x1 = nodes[i + 1], h = x1 - x0;
-  const double u = std::clamp((x - x0) / h, 0.0, 1.0);
-  const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u);
-  const double h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
-  for (int k = 0; k < 4; ++k) {
-    idx[k] = std::clamp(i - 1 + k, 0, n - 1);
-    w[k] = 0.0;
-  }
-  // Slope at node j as weights on f[j-1], f[j], f[j+1] (the weights go to slots jm, j0, jp).
-  auto add_slope = [&](int j, double scale, int slot_m, int slot_0, int slot_p) {
-    if (j == 0) {
-      const double d = nodes[1] - nodes[0];
-      w[slot_0] -= scale / d;
-      w[slot_p] += scale / d;
-    } else if (j == n - 1) {
-      const double d = nodes[n - 1] - nodes[n - 2];
-      w[slot_m] -= scale / d;
-      w[slot_0] += scale / d;
-    } else {
-      const double a = nodes[j] - nodes[j - 1], b = nodes[j + 1] - nodes[j];
-      w[slot_m] += scale * (-b / (a * (a + b)));
-      w[slot_0] += scale * ((b - a) / (a * b));
-      w[slot_p] += scale * (a / (b * (a + b)));
-    }
-  };
-  w[1] += h00;
-  w[2] += h01;
-  add_slope(i, h10 * h, 0, 1, 2);
-  add_slope(i + 1, h11 * h, 1, 2, 3);
-}
 
 }  // namespace
 
@@ -811,29 +773,11 @@ SpokeModel::SpokeModel(Params params, Soil soil) : params_(params), soil_(std::m
   tyre_.lateral_N_per_m = k.lateral_N_per_m;
   tyre_.lateral_softening = k.lateral_softening;
   tyre_.lateral_softening_exponent = k.lateral_softening_exponent;
-  if (params_.tabulated) {
-    require(params_.table_slips >= 8, "table_slips", params_.table_slips, ">= 8");
-    require(params_.table_slip_angles >= 4, "table_slip_angles", params_.table_slip_angles, ">= 4");
-    require(params_.table_loads >= 4, "table_loads", params_.table_loads, ">= 4");
-    require(params_.table_slip_angle_max_rad > 0.0 && params_.table_slip_angle_max_rad < M_PI / 2.0,
-            "table_slip_angle_max_rad", params_.table_slip_angle_max_rad, "in (0, pi/2)");
-    require(params_.table_load_min_N > 0.0, "table_load_min_N", params_.table_load_min_N, "> 0");
-    require(params_.table_load_max_N > params_.table_load_min_N, "table_load_max_N", params_.table_load_max_N,
-            "> table_load_min_N");
-    build_table();
-  }
-}
-
-TyreForces SpokeModel::evaluate_direct(const OperatingPoint& op, WarmStart* warm) const {
-  if (soil_.is_hard) return hard_surface_spoke_forces(tyre_, soil_.friction_coefficient, op, warm, nullptr);
-  return detail::soft_soil_spoke_forces(tyre_, soil_, op, false, warm, nullptr);
 }
 
 TyreForces SpokeModel::evaluate(const OperatingPoint& op, WarmStart* warm) const {
-  if (params_.tabulated && !table_.empty() && op.load_N >= load_nodes_.front() && op.load_N <= load_nodes_.back() &&
-      std::abs(op.slip_angle_rad) <= angle_nodes_.back())
-    return evaluate_table(op);
-  return evaluate_direct(op, warm);
+  if (soil_.is_hard) return hard_surface_spoke_forces(tyre_, soil_.friction_coefficient, op, warm, nullptr);
+  return detail::soft_soil_spoke_forces(tyre_, soil_, op, false, warm, nullptr);
 }
 
 TyreForces SpokeModel::evaluate_profile(const OperatingPoint& op, std::vector<SpokeSample>& out) const {
@@ -848,80 +792,5 @@ TyreForces SpokeModel::evaluate_static_profile(double load_N, std::vector<SpokeS
   return detail::soft_soil_spoke_forces(tyre_, soil_, op, true, nullptr, &out);
 }
 
-void SpokeModel::build_table() {
-  const int ns = params_.table_slips, na = params_.table_slip_angles, nw = params_.table_loads;
-  slip_nodes_.resize(ns);
-  angle_nodes_.resize(na);
-  load_nodes_.resize(nw);
-  // Slip nodes s = sign(u) |u|^1.5 for u uniform in [-1, 1]: the force rises fastest near s = 0.
-  for (int i = 0; i < ns; ++i) {
-    const double u = -1.0 + 2.0 * i / (ns - 1);
-    slip_nodes_[i] = std::copysign(std::pow(std::abs(u), 1.5), u);
-  }
-  for (int i = 0; i < na; ++i) angle_nodes_[i] = params_.table_slip_angle_max_rad * i / (na - 1);
-  // Load nodes in geometric progression: the forces bend most with load at light loads.
-  for (int i = 0; i < nw; ++i)
-    load_nodes_[i] =
-        params_.table_load_min_N * std::pow(params_.table_load_max_N / params_.table_load_min_N, double(i) / (nw - 1));
-  load_nodes_.back() = params_.table_load_max_N;
-  table_.assign(static_cast<size_t>(ns) * na * nw * kQuantities, 0.0);
-  for (int iw = 0; iw < nw; ++iw) {
-    for (int ia = 0; ia < na; ++ia) {
-      WarmStart warm;
-      for (int is = 0; is < ns; ++is) {
-        OperatingPoint op;
-        op.slip = slip_nodes_[is];
-        op.slip_angle_rad = angle_nodes_[ia];
-        op.load_N = load_nodes_[iw];
-        const TyreForces f = evaluate_direct(op, &warm);
-        double* q = &table_[((static_cast<size_t>(iw) * na + ia) * ns + is) * kQuantities];
-        q[0] = f.fx_N.value_or(0.0);
-        q[1] = f.fy_N.value_or(0.0);
-        q[2] = f.mz_Nm.value_or(0.0);
-        q[3] = f.rolling_resistance_N.value_or(0.0);
-        q[4] = f.sinkage_m.value_or(0.0);
-        q[5] = f.contact_length_m.value_or(0.0);
-        q[6] = f.contact_offset_m.value_or(0.0);
-        q[7] = static_cast<double>(static_cast<int>(f.status));
-      }
-    }
-  }
-}
-
-TyreForces SpokeModel::evaluate_table(const OperatingPoint& op) const {
-  const int ns = params_.table_slips, na = params_.table_slip_angles;
-  const double alpha = std::abs(op.slip_angle_rad);
-  const double sign = op.slip_angle_rad < 0.0 ? -1.0 : 1.0;  // Fy and Mz are odd in alpha
-  std::array<int, 4> is, ia;
-  std::array<double, 4> ws, wa;
-  cubic_weights(slip_nodes_, std::clamp(op.slip, -1.0, 1.0), is, ws);
-  cubic_weights(angle_nodes_, alpha, ia, wa);
-  std::array<int, 4> iw;
-  std::array<double, 4> ww;
-  cubic_weights(load_nodes_, op.load_N, iw, ww);
-  std::array<double, kQuantities> acc{};
-  double worst = 0.0;
-  for (int l = 0; l < 4; ++l) {
-    for (int a = 0; a < 4; ++a) {
-      for (int s = 0; s < 4; ++s) {
-        const double w = ww[l] * wa[a] * ws[s];
-        const double* q = &table_[((static_cast<size_t>(iw[l]) * na + ia[a]) * ns + is[s]) * kQuantities];
-        for (int k = 0; k < kQuantities - 1; ++k) acc[k] += w * q[k];
-        if (w != 0.0) worst = std::max(worst, q[kQuantities - 1]);
-      }
-    }
-  }
-  TyreForces out;
-  out.fx_N = acc[0];
-  out.fy_N = sign * acc[1];
-  out.mz_Nm = sign * acc[2];
-  out.fz_N = op.load_N;
-  out.rolling_resistance_N = acc[3];
-  out.sinkage_m = acc[4];
-  out.contact_length_m = acc[5];
-  out.contact_offset_m = acc[6];  // even in alpha, like the contact length
-  out.status = static_cast<SolveStatus>(static_cast<int>(worst));
-  return out;
-}
 
 }  // namespace offroad::tyre

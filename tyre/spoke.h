@@ -22,18 +22,8 @@ struct SpokeParams {
   double radius_m = 0.42;         // R, unloaded spoke length; > 0
   double contact_width_m = 0.204;  // b, Table 4.1 (eq. 5.3, CAH = b R dtheta cos theta); > 0
   SpokeStiffness stiffness;        // K1, K2, K4, K5, K6, K7 and the spacing dtheta (section 5.3)
-
-  // Tabulated mode: forces interpolated in a map over slip, slip angle and load, built once by
-  // the constructor from the direct model (cubic Hermite in s, alpha and W). Points outside the
-  // map's load range are evaluated directly. Error against the direct model: docs and tests.
-  bool tabulated = false;
-  int table_slips = 61;                           // nodes in s over [-1, 1], denser near 0; >= 8
-  int table_slip_angles = 25;                     // nodes in |alpha| over [0, max]; >= 4
-  double table_slip_angle_max_rad = 1.0471975511965976;  // 60 deg; in (0, pi/2)
-  int table_loads = 12;                           // nodes in W; >= 4
-  double table_load_min_N = 0.5e3;                // > 0
-  double table_load_max_N = 16.0e3;               // > table_load_min_N
 };
+// For a caller that evaluates the model every step, tyre/tyre_map.h tabulates it (the vehicle does).
 
 // Soft-soil spoke engine shared with SimpleModel (chapter 3 is the planar, linear-spring case).
 namespace detail {
@@ -56,22 +46,15 @@ class SpokeModel final : public TyreModel {
   TyreForces evaluate_profile(const OperatingPoint& op, std::vector<SpokeSample>& out) const;
   // The tyre lowered vertically onto the soil, not rolling (Fig. 7.1): forces and profile.
   TyreForces evaluate_static_profile(double load_N, std::vector<SpokeSample>& out) const;
-  // The direct model, bypassing the table.
-  TyreForces evaluate_direct(const OperatingPoint& op, WarmStart* warm = nullptr) const;
 
   const Params& params() const { return params_; }
   const SpokeTyre& tyre() const { return tyre_; }
 
  private:
-  TyreForces evaluate_table(const OperatingPoint& op) const;
-  void build_table();
 
   Params params_;
   Soil soil_;
   SpokeTyre tyre_;
-  // The map: node coordinates and, per node, Fx, Fy, Mz, rolling resistance, sinkage, contact
-  // length, contact offset and status (in that order), stored [load][slip angle][slip][quantity].
-  std::vector<double> slip_nodes_, angle_nodes_, load_nodes_, table_;
 };
 
 }  // namespace offroad::tyre

@@ -20,6 +20,7 @@
 #include "sim/events.h"
 #include "sim/terrain.h"
 #include "tyre/model_registry.h"
+#include "tyre/tyre_map.h"
 #include "tyre/soil.h"
 #include "tyre/transient_slip.h"
 #include "tyre/tyre_model.h"
@@ -27,37 +28,9 @@
 
 namespace offroad::vehicle {
 
-// A tyre model tabulated once over slip, |slip angle| and load, interpolated linearly (trilinear)
-// in each. Nodes: slip s_k = sign(t) t^2 for t uniform in [-1, 1] (dense near free rolling),
-// |alpha|_k = alpha_max (k/N)^2, load W_k = load_max (k/N)^2 (dense at light loads, where soil
-// cohesion makes the forces rise steeply from zero); above load_max the forces scale with the load. Fy and Mz are taken odd in alpha, the rest even (true of every model of tyre/;
-// a test checks it). Undefined quantities of the model stay undefined.
-struct TyreMapGrid {
-  int slips = 41;            // >= 5, odd so that s = 0 is a node
-  int slip_angles = 25;      // >= 3
-  int loads = 11;            // >= 2
-  double slip_angle_max_rad = 1.5533430342749532;  // 89 deg
-  double load_max_N = 40.0e3;  // > 0
-};
-
-class TyreMap final : public tyre::TyreModel {
- public:
-  TyreMap(const tyre::TyreModel& model, const TyreMapGrid& grid);
-  std::string_view name() const override { return name_; }
-  tyre::TyreForces evaluate(const tyre::OperatingPoint& op, tyre::WarmStart* warm = nullptr) const override;
-
- private:
-  static constexpr int kQuantities = 6;  // Fx, Fy, Mz, rolling resistance, sinkage, contact offset
-  double& at(int w, int a, int s, int q) { return table_[((static_cast<std::size_t>(w) * na_ + a) * ns_ + s) * kQuantities + q]; }
-  double at(int w, int a, int s, int q) const { return table_[((static_cast<std::size_t>(w) * na_ + a) * ns_ + s) * kQuantities + q]; }
-
-  std::string name_;
-  TyreMapGrid grid_;
-  int ns_, na_, nw_;
-  std::vector<double> slip_nodes_, angle_nodes_, load_nodes_;
-  std::array<bool, kQuantities> defined_{};
-  std::vector<double> table_;
-};
+// The tyre map (tyre/tyre_map.h) is a tyre-layer type; the vehicle names it here.
+using tyre::TyreMap;
+using tyre::TyreMapGrid;
 
 // A process-wide store of built maps, for sweeps: every case of a study builds the same tractor on
 // the same few soils, and a map costs thousands of model evaluations (about 0.1 s for extended,

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "tyre/spoke.h"
+#include "tyre/tyre_map.h"
 
 namespace {
 
@@ -42,9 +43,10 @@ void BM_SpokeWarm(benchmark::State& state) {
 BENCHMARK(BM_SpokeWarm);
 
 void BM_SpokeTabulated(benchmark::State& state) {
-  SpokeParams p = SpokeModel::params_from(TyreSpec{}, Soil{});
-  p.tabulated = true;
-  const SpokeModel m(p, Soil{});
+  const SpokeModel direct(SpokeModel::params_from(TyreSpec{}, Soil{}), Soil{});
+  TyreMapGrid grid;
+  grid.load_max_N = 20.8e3;  // as the vehicle maps the front tyre: 4 x its static load
+  const TyreMap m(direct, grid);
   OperatingPoint op = table_4_1_point();
   int i = 0;
   for (auto _ : state) {

@@ -15,6 +15,7 @@
 
 #include "tyre/model_registry.h"
 #include "tyre/spoke.h"
+#include "tyre/tyre_map.h"
 
 namespace {
 std::atomic<bool> counting{false};
@@ -126,23 +127,23 @@ TEST(NoAllocation, EveryRegisteredModelEvaluatesWithoutAllocating) {
   }
 }
 
-// The spoke model in tabulated mode (the table is built by the constructor, outside the count),
-// including points outside the map's load range, which fall back to the direct model.
+// The spoke model tabulated (the map is built outside the count), including loads beyond the map,
+// where the forces are scaled with the load.
 TEST(NoAllocation, TabulatedSpokeModelEvaluatesWithoutAllocating) {
-  SpokeParams p = SpokeModel::params_from(TyreSpec{}, Soil{});
-  p.tabulated = true;
-  const SpokeModel m(p, Soil{});
+  const SpokeModel direct(SpokeModel::params_from(TyreSpec{}, Soil{}), Soil{});
+  TyreMapGrid grid;
+  grid.load_max_N = 8.0e3;
+  const TyreMap m(direct, grid);
   const long in_map = allocations_in([&](int i) { return *m.evaluate(step_point(i)).fx_N; }, 5, 500);
   EXPECT_EQ(in_map, 0);
-  WarmStart warm;
-  const long outside = allocations_in(
+  const long beyond = allocations_in(
       [&](int i) {
         OperatingPoint op = step_point(i);
-        op.load_N = 0.3e3 + 10.0 * (i % 7);  // below table_load_min_N: the direct model
-        return *m.evaluate(op, &warm).fx_N;
+        op.load_N = 9.0e3 + 10.0 * (i % 7);
+        return *m.evaluate(op).fx_N;
       },
       5, 50);
-  EXPECT_EQ(outside, 0);
+  EXPECT_EQ(beyond, 0);
 }
 
 }  // namespace

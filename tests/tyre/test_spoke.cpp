@@ -1,6 +1,7 @@
 // Tests of the chapter 5 multi-spoke model on deformable soil (tyre/spoke.h). Each test is a claim
 // of the seed (section cited) or a property of the formulation; tolerances say why they are so.
 #include "tyre/spoke.h"
+#include "tyre/tyre_map.h"
 
 #include <gtest/gtest.h>
 
@@ -332,14 +333,16 @@ TEST(SpokeWarmStart, SameAnswerAsCold) {
   }
 }
 
-// Tabulated mode: within 1 % of the peak force of the direct model anywhere in the map's range.
+// Tabulated (tyre/tyre_map.h, as the vehicle uses it): within 1 % of the peak force of the direct
+// model anywhere in the range a wheel sees.
 TEST(SpokeTable, TabulatedWithinOnePercentOfPeakForce) {
-  SpokeParams p = SpokeModel::params_from(TyreSpec{}, Soil{});
+  const SpokeParams p = SpokeModel::params_from(TyreSpec{}, Soil{});
   const SpokeModel direct(p, Soil{});
-  p.tabulated = true;
-  const SpokeModel table(p, Soil{});
+  TyreMapGrid grid;
+  grid.load_max_N = 16.0e3;  // 3 x the Table 4.1 load
+  const TyreMap table(direct, grid);
   std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> us(-1.0, 1.0), ua(-60.0, 60.0), uw(p.table_load_min_N, p.table_load_max_N);
+  std::uniform_real_distribution<double> us(-1.0, 1.0), ua(-60.0, 60.0), uw(0.5e3, 16.0e3);
   double worst_fx = 0.0, worst_fy = 0.0;
   for (int i = 0; i < 300; ++i) {
     const OperatingPoint op = point(us(rng), ua(rng), uw(rng));
