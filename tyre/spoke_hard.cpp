@@ -104,12 +104,7 @@ ShearSplit split_coulomb(double max_force_N, double kx, double ky, double dx, do
 
 namespace {
 
-struct Sums {
-  double fx = 0.0, fy = 0.0, fz = 0.0, mz = 0.0, rr = 0.0;
-  double x_front = -1e300, x_rear = 1e300;
-  bool ok = true;
-  int spokes = 0;
-};
+using Sums = detail::PatchSums;
 
 struct SpokeState {
   bool contact = false;
@@ -188,34 +183,7 @@ Sums march(const SpokeTyre& t, double mu, double theta1, const KinematicGradient
     const double s = st.sin_tip, c = st.cos_tip;
     const double fx = -st.fr * s + k4 * st.eta_x * c;  // eq. 2.59, sign of the tyre frame
     const double fz = st.normal;                       // eq. 2.58
-    const double fy = st.shear.fy;
-    const double x = (R - st.dr) * s + st.eta_x * c;
-    sums.fx += fx;
-    sums.fy += fy;
-    sums.fz += fz;
-    sums.mz += x * fy - st.eta_y * fx;  // about the wheel centre's vertical, shifted below
-    sums.rr += st.fr * s;
-    sums.x_front = std::max(sums.x_front, x);
-    sums.x_rear = std::min(sums.x_rear, x);
-    ++sums.spokes;
-    if (profile) {
-      SpokeSample p;
-      p.x_m = x;
-      p.theta_rad = th;
-      p.fx_N = fx;
-      p.fy_N = fy;
-      p.fz_N = fz;
-      p.fg_N = st.normal;
-      p.fs_N = std::hypot(st.shear.fx, st.shear.fy);
-      p.eta_x_m = st.eta_x;
-      p.eta_y_m = st.eta_y;
-      p.radial_deflection_m = st.dr;
-      p.jx_m = st.shear.jx;
-      p.jy_m = st.shear.jy;
-      p.j_m = std::hypot(st.shear.jx, st.shear.jy);
-      p.sinkage_m = 0.0;
-      profile->push_back(p);
-    }
+    detail::add_spoke(sums, st, R, th, fx, fz, 0.0, profile);
   }
   return sums;
 }

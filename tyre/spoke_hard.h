@@ -30,6 +30,51 @@ TyreForces hard_surface_spoke_static(const SpokeTyre& tyre, double mu, double lo
 
 namespace detail {
 
+// The sums of a patch's spokes, shared by the soft-soil march (tyre/spoke.cpp) and the hard-surface one.
+struct PatchSums {
+  double fx = 0.0, fy = 0.0, fz = 0.0, mz = 0.0, rr = 0.0, z_max = 0.0;
+  double x_front = -1e300, x_rear = 1e300;  // tip positions ahead of the wheel centre
+  bool ok = true;
+  int spokes = 0;
+};
+
+// Adds one spoke in contact at angle theta: its ground forces on the tyre (fx and fz as the march
+// found them, fy its shear's), its moment about the wheel centre's vertical (shifted to the contact
+// centre by the caller), its share of the rolling resistance f_r sin(theta), and its profile sample.
+template <class Spoke>
+void add_spoke(PatchSums& sums, const Spoke& st, double radius_m, double theta, double fx, double fz, double sinkage_m,
+               std::vector<SpokeSample>* profile) {
+  const double s = st.sin_tip, c = st.cos_tip;
+  const double fy = st.shear.fy;
+  const double x = (radius_m - st.dr) * s + st.eta_x * c;  // tip position forward of the wheel centre
+  sums.fx += fx;
+  sums.fy += fy;
+  sums.fz += fz;
+  sums.mz += x * fy - st.eta_y * fx;
+  sums.rr += st.fr * s;
+  sums.x_front = std::max(sums.x_front, x);
+  sums.x_rear = std::min(sums.x_rear, x);
+  ++sums.spokes;
+  if (profile == nullptr) return;
+  SpokeSample p;
+  p.x_m = x;
+  p.theta_rad = theta;
+  p.fx_N = fx;
+  p.fy_N = fy;
+  p.fz_N = fz;
+  p.fg_N = st.normal;
+  p.fs_N = std::hypot(st.shear.fx, st.shear.fy);
+  p.eta_x_m = st.eta_x;
+  p.eta_y_m = st.eta_y;
+  p.radial_deflection_m = st.dr;
+  p.jx_m = st.shear.jx;
+  p.jy_m = st.shear.jy;
+  p.j_m = std::hypot(st.shear.jx, st.shear.jy);
+  p.sinkage_m = sinkage_m;
+  profile->push_back(p);
+}
+
+
 // Relative tolerance on the vertical sum against the load, and the largest entry angle tried.
 // 80 deg: beyond it the horizontal projection of a spoke's arc, CAH = b R dtheta cos(theta), is
 // too small for the Bekker pressure to mean anything, and the wheel has sunk nearly to its hub.
