@@ -642,30 +642,7 @@ TyreForces soft_soil_spoke_forces(const SpokeTyre& t, const Soil& soil, const Op
     profile->clear();
     sums = march(t, soil, r.x, g, is_static, profile, &seed);
   }
-  TyreForces out;
-  // The search stops on the load tolerance (1e-5); a result within 1e-3 of the load is accepted.
-  const bool load_met = std::abs(sums.fz - load) <= 1e-3 * load;
-  if (!load_met) {
-    out.status = r.converged ? SolveStatus::not_converged : SolveStatus::no_bracket;
-  } else {
-    out.status = sums.ok ? SolveStatus::ok : SolveStatus::not_converged;
-  }
-  // The contact centre is the middle of the contact line (the origin of Fig. 3.3); x_m and Mz refer
-  // to it. The march measured x from below the wheel centre.
-  const double x_centre = sums.spokes > 0 ? 0.5 * (sums.x_front + sums.x_rear) : 0.0;
-  sums.mz -= x_centre * sums.fy;
-  if (profile)
-    for (SpokeSample& p : *profile) p.x_m -= x_centre;
-  out.fx_N = sums.fx;
-  if (t.lateral) {
-    out.fy_N = sums.fy;
-    out.mz_Nm = sums.mz;
-  }
-  out.fz_N = sums.fz;
-  out.rolling_resistance_N = sums.rr;
-  out.sinkage_m = sums.z_max;
-  out.contact_length_m = sums.spokes > 0 ? sums.x_front - sums.x_rear + t.radius_m * t.spacing_rad : 0.0;
-  out.contact_offset_m = x_centre;  // where the vehicle applies Fx, Fy and Mz (docs, interpretation 6)
+  TyreForces out = detail::patch_forces(sums, load, r.converged, t, profile);
   if (warm) {
     // Secant (Broyden) update of d ln theta1 / ds and / d alpha from this step: the part of the
     // change of ln theta1 that the load does not explain, spread along (ds, d alpha). Large steps

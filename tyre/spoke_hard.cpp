@@ -205,32 +205,11 @@ TyreForces solve(const SpokeTyre& t, double mu, double load, const KinematicGrad
                            ? warm->entry_angle_rad
                            : detail::entry_angle_guess(t.radius_m, detail::rigid_plane_deflection_guess(t, load));
   const RootResult r = detail::solve_bracketed_secant(h, guess, next, 1e-6, detail::kMaxEntryAngle, 1e-13, 80);
-  TyreForces out;
   if (profile) {
     profile->clear();
     sums = march(t, mu, r.x, g, is_static, profile);
   }
-  // The search stops on the load tolerance (1e-5); a result within 1e-3 of the load is accepted.
-  const bool load_met = std::abs(sums.fz - load) <= 1e-3 * load;
-  if (!load_met) {
-    out.status = r.converged ? SolveStatus::not_converged : SolveStatus::no_bracket;
-  } else {
-    out.status = sums.ok ? SolveStatus::ok : SolveStatus::not_converged;
-  }
-  // The contact centre is the middle of the contact line (the origin of Fig. 3.3); x_m and Mz refer
-  // to it. The march measured x from below the wheel centre.
-  const double x_centre = sums.spokes > 0 ? 0.5 * (sums.x_front + sums.x_rear) : 0.0;
-  sums.mz -= x_centre * sums.fy;
-  if (profile)
-    for (SpokeSample& p : *profile) p.x_m -= x_centre;
-  out.fx_N = sums.fx;
-  out.fy_N = t.lateral ? std::optional<double>(sums.fy) : std::nullopt;
-  out.fz_N = sums.fz;
-  out.mz_Nm = t.lateral ? std::optional<double>(sums.mz) : std::nullopt;
-  out.rolling_resistance_N = sums.rr;
-  out.sinkage_m = 0.0;
-  out.contact_length_m = sums.spokes > 0 ? sums.x_front - sums.x_rear + t.radius_m * t.spacing_rad : 0.0;
-  out.contact_offset_m = x_centre;  // where the vehicle applies Fx, Fy and Mz (docs, interpretation 6)
+  TyreForces out = detail::patch_forces(sums, load, r.converged, t, profile);  // sinkage 0: z_max never rises
   if (warm) {
     warm->valid = true;
     warm->entry_angle_rad = r.x;
@@ -241,6 +220,34 @@ TyreForces solve(const SpokeTyre& t, double mu, double load, const KinematicGrad
 }
 
 }  // namespace
+
+TyreForces detail::patch_forces(PatchSums& sums, double load, bool search_converged, const SpokeTyre& t,
+                                std::vector<SpokeSample>* profile) {
+  TyreForces out;
+  // The search stops on the load tolerance (1e-5); a result within 1e-3 of the load is accepted.
+  const bool load_met = std::abs(sums.fz - load) <= 1e-3 * load;
+  if (!load_met) {
+    out.status = search_converged ? SolveStatus::not_converged : SolveStatus::no_bracket;
+  } else {
+    out.status = sums.ok ? SolveStatus::ok : SolveStatus::not_converged;
+  }
+  // The march measured x from below the wheel centre; x_m and Mz refer to the contact centre.
+  const double x_centre = sums.spokes > 0 ? 0.5 * (sums.x_front + sums.x_rear) : 0.0;
+  sums.mz -= x_centre * sums.fy;
+  if (profile)
+    for (SpokeSample& p : *profile) p.x_m -= x_centre;
+  out.fx_N = sums.fx;
+  if (t.lateral) {
+    out.fy_N = sums.fy;
+    out.mz_Nm = sums.mz;
+  }
+  out.fz_N = sums.fz;
+  out.rolling_resistance_N = sums.rr;
+  out.sinkage_m = sums.z_max;
+  out.contact_length_m = sums.spokes > 0 ? sums.x_front - sums.x_rear + t.radius_m * t.spacing_rad : 0.0;
+  out.contact_offset_m = x_centre;  // where the vehicle applies Fx, Fy and Mz (docs, interpretation 6)
+  return out;
+}
 
 TyreForces hard_surface_spoke_forces(const SpokeTyre& tyre, double mu, const OperatingPoint& op, WarmStart* warm,
                                      std::vector<SpokeSample>* profile) {

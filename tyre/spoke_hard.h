@@ -38,6 +38,12 @@ struct PatchSums {
   int spokes = 0;
 };
 
+// The tyre's forces from a finished march: the solve's status (the load met within 1e-3 of it, the
+// spokes converged, or a bracket missing), the move of Mz and the profile from below the wheel centre
+// to the contact centre (the middle of the contact line, Fig. 3.3), and the patch's length and offset.
+TyreForces patch_forces(PatchSums& sums, double load_N, bool search_converged, const SpokeTyre& tyre,
+                        std::vector<SpokeSample>* profile);
+
 // Adds one spoke in contact at angle theta: its ground forces on the tyre (fx and fz as the march
 // found them, fy its shear's), its moment about the wheel centre's vertical (shifted to the contact
 // centre by the caller), its share of the rolling resistance f_r sin(theta), and its profile sample.

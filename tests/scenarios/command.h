@@ -46,4 +46,9 @@ inline CommandResult run_offroad(const std::string& args, const std::filesystem:
 
 inline void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
 
+// A shipped scenario file by name ("lane_change" -> <source>/scenarios/lane_change.yaml).
+inline std::string shipped_scenario(const std::string& name) {
+  return std::string(OFFROAD_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
 }  // namespace offroad::testing

@@ -20,7 +20,7 @@ using offroad::testing::write_text;
 
 namespace {
 
-std::string shipped(const std::string& name) { return std::string(OFFROAD_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
+std::string shipped(const std::string& name) { return offroad::testing::shipped_scenario(name); }
 
 RunSummary run(const std::string& name, const std::vector<Override>& overrides = {}) {
   return run_scenario(load_scenario(shipped(name), overrides), RunOptions{});

@@ -17,7 +17,7 @@ using offroad::testing::write_text;
 
 namespace {
 
-std::string shipped(const std::string& name) { return std::string(OFFROAD_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
+std::string shipped(const std::string& name) { return offroad::testing::shipped_scenario(name); }
 
 // "frames,width,height" of the first video stream, as ffprobe counts them by decoding.
 std::string probe(const fs::path& video, const fs::path& dir) {
