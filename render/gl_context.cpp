@@ -1,7 +1,5 @@
 #include "render/gl_context.h"
 
-#include "render/edge_filter.h"
-
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -172,8 +170,9 @@ void OffscreenContext::read_frame(Frame& out) {
   glReadPixels(0, 0, size_.width, size_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("reading the frame");
-  // GL rows run bottom to top; flip into `out` (or into the edge filter's source).
-  std::vector<std::uint8_t>& flipped = aa_ == Antialiasing::edge_filter ? unfiltered_ : out.rgb;
+  // GL rows run bottom to top; flip into `out`. (The edge filter works on the finished frame,
+  // outside the context: render/edge_filter.h.)
+  std::vector<std::uint8_t>& flipped = out.rgb;
   out.width = size_.width;
   out.height = size_.height;
   flipped.resize(static_cast<std::size_t>(size_.width) * size_.height * 3);
@@ -186,7 +185,6 @@ void OffscreenContext::read_frame(Frame& out) {
       dst[3 * x + 2] = src[4 * x + 2];
     }
   }
-  if (aa_ == Antialiasing::edge_filter) smooth_edges(unfiltered_, size_.width, size_.height, luma_, out);
 }
 
 }  // namespace offroad::render

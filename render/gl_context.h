@@ -46,7 +46,9 @@ class OffscreenContext {
 
   // Binds the multisampled framebuffer for drawing.
   void begin_frame();
-  // Resolves the samples and reads the frame (no allocation once `out` has its size).
+  // Resolves the samples (multisampling) and reads the frame (no allocation once `out` has its
+  // size). The edge filter, when chosen, is applied to the frame afterwards by the renderer or the
+  // video sink (render/edge_filter.h).
   void read_frame(Frame& out);
 
  private:
@@ -60,8 +62,6 @@ class OffscreenContext {
   unsigned scene_fbo_ = 0, scene_colour_ = 0, scene_depth_ = 0;
   unsigned resolve_fbo_ = 0, resolve_colour_ = 0, resolve_program_ = 0;
   std::vector<std::uint8_t> rgba_;      // scratch for glReadPixels
-  std::vector<std::uint8_t> unfiltered_;  // the edge filter's input
-  std::vector<float> luma_;               // the edge filter's scratch
 };
 
 // Throws std::runtime_error naming `where` and the GL error if one is pending.

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "render/edge_filter.h"
 #include "stb_easy_font.h"
 
 namespace offroad::render {
@@ -351,7 +352,7 @@ void Renderer::extend_ruts(const TractorView& t) {
     // (2 mm: below that a rut would not show at any camera distance).
     constexpr double kVisibleSinkage = 0.002;
     if (!w.in_contact || w.sinkage_m < kVisibleSinkage) {
-      if (!ruts_[i].empty() && ruts_[i].back().shade >= 0.0) ruts_[i].push_back({{}, {}, -1.0f});  // a break in the strip
+      if (!ruts_[i].empty() && ruts_[i].back().shade >= 0.0) ruts_[i].push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), -1.0f});  // a break in the strip
       continue;
     }
     const Eigen::Vector3d side = 0.5 * w.width_m * w.axle_left_world.normalized();
@@ -521,6 +522,15 @@ void Renderer::draw_hud(const std::vector<std::string>& lines) {
 }
 
 void Renderer::render(const SceneView& scene, const Camera& camera, Frame& out) {
+  if (!edge_filter()) {
+    render_unfiltered(scene, camera, out);
+    return;
+  }
+  render_unfiltered(scene, camera, unfiltered_);
+  smooth_edges(unfiltered_.rgb, unfiltered_.width, unfiltered_.height, luma_, out);
+}
+
+void Renderer::render_unfiltered(const SceneView& scene, const Camera& camera, Frame& out) {
   extend_ruts(scene.tractor);
   context_.begin_frame();
   const FrameSize s = context_.size();

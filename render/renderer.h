@@ -36,9 +36,14 @@ class Renderer {
   Renderer(const sim::Terrain& terrain, RenderSettings settings);
   ~Renderer();
 
-  // Draws `scene` as seen by `camera` into `out`. The ruts of the wheels in contact are extended
-  // from this scene on (the renderer's own memory of the run, not simulation state).
+  // Draws `scene` as seen by `camera` into `out`, edge filter included when chosen. The ruts of
+  // the wheels in contact are extended from this scene on (the renderer's own memory of the run,
+  // not simulation state).
   void render(const SceneView& scene, const Camera& camera, Frame& out);
+  // The same without the edge filter, for a caller that applies it elsewhere (the video sink does
+  // on its own thread, while the next frame is drawn).
+  void render_unfiltered(const SceneView& scene, const Camera& camera, Frame& out);
+  bool edge_filter() const { return settings_.antialiasing == Antialiasing::edge_filter; }
 
   FrameSize size() const { return context_.size(); }
 
@@ -75,6 +80,8 @@ class Renderer {
   std::array<std::vector<RutPoint>, 4> ruts_;
   struct PartCache;  // meshes of the tractor's parts by size, built on first use
   std::unique_ptr<PartCache> parts_;
+  Frame unfiltered_;         // render()'s frame before the edge filter
+  std::vector<float> luma_;  // the edge filter's scratch
   std::vector<char> hud_buffer_ = std::vector<char>(1 << 16);  // stb_easy_font's quads, 64 KiB: ~250 chars a line
 };
 

@@ -1,5 +1,7 @@
 #include "render/video_sink.h"
 
+#include "render/edge_filter.h"
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -40,6 +42,31 @@ VideoSink::VideoSink(VideoSettings settings) : settings_(std::move(settings)) {
   pipe_ = ::popen(cmd.c_str(), "w");
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
   if (pipe_ == nullptr) throw std::runtime_error("cannot start ffmpeg");
+  thread_ = std::thread([this] { feed(); });
+}
+
+void VideoSink::feed() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    changed_.wait(lock, [this] { return has_waiting_ || closing_; });
+    if (!has_waiting_) return;  // closing, nothing left
+    std::swap(waiting_, encoding_);
+    has_waiting_ = false;
+    changed_.notify_all();
+    lock.unlock();
+    const Frame* out = &encoding_;
+    if (settings_.smooth_edges) {
+      smooth_edges(encoding_.rgb, encoding_.width, encoding_.height, luma_, filtered_);
+      out = &filtered_;
+    }
+    const bool ok = std::fwrite(out->rgb.data(), 1, out->rgb.size(), pipe_) == out->rgb.size();
+    lock.lock();
+    if (!ok) {
+      failed_ = true;
+      changed_.notify_all();
+      return;
+    }
+  }
 }
 
 VideoSink::~VideoSink() {
@@ -56,13 +83,25 @@ void VideoSink::write(const Frame& frame) {
   if (pipe_ == nullptr) throw std::runtime_error("video already finished");
   if (frame.width != settings_.size.width || frame.height != settings_.size.height)
     throw std::runtime_error("frame size differs from the video's");
-  if (std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) != frame.rgb.size())
-    throw std::runtime_error("ffmpeg stopped taking frames for " + settings_.path);
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [this] { return !has_waiting_ || failed_; });
+  if (failed_) throw std::runtime_error("ffmpeg stopped taking frames for " + settings_.path);
+  waiting_.width = frame.width;
+  waiting_.height = frame.height;
+  waiting_.rgb.assign(frame.rgb.begin(), frame.rgb.end());  // reuses the buffer's capacity
+  has_waiting_ = true;
+  changed_.notify_all();
   ++frames_;
 }
 
 void VideoSink::finish() {
   if (pipe_ == nullptr) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();  // the waiting frame is written first
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
   if (status != 0) {

@@ -230,6 +230,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
     rig.emplace(cs);
     if (!o.video_path.empty()) {
       video.path = o.video_path;
+      video.smooth_edges = renderer->edge_filter() && o.frames_dir.empty();  // see draw_frame
       sink = std::make_unique<render::VideoSink>(video);
     }
     for (const Cone& cone : s.course.cones)
@@ -330,7 +331,10 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
     if (cones_hit > 0) view.hud_lines.push_back("cones hit: " + std::to_string(cones_hit));
     if (!summary.events.empty()) view.hud_lines.push_back("last event: " + summary.events.back().kind);
     const render::Camera cam = rig->update(tv, frame_dt);
-    renderer->render(view, cam, frame);
+    // With a video only, the sink applies the edge filter on its own thread; PNG frames need the
+    // finished picture here.
+    if (sink && o.frames_dir.empty()) renderer->render_unfiltered(view, cam, frame);
+    else renderer->render(view, cam, frame);
     if (sink) sink->write(frame);
     if (!o.frames_dir.empty()) {
       char name[32];
