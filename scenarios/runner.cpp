@@ -251,11 +251,10 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
   double stall_since = -1.0;
   bool stalled = false;
   Accumulator acc;
-  Eigen::Vector3d last_velocity = tractor.velocity();
   Eigen::Vector3d last_position = tractor.position();
   double lateral_acceleration = 0.0;
   double last_row_t = 0.0;
-  Eigen::Vector3d last_row_velocity = last_velocity;
+  Eigen::Vector3d last_row_velocity = tractor.velocity();
   vehicle::TractorControls controls;
   auto wall_start = std::chrono::steady_clock::now();
   auto last_progress = wall_start;
@@ -387,7 +386,6 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
     roll_pitch(roll, pitch);
     acc.distance += (tractor.position() - last_position).norm();
     last_position = tractor.position();
-    last_velocity = v;
     double fz_left = 0.0, fz_right = 0.0;
     for (int i = 0; i < 4; ++i) {
       const double fz = tractor.wheel(i).in_contact() ? tractor.wheel(i).forces().force_tyre_frame.z() : 0.0;
