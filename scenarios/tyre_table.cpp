@@ -47,6 +47,7 @@ void write_tyre_csv(std::ostream& out, std::string_view model, const std::vector
     put(out, r.forces.rolling_resistance_N);
     put(out, r.forces.sinkage_m);
     put(out, r.forces.contact_length_m);
+    put(out, r.forces.axle_torque_Nm);
     out << '\n';
   }
 }

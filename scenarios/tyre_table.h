@@ -22,7 +22,7 @@ std::vector<TyreTableRow> compute_tyre_table(const tyre::TyreModel& model, const
 
 // The CSV header, exactly as documented.
 inline constexpr std::string_view kTyreCsvHeader =
-    "model,load_N,slip,slip_angle_deg,Fx_N,Fy_N,Fz_N,Mz_Nm,rolling_resistance_N,sinkage_m,contact_length_m";
+    "model,load_N,slip,slip_angle_deg,Fx_N,Fy_N,Fz_N,Mz_Nm,rolling_resistance_N,sinkage_m,contact_length_m,axle_torque_Nm";
 
 void write_tyre_csv(std::ostream& out, std::string_view model, const std::vector<TyreTableRow>& rows);
 

@@ -1,6 +1,7 @@
 # tyre/ is the leaf layer: soil mechanics and the seed's tyre models. Eigen only.
 add_library(offroad_tyre STATIC
   soil.cpp
+  compaction.cpp
   slip_kinematics.cpp
   tyre_model.cpp
   empirical.cpp

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "tyre/compaction.h"
 #include "tyre/slip_kinematics.h"
 
 namespace offroad::tyre {
@@ -57,10 +58,13 @@ EmpiricalModel::Params EmpiricalModel::params_from(const TyreSpec& spec, const S
   p.diameter_m = 2.0 * spec.unloaded_radius_m;
   p.deflection_m = spec.deflection_m;
   p.section_height_m = spec.section_height_m;
+  p.contact_width_m = spec.contact_width_m;
+  p.contact_length_m = spec.contact_length_m;
+  p.radius_m = spec.unloaded_radius_m;
   return p;
 }
 
-EmpiricalModel::EmpiricalModel(Params params, const Soil&) : params_(params) {}
+EmpiricalModel::EmpiricalModel(Params params, const Soil& soil) : params_(params), soil_(soil) {}
 
 EmpiricalConstants EmpiricalModel::constants_at(double load_N) const {
   if (params_.mobility_fit == MobilityFit::none) return params_.constants;
@@ -89,7 +93,7 @@ TyreForces EmpiricalModel::evaluate(const OperatingPoint& op, WarmStart*) const 
         w * cot_max * lfc_prime / std::sqrt(lfc_prime * lfc_prime * ca * ca + cot_max * cot_max * sa * sa);  // eq. 2.12
     out.fx_N = -resultant * ca;
     out.fy_N = side * resultant * sa;
-    return out;
+    return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
   }
 
   const double slip_sign = op.slip < 0.0 ? -1.0 : 1.0;
@@ -99,13 +103,13 @@ TyreForces EmpiricalModel::evaluate(const OperatingPoint& op, WarmStart*) const 
   if (params_.combination == EllipseCombination::krick_linear) {
     const double cornering_stiffness = c.lateral_shape_factor_per_rad * lfc_prime * w;  // C_alpha at Fx = 0
     out.fy_N = (1.0 - c.krick_coefficient_per_N * fx) * cornering_stiffness * op.slip_angle_rad;  // eq. 2.10
-    return out;
+    return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
   }
   const double ratio = cot / cot_max;
   const double lfc_max = lfc_prime * std::sqrt(std::max(0.0, 1.0 - ratio * ratio));  // eq. 2.11
   const double lfc = lfc_max * -std::expm1(-c.lateral_shape_factor_per_rad * alpha);  // eq. 2.2
   out.fy_N = side * lfc * w;
-  return out;
+  return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
 }
 
 }  // namespace offroad::tyre

@@ -21,6 +21,11 @@ struct EmpiricalParams {
   double diameter_m = 0.84;        // d
   double deflection_m = 0.04;      // delta
   double section_height_m = 0.19;  // h
+  // The patch for the compaction resistance and the shear force's lever arm (tyre/compaction.h):
+  // the empirical fits give the shear (gross) forces, which are zero at zero slip.
+  double contact_width_m = 0.204;  // b; > 0
+  double contact_length_m = 0.36;  // l; > 0
+  double radius_m = 0.42;          // R, unloaded radius; > 0
 };
 
 // Mobility number EMOB of eq. 2.3: (C b d / W) sqrt(delta/h) / (1 + b/(2d)).
@@ -45,6 +50,7 @@ class EmpiricalModel final : public TyreModel {
 
  private:
   Params params_;
+  Soil soil_;
 };
 
 }  // namespace offroad::tyre

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "tyre/root_find.h"
+#include "tyre/compaction.h"
 #include "tyre/slip_kinematics.h"
 
 namespace offroad::tyre {
@@ -88,6 +89,7 @@ ExtendedModel::Params ExtendedModel::params_from(const TyreSpec& spec, const Soi
   Params p;
   p.contact_width_m = spec.contact_width_m;
   p.contact_length_m = spec.contact_length_m;
+  p.radius_m = spec.unloaded_radius_m;
   p.longitudinal_stiffness_N_per_m3 = spec.longitudinal_stiffness_N_per_m3;
   p.lateral_stiffness_N_per_m3 = spec.lateral_stiffness_N_per_m3;
   p.strip_count = spec.models.extended_strip_count;
@@ -119,7 +121,7 @@ TyreForces ExtendedModel::evaluate(const OperatingPoint& op, WarmStart*) const {
     const double norm = std::sqrt(g.gx * g.gx + g.gy * g.gy);
     out.fx_N = b * l * tau_max * g.gx / norm;
     out.fy_N = b * l * tau_max * g.gy / norm;
-    return out;
+    return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
   }
 
   const double dl = l / n;
@@ -152,7 +154,7 @@ TyreForces ExtendedModel::evaluate(const OperatingPoint& op, WarmStart*) const {
   out.fx_N = fx;
   out.fy_N = fy;
   if (!converged) out.status = SolveStatus::not_converged;
-  return out;
+  return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
 }
 
 }  // namespace offroad::tyre

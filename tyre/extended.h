@@ -13,6 +13,7 @@ namespace offroad::tyre {
 struct ExtendedParams {
   double contact_width_m = 0.204;                     // b, Table 4.1; > 0
   double contact_length_m = 0.36;                     // l, Table 4.1; > 0
+  double radius_m = 0.42;                            // R, unloaded radius: the shear force's lever arm (axle torque); > 0
   double longitudinal_stiffness_N_per_m3 = 2950.0e3;  // C'x, Table 4.1, stress per metre of deflection; > 0
   double lateral_stiffness_N_per_m3 = 1115.0e3;       // C'y, Table 4.1; > 0
   int strip_count = 100;                              // strips along l (section 4.3: "more than 100"); in [1, 10000]

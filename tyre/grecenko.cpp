@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "tyre/compaction.h"
 #include "tyre/slip_kinematics.h"
 
 namespace offroad::tyre {
@@ -35,6 +36,7 @@ GrecenkoModel::Params GrecenkoModel::params_from(const TyreSpec& spec, const Soi
   Params p;
   p.contact_width_m = spec.contact_width_m;
   p.contact_length_m = spec.contact_length_m;
+  p.radius_m = spec.unloaded_radius_m;
   p.shear_law = spec.models.grecenko_shear_law;
   return p;
 }
@@ -57,14 +59,14 @@ TyreForces GrecenkoModel::evaluate(const OperatingPoint& op, WarmStart*) const {
   if (u == 0.0) {
     out.fx_N = 0.0;
     out.fy_N = 0.0;
-    return out;
+    return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
   }
   const double fraction =
       g.locked ? 1.0 : grecenko_resultant_fraction(params_.shear_law, u * l / soil_.shear_deformation_modulus_m);
   const double resultant = u_max * fraction;  // eq. 2.29
   out.fx_N = resultant * g.gx / u;            // the resultant acts along j (assumption 2)
   out.fy_N = resultant * g.gy / u;
-  return out;
+  return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
 }
 
 }  // namespace offroad::tyre

@@ -13,6 +13,7 @@ namespace offroad::tyre {
 struct GrecenkoParams {
   double contact_width_m = 0.204;   // b, Table 4.1; > 0
   double contact_length_m = 0.36;   // l, Table 4.1; > 0
+  double radius_m = 0.42;                            // R, unloaded radius: the shear force's lever arm (axle torque); > 0
   ShearLaw shear_law = ShearLaw::exponential;
 };
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <utility>
 
+#include "tyre/compaction.h"
 #include "tyre/root_find.h"
 #include "tyre/slip_kinematics.h"
 
@@ -19,6 +20,7 @@ JurkatBradyModel::Params JurkatBradyModel::params_from(const TyreSpec& spec, con
   Params p;
   p.contact_width_m = spec.contact_width_m;
   p.contact_length_m = spec.contact_length_m;
+  p.radius_m = spec.unloaded_radius_m;
   p.longitudinal_stiffness_N_per_m3 = spec.longitudinal_stiffness_N_per_m3;
   p.lateral_stiffness_N_per_m3 = spec.lateral_stiffness_N_per_m3;
   return p;
@@ -45,13 +47,13 @@ TyreForces JurkatBradyModel::evaluate(const OperatingPoint& op, WarmStart*) cons
   if (g_norm == 0.0) {
     out.fx_N = 0.0;
     out.fy_N = 0.0;
-    return out;
+    return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
   }
   if (g.locked) {
     const double limit = std::min(tau_friction, tau_soil_max);
     out.fx_N = b * l * limit * g.gx / g_norm;
     out.fy_N = b * l * limit * g.gy / g_norm;
-    return out;
+    return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
   }
 
   // Elastic stress grows linearly along the patch: tau_e(lambda) = lambda (k_xn gx, k_yn gy)
@@ -108,7 +110,7 @@ TyreForces JurkatBradyModel::evaluate(const OperatingPoint& op, WarmStart*) cons
   fy += b * sliding * g.gy / g_norm;
   out.fx_N = fx;
   out.fy_N = fy;
-  return out;
+  return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
 }
 
 }  // namespace offroad::tyre

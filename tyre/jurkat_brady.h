@@ -12,6 +12,7 @@ namespace offroad::tyre {
 struct JurkatBradyParams {
   double contact_width_m = 0.204;                     // b; > 0
   double contact_length_m = 0.36;                     // l; > 0
+  double radius_m = 0.42;                            // R, unloaded radius: the shear force's lever arm (axle torque); > 0
   double longitudinal_stiffness_N_per_m3 = 2950.0e3;  // k_xn, eq. 2.40 / 2.42 (= C'x); > 0
   double lateral_stiffness_N_per_m3 = 1115.0e3;       // k_yn, eq. 2.41 / 2.43 (= C'y); > 0
 };

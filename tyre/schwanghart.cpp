@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "tyre/compaction.h"
 #include "tyre/root_find.h"
 
 namespace offroad::tyre {
@@ -17,6 +18,7 @@ SchwanghartModel::Params SchwanghartModel::params_from(const TyreSpec& spec, con
   Params p;
   p.contact_width_m = spec.contact_width_m;
   p.contact_length_m = spec.contact_length_m;
+  p.radius_m = spec.unloaded_radius_m;
   p.tread_stiffness_N_per_m3 = spec.tread_stiffness_N_per_m3;
   p.pressure = spec.models.schwanghart_pressure;
   p.shear_law = spec.models.schwanghart_shear_law;
@@ -94,7 +96,7 @@ TyreForces SchwanghartModel::evaluate(const OperatingPoint& op, WarmStart*) cons
   out.sinkage_m = parts.max_sinkage_m;
   out.contact_length_m = params_.contact_length_m;
   if (!parts.converged) out.status = SolveStatus::not_converged;
-  return out;
+  return finished_strip_forces(out, soil_, strip_contact_of(params_), op.load_N);
 }
 
 }  // namespace offroad::tyre

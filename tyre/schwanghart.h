@@ -16,6 +16,7 @@ namespace offroad::tyre {
 struct SchwanghartParams {
   double contact_width_m = 0.204;               // b; > 0
   double contact_length_m = 0.36;               // l; > 0
+  double radius_m = 0.42;                            // R, unloaded radius: the shear force's lever arm (axle torque); > 0
   double tread_stiffness_N_per_m3 = 1115.0e3;   // C', eq. 2.19; > 0
   PressureDistribution pressure = PressureDistribution::parabolic;
   ShearLaw shear_law = ShearLaw::exponential;

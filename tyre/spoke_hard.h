@@ -33,6 +33,7 @@ namespace detail {
 // The sums of a patch's spokes, shared by the soft-soil march (tyre/spoke.cpp) and the hard-surface one.
 struct PatchSums {
   double fx = 0.0, fy = 0.0, fz = 0.0, mz = 0.0, rr = 0.0, z_max = 0.0;
+  double axle_torque = 0.0;  // -(moment of the tip forces about the axle): the torque the axle supplies
   double x_front = -1e300, x_rear = 1e300;  // tip positions ahead of the wheel centre
   bool ok = true;
   int spokes = 0;
@@ -46,7 +47,8 @@ TyreForces patch_forces(PatchSums& sums, double load_N, bool search_converged, c
 
 // Adds one spoke in contact at angle theta: its ground forces on the tyre (fx and fz as the march
 // found them, fy its shear's), its moment about the wheel centre's vertical (shifted to the contact
-// centre by the caller), its share of the rolling resistance f_r sin(theta), and its profile sample.
+// centre by the caller), its share of the rolling resistance f_r sin(theta), its moment about the
+// axle, and its profile sample.
 template <class Spoke>
 void add_spoke(PatchSums& sums, const Spoke& st, double radius_m, double theta, double fx, double fz, double sinkage_m,
                std::vector<SpokeSample>* profile) {
@@ -58,6 +60,11 @@ void add_spoke(PatchSums& sums, const Spoke& st, double radius_m, double theta, 
   sums.fz += fz;
   sums.mz += x * fy - st.eta_y * fx;
   sums.rr += st.fr * s;
+  // The tip lies x ahead of and (R - DR) cos(theta) below the axle (the surface it runs on, eq.
+  // 5.15 / 5.23 / 2.56). The moment about the axle (+y, the forward spin) of the ground force on
+  // it is -(R - DR) cos(theta) fx - x fz; the radial part f_r passes through the hub and cancels,
+  // so what remains is the tangential K4 eta_x at the tip radius. The axle supplies its opposite.
+  sums.axle_torque += x * fz + (radius_m - st.dr) * c * fx;
   sums.x_front = std::max(sums.x_front, x);
   sums.x_rear = std::min(sums.x_rear, x);
   ++sums.spokes;

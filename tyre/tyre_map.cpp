@@ -31,7 +31,8 @@ TyreMap::TyreMap(const TyreModel& model, const TyreMapGrid& grid)
   table_.assign(static_cast<std::size_t>(nw_) * na_ * ns_ * kQuantities, 0.0);
   const TyreForces probe = model.evaluate(OperatingPoint{0.1, 0.1, 0.5 * grid.load_max_N, 1.0});
   defined_ = {probe.fx_N.has_value(),       probe.fy_N.has_value(), probe.mz_Nm.has_value(),
-              probe.rolling_resistance_N.has_value(), probe.sinkage_m.has_value(), probe.contact_offset_m.has_value()};
+              probe.rolling_resistance_N.has_value(), probe.sinkage_m.has_value(), probe.contact_offset_m.has_value(),
+              probe.axle_torque_Nm.has_value()};
   for (int w = 1; w < nw_; ++w) {  // node 0 is W = 0: no forces
     for (int a = 0; a < na_; ++a) {
       WarmStart warm;
@@ -40,7 +41,8 @@ TyreMap::TyreMap(const TyreModel& model, const TyreMapGrid& grid)
             model.evaluate(OperatingPoint{slip_nodes_[s], angle_nodes_[a], load_nodes_[w], 1.0}, &warm);
         const double q[kQuantities] = {f.fx_N.value_or(0.0),      f.fy_N.value_or(0.0),
                                        f.mz_Nm.value_or(0.0),     f.rolling_resistance_N.value_or(0.0),
-                                       f.sinkage_m.value_or(0.0), f.contact_offset_m.value_or(0.0)};
+                                       f.sinkage_m.value_or(0.0), f.contact_offset_m.value_or(0.0),
+                                       f.axle_torque_Nm.value_or(0.0)};
         for (int k = 0; k < kQuantities; ++k) {
           if (!std::isfinite(q[k]))
             throw std::runtime_error("TyreMap: model '" + std::string(model.name()) + "' gives a non-finite value at a node");
@@ -91,6 +93,7 @@ TyreForces TyreMap::evaluate(const OperatingPoint& op, WarmStart*) const {
   if (defined_[3]) out.rolling_resistance_N = scale * q[3];
   if (defined_[4]) out.sinkage_m = q[4];
   if (defined_[5]) out.contact_offset_m = q[5];
+  if (defined_[6]) out.axle_torque_Nm = scale * q[6];
   return out;
 }
 

@@ -33,7 +33,7 @@ class TyreMap final : public TyreModel {
   TyreForces evaluate(const OperatingPoint& op, WarmStart* warm = nullptr) const override;
 
  private:
-  static constexpr int kQuantities = 6;  // Fx, Fy, Mz, rolling resistance, sinkage, contact offset
+  static constexpr int kQuantities = 7;  // Fx, Fy, Mz, rolling resistance, sinkage, contact offset, axle torque
   double& at(int w, int a, int s, int q) { return table_[((static_cast<std::size_t>(w) * na_ + a) * ns_ + s) * kQuantities + q]; }
   double at(int w, int a, int s, int q) const { return table_[((static_cast<std::size_t>(w) * na_ + a) * ns_ + s) * kQuantities + q]; }
 

@@ -10,6 +10,14 @@
 //           of the wheel plane (the wheel points left of its path, as in a left turn);
 //   Fz > 0  the vertical load carried (the seed's W);
 //   Mz      moment about +Z at the contact centre; an aligning moment is negative for alpha > 0.
+// Fx is the net force: the shear (thrust or braking) force less the compaction (rolling)
+// resistance, which every model also reports alone as rolling_resistance_N, for information; the
+// vehicle applies Fx as it is and never adds a second rolling resistance. axle_torque_Nm is the
+// moment of the ground forces about the wheel axis, with its sign turned so that it is the torque
+// the axle must supply to keep the wheel spinning steadily: positive when driving. Strip models
+// put their shear force at the unloaded radius R and give the compaction resistance no moment;
+// the spoke models sum r x f over the spoke tips, where the radial spoke forces pass through the
+// hub and only the tangential K4 eta_x has a moment (docs/models.md, "Force convention").
 // The contact centre is the origin of the seed's Fig. 3.3, the middle of the line of contact. Models
 // with a rigid rectangular patch put it below the wheel centre; the spoke models find it ahead of
 // that point on soft soil and say where (contact_offset_m), so that the vehicle applies the forces
@@ -44,7 +52,8 @@ struct TyreForces {
   std::optional<double> fy_N;
   std::optional<double> fz_N;
   std::optional<double> mz_Nm;
-  std::optional<double> rolling_resistance_N;
+  std::optional<double> rolling_resistance_N;  // compaction resistance, already part of fx_N (> 0 opposes rolling)
+  std::optional<double> axle_torque_Nm;        // torque the axle must supply at steady state (> 0 driving)
   std::optional<double> sinkage_m;
   std::optional<double> contact_length_m;
   // Distance of the contact centre ahead of the point below the wheel centre, along x; empty means 0.

@@ -65,7 +65,7 @@ struct DrivelineControls {
 struct WheelCoupling {
   double omega_radps = 0.0;   // spin at the start of the step (> 0 rolling forward)
   double inertia_kg_m2 = 1.0;  // spin inertia; > 0
-  double tyre_torque_Nm = 0.0;  // torque of the ground force about the axle at the start of the step (-R Fx)
+  double tyre_torque_Nm = 0.0;  // moment of the ground forces about the axle at the start of the step (the model's axle torque, negated)
   double tyre_damping_Nms = 0.0;  // -d(tyre torque)/d(omega) over the step; >= 0
 };
 

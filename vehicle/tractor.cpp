@@ -118,7 +118,6 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     p.index = i;
     p.unloaded_radius_m = ts.unloaded_radius_m;
     p.rolling_radius_m = ts.unloaded_radius_m;
-    p.contact_width_m = ts.contact_width_m;
     p.static_load_N = w_static;
     p.vertical_damping_N_s_per_m =
         2.0 * ax.tyre_vertical_damping_ratio * std::sqrt(ax.tyre_vertical_stiffness_N_per_m * quarter_mass);
@@ -261,8 +260,6 @@ void Tractor::apply_forces(const TractorControls& c) {
     const WheelForces& f = w.forces();
     const Eigen::Vector3d force = sim::tyre_to_world(g.frame, f.force_tyre_frame);
     dBodyAddForceAtPos(body, force.x(), force.y(), force.z(), g.point_world.x(), g.point_world.y(), g.point_world.z());
-    const Eigen::Vector3d rr = f.rolling_resistance_N * g.frame.x_world;
-    dBodyAddForceAtPos(body, rr.x(), rr.y(), rr.z(), g.centre_world.x(), g.centre_world.y(), g.centre_world.z());
     const Eigen::Vector3d torque = f.mz_Nm * g.frame.z_world - inertia_[k] * spin_accel * g.frame.y_world;
     dBodyAddTorque(body, torque.x(), torque.y(), torque.z());
   }

@@ -26,14 +26,6 @@ tyre::TyreForces forces_at(const tyre::TyreModel& m, double slip, double alpha, 
   return m.evaluate(tyre::OperatingPoint{slip, alpha, load, 1.0});
 }
 
-// Bekker's compaction resistance of a wheel at sinkage z (facts.md section 3):
-// R_c = b (k_c/b + k_phi) z^(n+1) / (n+1). Used when a model gives no rolling resistance.
-double compaction_resistance(const tyre::Soil& soil, double width_m, double sinkage_m) {
-  if (soil.is_hard || sinkage_m <= 0.0) return 0.0;
-  const double n = soil.sinkage_exponent;
-  return width_m * (soil.cohesive_modulus / width_m + soil.frictional_modulus) * std::pow(sinkage_m, n + 1.0) / (n + 1.0);
-}
-
 bool finite(double x) { return std::isfinite(x); }
 
 }  // namespace
@@ -303,25 +295,32 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
   if (slip < -1.0 + kLockedSnap) slip = -1.0;
   const double alpha = transient_.slip_angle_rad();
 
-  double fx_model = 0.0, fy_model = 0.0, mz = 0.0, rr = 0.0, sinkage = 0.0;
+  double fx_model = 0.0, fy_model = 0.0, mz = 0.0, rr = 0.0, axle = 0.0, sinkage = 0.0;
   if (fz > 0.0) {
     const tyre::TyreForces f =
         ws.model->evaluate(tyre::OperatingPoint{slip, alpha, fz, std::abs(motion_.forward_speed_mps)}, &warm_);
-    fx_model = dir * f.fx_N.value_or(0.0);
+    // The model's net Fx and axle torque as they are (tyre/tyre_model.h): the compaction
+    // resistance is inside Fx and has no moment about the axle. It is a resistance to rolling,
+    // so it fades out below the hold speed, where the wheel stands in its rut and only the tread's
+    // deflection spring holds it (docs/models.md, "Force convention").
+    rr = f.rolling_resistance_N.value_or(0.0);
+    const double rolling = std::min(std::abs(motion_.forward_speed_mps) / p.rolling_resistance_hold_speed_mps, 1.0);
+    fx_model = dir * (f.fx_N.value_or(0.0) + (1.0 - rolling) * rr);
+    axle = dir * f.axle_torque_Nm.value_or(0.0);
+    rr *= rolling;
     fy_model = f.fy_N.value_or(0.0);
     // Forces are applied at the point below the wheel centre; a model whose contact centre lies
     // ahead of it (the spoke models on soft soil) gives Mz about that centre, so the lateral
     // force's lever arm is added: M = Mz + x_c Fy.
     mz = dir * (f.mz_Nm.value_or(0.0) + f.contact_offset_m.value_or(0.0) * f.fy_N.value_or(0.0));
     sinkage = f.sinkage_m ? *f.sinkage_m : ws.vertical.sinkage_m(fz);
-    rr = f.rolling_resistance_N ? *f.rolling_resistance_N : compaction_resistance(*ws.soil, p.contact_width_m, sinkage);
     if (f.status != tyre::SolveStatus::ok)
       log.record({sim::EventKind::solver_warning, p.index, time_s, static_cast<double>(f.status), "tyre model solve"});
   }
   // Numerical trouble: report where, when and what, and hold the last good forces for this step.
-  const double checks[] = {fz, fx_model, fy_model, mz, rr};
-  static constexpr std::string_view kNames[] = {"Fz", "Fx", "Fy", "Mz", "rolling resistance"};
-  for (int k = 0; k < 5; ++k) {
+  const double checks[] = {fz, fx_model, fy_model, mz, rr, axle};
+  static constexpr std::string_view kNames[] = {"Fz", "Fx", "Fy", "Mz", "rolling resistance", "axle torque"};
+  for (int k = 0; k < 6; ++k) {
     if (!finite(checks[k])) {
       log.record({sim::EventKind::numerical_trouble, p.index, time_s, checks[k], kNames[k]});
       forces_ = last_good_;
@@ -339,7 +338,9 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
   const double v_defl = transient_.deflection_y_m();
   const double kx_lin = std::max(ws.slip_stiffness_N, 1.0) / sigma_x;
   const double ky_lin = std::max(ws.cornering_stiffness_N_per_rad, 1.0) / sigma_y;
-  const double kx = std::abs(u) > 1e-9 * sigma_x ? std::clamp(fx_model / u, 0.01 * kx_lin, kx_lin) : kx_lin;
+  // The deflection spring carries the shear part of Fx (the net force less its compaction part).
+  const double fx_shear = fx_model + dir * rr;
+  const double kx = std::abs(u) > 1e-9 * sigma_x ? std::clamp(fx_shear / u, 0.01 * kx_lin, kx_lin) : kx_lin;
   const double ky = std::abs(v_defl) > 1e-9 * sigma_y ? std::clamp(fy_model / v_defl, 0.01 * ky_lin, ky_lin) : ky_lin;
   const double rolling_speed = std::max(std::abs(motion_.tread_speed_mps), std::abs(motion_.forward_speed_mps));
   const double fade = p.deflection_damping_fade_speed_mps / (p.deflection_damping_fade_speed_mps + rolling_speed);
@@ -362,9 +363,10 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
 
   forces_.force_tyre_frame = Eigen::Vector3d(fx, fy, fz);
   forces_.mz_Nm = mz;
-  forces_.rolling_resistance_N =
-      -rr * std::clamp(motion_.forward_speed_mps / p.rolling_resistance_hold_speed_mps, -1.0, 1.0);
-  forces_.tyre_torque_Nm = -r * fx;
+  forces_.rolling_resistance_N = rr;
+  // The ground's moment on the wheel: the model's steady-state one (turned to act on the wheel)
+  // and the bristle damper's force at the tread radius.
+  forces_.tyre_torque_Nm = -axle - r * (fx - fx_model);
   forces_.tyre_damping_Nms = r * r * factor * (k_secant * dt_s + cx);
   forces_.slip = slip;
   forces_.slip_angle_rad = alpha;

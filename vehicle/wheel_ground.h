@@ -3,8 +3,8 @@
 //   sim/contact_frame.h) -> contact velocity in the tyre frame -> vertical load from the
 //   load-deflection table (tyre deflection plus the model's own sinkage) with damping ->
 //   transient slip and slip angle (tyre/transient_slip.h; the seed's s and alpha in steady state)
-//   -> tyre model (any of tyre/, per axle and soil, tabulated if slow) -> forces and Mz at the
-//   contact point, rolling resistance at the wheel centre.
+//   -> tyre model (any of tyre/, per axle and soil, tabulated if slow) -> the model's net forces
+//   and Mz at the contact point, its axle torque on the wheel's spin.
 // A wheel off the ground carries nothing and its deflections spring back; a locked wheel
 // (transient slip at -1) is given the model's locked-wheel limit.
 #pragma once
@@ -84,7 +84,6 @@ struct WheelGroundParams {
   // Radius for slip (eq. 4.8 / 4.9) and for the torque of Fx: the unloaded radius, as the seed's
   // models use R (interpretation: on soil the tyre rolls on its sunk circumference).
   double rolling_radius_m = 0.42;
-  double contact_width_m = 0.204;      // b, for the compaction resistance fallback
   double static_load_N = 5.2e3;        // for damping rates; > 0
   double vertical_damping_N_s_per_m = 0.0;
   tyre::TransientSlipParams transient;
@@ -113,8 +112,8 @@ ContactGeometry contact_geometry(const Eigen::Vector3d& centre_world, const Eige
 struct WheelForces {
   Eigen::Vector3d force_tyre_frame = Eigen::Vector3d::Zero();  // Fx, Fy, Fz at the contact (world via the frame)
   double mz_Nm = 0.0;                  // about the ground normal
-  double rolling_resistance_N = 0.0;   // signed along the tyre x, applied at the wheel centre
-  double tyre_torque_Nm = 0.0;         // -R Fx, on the wheel about its axle
+  double rolling_resistance_N = 0.0;   // compaction resistance inside Fx (> 0 opposes rolling); not applied again
+  double tyre_torque_Nm = 0.0;         // moment of the ground forces on the wheel about its axle (-axle torque)
   double tyre_damping_Nms = 0.0;       // -d(tyre torque)/d(omega), for the implicit spin step
   double slip = 0.0;                   // s given to the model (forward convention)
   double slip_angle_rad = 0.0;         // alpha given to the model

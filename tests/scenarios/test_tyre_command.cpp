@@ -51,10 +51,14 @@ TEST(TyreCommand, WritesTheDocumentedCsv) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = offroad::testing::read_text(csv);
   EXPECT_EQ(text.substr(0, text.find('\n')),
-            "model,load_N,slip,slip_angle_deg,Fx_N,Fy_N,Fz_N,Mz_Nm,rolling_resistance_N,sinkage_m,contact_length_m");
+            "model,load_N,slip,slip_angle_deg,Fx_N,Fy_N,Fz_N,Mz_Nm,rolling_resistance_N,sinkage_m,contact_length_m,axle_torque_Nm");
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 3 * 2);
-  // Zero slip and slip angle: zero forces; Mz and rolling resistance are not defined: empty.
-  EXPECT_NE(text.find("\nextended,5200,0,0,0,0,5200,,,"), std::string::npos) << text;
+  // Zero slip and slip angle: no shear force and no axle torque; the net Fx is the compaction
+  // resistance, Bekker's 251.25 N at the plate sinkage of 33.0 mm (tests/tyre/test_compaction.cpp);
+  // the extended model defines no Mz: empty.
+  EXPECT_NE(text.find("\nextended,5200,0,0,-251.25"), std::string::npos) << text;
+  EXPECT_NE(text.find(",0,5200,,251.25"), std::string::npos) << text;
+  EXPECT_NE(text.find(",0.36,0\n"), std::string::npos) << text;
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos);
 }
 

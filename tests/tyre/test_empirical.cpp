@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "shear_part.h"
+
 #include <cmath>
 #include <numbers>
 
 using namespace offroad::tyre;
+using offroad::test::shear_fx;
 
 namespace {
 const double kDeg = std::numbers::pi / 180.0;
@@ -28,7 +31,7 @@ TEST(Empirical, ReproducesEq22WithTheFrictionEllipseEq211) {
   const double lfc_max = c.lateral_force_coefficient_max * std::sqrt(1.0 - std::pow(cot / c.traction_coefficient_max, 2));
   const double lfc = lfc_max * (1.0 - std::exp(-c.lateral_shape_factor_per_rad * a));
   const TyreForces f = make().evaluate({s, a, w, 1.0});
-  EXPECT_NEAR(*f.fx_N, cot * w, cot * w * kRel);
+  EXPECT_NEAR(shear_fx(f), cot * w, cot * w * kRel);
   EXPECT_NEAR(*f.fy_N, lfc * w, lfc * w * kRel);
   EXPECT_EQ(*f.fz_N, w);
   EXPECT_FALSE(f.mz_Nm.has_value());
@@ -49,11 +52,11 @@ TEST(Empirical, LockedWheelResultantIsEq212) {
     const double lfc = c.lateral_force_coefficient_max, cot = c.traction_coefficient_max;
     const double r = w * cot * lfc / std::sqrt(lfc * lfc * std::cos(a) * std::cos(a) + cot * cot * std::sin(a) * std::sin(a));
     const TyreForces f = make().evaluate({-1.0, a, w, 1.0});
-    EXPECT_NEAR(std::hypot(*f.fx_N, *f.fy_N), r, r * kRel);
-    EXPECT_NEAR(*f.fx_N, -r * std::cos(a), r * 1e-12);  // opposite the sliding velocity
+    EXPECT_NEAR(std::hypot(shear_fx(f), *f.fy_N), r, r * kRel);
+    EXPECT_NEAR(shear_fx(f), -r * std::cos(a), r * 1e-12);  // opposite the sliding velocity
   }
   // The ends of the ellipse: COTmax W straight ahead.
-  EXPECT_NEAR(*make().evaluate({-1.0, 0.0, w, 1.0}).fx_N, -c.traction_coefficient_max * w, 1e-9);
+  EXPECT_NEAR(shear_fx(make().evaluate({-1.0, 0.0, w, 1.0})), -c.traction_coefficient_max * w, 1e-9);
 }
 
 TEST(Empirical, KricksLinearLawEq210) {
@@ -63,8 +66,8 @@ TEST(Empirical, KricksLinearLawEq210) {
   const EmpiricalModel m = make(EllipseCombination::krick_linear);
   const TyreForces drive = m.evaluate({0.1, a, w, 1.0});
   const TyreForces brake = m.evaluate({-0.1, a, w, 1.0});
-  EXPECT_NEAR(*drive.fy_N, (1.0 - c.krick_coefficient_per_N * *drive.fx_N) * c_alpha * a, 1e-9);
-  EXPECT_NEAR(*brake.fy_N, (1.0 - c.krick_coefficient_per_N * *brake.fx_N) * c_alpha * a, 1e-9);
+  EXPECT_NEAR(*drive.fy_N, (1.0 - c.krick_coefficient_per_N * shear_fx(drive)) * c_alpha * a, 1e-9);
+  EXPECT_NEAR(*brake.fy_N, (1.0 - c.krick_coefficient_per_N * shear_fx(brake)) * c_alpha * a, 1e-9);
   // Lateral force falls with tractive force and rises with braking force (section 2.1.1).
   EXPECT_GT(*brake.fy_N, *drive.fy_N);
 }
@@ -75,7 +78,7 @@ TEST(Empirical, FrictionEllipseFormIsSymmetricInTractionAndBraking) {
   const TyreForces drive = make().evaluate({0.2, 8.0 * kDeg, 5200.0, 1.0});
   const TyreForces brake = make().evaluate({-0.2, 8.0 * kDeg, 5200.0, 1.0});
   EXPECT_DOUBLE_EQ(*drive.fy_N, *brake.fy_N);
-  EXPECT_DOUBLE_EQ(*drive.fx_N, -*brake.fx_N);
+  EXPECT_DOUBLE_EQ(shear_fx(drive), -shear_fx(brake));
 }
 
 TEST(Empirical, MobilityNumberEq23AndFits) {

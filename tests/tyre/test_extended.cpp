@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "shear_part.h"
+
 #include <cmath>
 #include <numbers>
 
 #include "tyre/grecenko.h"
 
 using namespace offroad::tyre;
+using offroad::test::shear_fx;
 
 namespace {
 const double kDeg = std::numbers::pi / 180.0;
@@ -30,9 +33,9 @@ TEST(Extended, StiffTyreEqualsGrecenkosClosedForm) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
       const TyreForces e = stiff.evaluate(op);
       const TyreForces g = grecenko.evaluate(op);
-      const double scale = std::hypot(*g.fx_N, *g.fy_N);
+      const double scale = std::hypot(shear_fx(g), *g.fy_N);
       // 0.5 % is the bound; the midpoint rule over 100 strips is within 1e-5 here.
-      EXPECT_NEAR(*e.fx_N, *g.fx_N, 0.005 * scale + 1e-9) << "s=" << s << " a=" << a;
+      EXPECT_NEAR(shear_fx(e), shear_fx(g), 0.005 * scale + 1e-9) << "s=" << s << " a=" << a;
       EXPECT_NEAR(*e.fy_N, *g.fy_N, 0.005 * scale + 1e-9) << "s=" << s << " a=" << a;
       EXPECT_EQ(e.status, SolveStatus::ok);
     }
@@ -60,7 +63,7 @@ TEST(Extended, StifferTyreGivesMoreForce) {
   // Fig. 4.5 / 4.6: forces grow with C'x and C'y.
   double last_fx = 0.0, last_fy = 0.0;
   for (double c : {500e3, 1000e3, 2000e3, 20000e3}) {
-    const double fx = *make(c, c).evaluate({0.1, 0.0, 5200.0, 1.0}).fx_N;
+    const double fx = shear_fx(make(c, c).evaluate({0.1, 0.0, 5200.0, 1.0}));
     const double fy = *make(c, c).evaluate({0.0, 10.0 * kDeg, 5200.0, 1.0}).fy_N;
     EXPECT_GT(fx, last_fx);
     EXPECT_GT(fy, last_fy);
@@ -75,7 +78,7 @@ TEST(Extended, LargerDeformationModulusGivesLessForce) {
   for (double k : {0.01, 0.029, 0.05, 0.1}) {
     Soil soil;
     soil.shear_deformation_modulus_m = k;
-    const double fx = *make(2950e3, 1115e3, soil).evaluate({0.1, 0.0, 5200.0, 1.0}).fx_N;
+    const double fx = shear_fx(make(2950e3, 1115e3, soil).evaluate({0.1, 0.0, 5200.0, 1.0}));
     const double fy = *make(2950e3, 1115e3, soil).evaluate({0.0, 10.0 * kDeg, 5200.0, 1.0}).fy_N;
     EXPECT_LT(fx, last_fx);
     EXPECT_LT(fy, last_fy);
@@ -93,7 +96,7 @@ TEST(Extended, InitialSlopesAreHalfOfCbl2) {
   stiff_soil.cohesion_Pa = 1e12;
   const ExtendedModel m = make(2950e3, 1115e3, stiff_soil);
   const double s = 1e-4, a = 1e-4;
-  EXPECT_NEAR(*m.evaluate({s, 0.0, 5200.0, 1.0}).fx_N / s, 2950e3 * 0.204 * 0.36 * 0.36 / 2.0, 1.0);
+  EXPECT_NEAR(shear_fx(m.evaluate({s, 0.0, 5200.0, 1.0})) / s, 2950e3 * 0.204 * 0.36 * 0.36 / 2.0, 1.0);
   EXPECT_NEAR(*m.evaluate({0.0, a, 5200.0, 1.0}).fy_N / a, 1115e3 * 0.204 * 0.36 * 0.36 / 2.0, 1.0);
 }
 
@@ -101,6 +104,6 @@ TEST(Extended, HundredStripsAreConverged) {
   const OperatingPoint op{0.1, 10.0 * kDeg, 5200.0, 1.0};
   const TyreForces coarse = make(2950e3, 1115e3, Soil{}, 100).evaluate(op);
   const TyreForces fine = make(2950e3, 1115e3, Soil{}, 4000).evaluate(op);
-  EXPECT_NEAR(*coarse.fx_N, *fine.fx_N, 1e-4 * *fine.fx_N);  // midpoint rule: error ~ (1/100)^2 / 24
+  EXPECT_NEAR(shear_fx(coarse), shear_fx(fine), 1e-4 * shear_fx(fine));  // midpoint rule: error ~ (1/100)^2 / 24
   EXPECT_NEAR(*coarse.fy_N, *fine.fy_N, 1e-4 * *fine.fy_N);
 }

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "shear_part.h"
+
 #include <cmath>
 #include <numbers>
 
 using namespace offroad::tyre;
+using offroad::test::shear_fx;
 
 namespace {
 constexpr double kRel = 1e-12;  // closed form against closed form: rounding only
@@ -29,7 +32,7 @@ TEST(Grecenko, LongitudinalForceIsEq229) {
   const double j = s * l / k;  // J_k = u l / K with u = s at alpha = 0 (eq. 2.34)
   const double expected = table41_um() * (1.0 - (1.0 - std::exp(-j)) / j);
   const TyreForces f = make().evaluate({s, 0.0, 5200.0, 1.0});
-  EXPECT_NEAR(*f.fx_N, expected, expected * kRel);
+  EXPECT_NEAR(shear_fx(f), expected, expected * kRel);
   EXPECT_NEAR(*f.fy_N, 0.0, 1e-9);
 }
 
@@ -38,15 +41,15 @@ TEST(Grecenko, CombinedSlipUsesEq234AndActsAlongTheDisplacement) {
   const double u = std::sqrt((1 - s) * (1 - s) * std::tan(alpha) * std::tan(alpha) + s * s);  // eq. 2.34
   const double resultant = table41_um() * (1.0 - (1.0 - std::exp(-u * l / k)) / (u * l / k));
   const TyreForces f = make().evaluate({s, alpha, 5200.0, 1.0});
-  EXPECT_NEAR(std::hypot(*f.fx_N, *f.fy_N), resultant, resultant * kRel);
-  EXPECT_NEAR(*f.fy_N / *f.fx_N, (1 - s) * std::tan(alpha) / s, kRel);
+  EXPECT_NEAR(std::hypot(shear_fx(f), *f.fy_N), resultant, resultant * kRel);
+  EXPECT_NEAR(*f.fy_N / shear_fx(f), (1 - s) * std::tan(alpha) / s, kRel);
 }
 
 TEST(Grecenko, PrincipleOfEquivalenceEq237) {
   // Fx against s at alpha = 0 is the same function as Fy against tan(alpha) at s = 0.
   const GrecenkoModel m = make();
   for (double x : {0.02, 0.1, 0.25, 0.6, 1.0}) {
-    const double fx = *m.evaluate({x, 0.0, 5200.0, 1.0}).fx_N;
+    const double fx = shear_fx(m.evaluate({x, 0.0, 5200.0, 1.0}));
     const double fy = *m.evaluate({0.0, std::atan(x), 5200.0, 1.0}).fy_N;
     EXPECT_NEAR(fx, fy, fx * kRel) << "x = " << x;
   }
@@ -78,13 +81,13 @@ TEST(Grecenko, BilinearLawGivesMoreForceThanExponential) {
   // The bilinear law has the exponential's initial slope and reaches tau_max at j = K, so it lies
   // above the exponential everywhere (Fig. 2.12).
   const double s = 0.15;
-  EXPECT_GT(*make(ShearLaw::bilinear).evaluate({s, 0.0, 5200.0, 1.0}).fx_N,
-            *make(ShearLaw::exponential).evaluate({s, 0.0, 5200.0, 1.0}).fx_N);
+  EXPECT_GT(shear_fx(make(ShearLaw::bilinear).evaluate({s, 0.0, 5200.0, 1.0})),
+            shear_fx(make(ShearLaw::exponential).evaluate({s, 0.0, 5200.0, 1.0})));
 }
 
 TEST(Grecenko, LockedWheelGivesTheFullStrengthOppositeTheSliding) {
   const double alpha = 20.0 * kDeg;
   const TyreForces f = make().evaluate({-1.0, alpha, 5200.0, 1.0});
-  EXPECT_NEAR(std::hypot(*f.fx_N, *f.fy_N), table41_um(), table41_um() * kRel);
-  EXPECT_NEAR(std::atan2(*f.fy_N, -*f.fx_N), alpha, 1e-12);
+  EXPECT_NEAR(std::hypot(shear_fx(f), *f.fy_N), table41_um(), table41_um() * kRel);
+  EXPECT_NEAR(std::atan2(*f.fy_N, -shear_fx(f)), alpha, 1e-12);
 }

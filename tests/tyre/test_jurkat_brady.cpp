@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "shear_part.h"
+
 #include <cmath>
 #include <numbers>
 
 #include "tyre/slip_kinematics.h"
 
 using namespace offroad::tyre;
+using offroad::test::shear_fx;
 
 namespace {
 const double kDeg = std::numbers::pi / 180.0;
@@ -66,7 +69,7 @@ TEST(JurkatBrady, OnAHardRoadItIsTheRoadModelOfEq250To253) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
       const TyreForces f = m.evaluate(op);
       const auto [fx, fy] = road_model(0.8, op);
-      EXPECT_NEAR(*f.fx_N, fx, 1e-9 * 5200.0) << "s=" << s << " a=" << a;
+      EXPECT_NEAR(shear_fx(f), fx, 1e-9 * 5200.0) << "s=" << s << " a=" << a;
       EXPECT_NEAR(*f.fy_N, fy, 1e-9 * 5200.0) << "s=" << s << " a=" << a;
     }
   }
@@ -83,7 +86,7 @@ TEST(JurkatBrady, WithEqualStiffnessesOnAHardRoadItIsDugoffsClosedForm) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
       const TyreForces f = m.evaluate(op);
       const auto [fx, fy] = dugoff(0.8, op, kCx, kCx);
-      EXPECT_NEAR(*f.fx_N, fx, 1e-9 * 5200.0) << "s=" << s << " a=" << a;
+      EXPECT_NEAR(shear_fx(f), fx, 1e-9 * 5200.0) << "s=" << s << " a=" << a;
       EXPECT_NEAR(*f.fy_N, fy, 1e-9 * 5200.0) << "s=" << s << " a=" << a;
     }
   }
@@ -94,7 +97,7 @@ TEST(JurkatBrady, PureSlipOnAHardRoadIsDugoffsClosedForm) {
   const JurkatBradyModel m(JurkatBradyParams{}, hard(0.8));
   for (double x : {0.01, 0.05, 0.2, 0.7}) {
     const OperatingPoint drive{x, 0.0, 5200.0, 1.0}, turn{0.0, std::atan(x), 5200.0, 1.0};
-    EXPECT_NEAR(*m.evaluate(drive).fx_N, dugoff(0.8, drive).first, 1e-9 * 5200.0);
+    EXPECT_NEAR(shear_fx(m.evaluate(drive)), dugoff(0.8, drive).first, 1e-9 * 5200.0);
     EXPECT_NEAR(*m.evaluate(turn).fy_N, dugoff(0.8, turn).second, 1e-9 * 5200.0);
   }
 }
@@ -107,7 +110,7 @@ TEST(JurkatBrady, OnAVeryStrongSoilItIsTheRoadModel) {
       const TyreForces f = m.evaluate(op);
       const auto [fx, fy] = road_model(0.7, op);
       // The soil's shear still rises over the first ~1e-5 m of the patch (K = 1e-6 m).
-      EXPECT_NEAR(*f.fx_N, fx, 1e-4 * 5200.0) << "s=" << s << " a=" << a;
+      EXPECT_NEAR(shear_fx(f), fx, 1e-4 * 5200.0) << "s=" << s << " a=" << a;
       EXPECT_NEAR(*f.fy_N, fy, 1e-4 * 5200.0) << "s=" << s << " a=" << a;
     }
   }
@@ -124,7 +127,7 @@ TEST(JurkatBrady, SoilShearIsAnExtraFailureModeThatOnlyLowersTheForce) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
       const TyreForces f = on_soil.evaluate(op);
       const auto [fx, fy] = road_model(0.8, op);
-      EXPECT_LE(std::hypot(*f.fx_N, *f.fy_N), std::hypot(fx, fy) * (1.0 + 1e-12)) << "s=" << s << " a=" << a;
+      EXPECT_LE(std::hypot(shear_fx(f), *f.fy_N), std::hypot(fx, fy) * (1.0 + 1e-12)) << "s=" << s << " a=" << a;
     }
   }
 }
@@ -132,6 +135,6 @@ TEST(JurkatBrady, SoilShearIsAnExtraFailureModeThatOnlyLowersTheForce) {
 TEST(JurkatBrady, LockedWheelSlidesAtTheLimit) {
   const JurkatBradyModel m(JurkatBradyParams{}, hard(0.8));
   const TyreForces f = m.evaluate({-1.0, 10.0 * kDeg, 5200.0, 1.0});
-  EXPECT_NEAR(std::hypot(*f.fx_N, *f.fy_N), 0.8 * 5200.0, 1e-9);
-  EXPECT_NEAR(std::atan2(*f.fy_N, -*f.fx_N), 10.0 * kDeg, 1e-12);
+  EXPECT_NEAR(std::hypot(shear_fx(f), *f.fy_N), 0.8 * 5200.0, 1e-9);
+  EXPECT_NEAR(std::atan2(*f.fy_N, -shear_fx(f)), 10.0 * kDeg, 1e-12);
 }

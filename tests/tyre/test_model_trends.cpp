@@ -2,6 +2,8 @@
 // simple models have their own tests). Tables: Table 4.1 soil and tyre at 5.2 kN unless stated.
 #include <gtest/gtest.h>
 
+#include "shear_part.h"
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -10,6 +12,7 @@
 #include "tyre/model_registry.h"
 
 using namespace offroad::tyre;
+using offroad::test::shear_fx;
 
 namespace {
 const double kDeg = std::numbers::pi / 180.0;
@@ -39,7 +42,7 @@ TEST(ModelTrends, ZeroSlipAndZeroSlipAngleGiveNoHorizontalForce) {
   for (const std::string& name : kAllModels) {
     const TyreForces f = make(name)->evaluate({0.0, 0.0, 5200.0, 1.0});
     if (f.fx_N) {
-      EXPECT_EQ(*f.fx_N, 0.0) << name;
+      EXPECT_EQ(shear_fx(f), 0.0) << name;
     }
     EXPECT_EQ(*f.fy_N, 0.0) << name;
   }
@@ -54,7 +57,7 @@ TEST(ModelTrends, LateralForceIsOddInSlipAngle) {
       EXPECT_EQ(*plus.fy_N, -*minus.fy_N) << name << " s=" << s;
       EXPECT_GT(*plus.fy_N, 0.0) << name << " s=" << s;
       if (plus.fx_N) {
-        EXPECT_EQ(*plus.fx_N, *minus.fx_N) << name;
+        EXPECT_EQ(shear_fx(plus), shear_fx(minus)) << name;
       }
     }
   }
@@ -67,7 +70,7 @@ TEST(ModelTrends, LongitudinalForceFallsAsSlipAngleGrows) {
       const auto m = make(name, soil);
       double last = 1e30;
       for (double a = 0.0; a <= 45.0; a += 5.0) {
-        const double fx = *m->evaluate({0.2, a * kDeg, 5200.0, 1.0}).fx_N;
+        const double fx = shear_fx(m->evaluate({0.2, a * kDeg, 5200.0, 1.0}));
         EXPECT_LT(fx, last) << name << " alpha=" << a;
         last = fx;
       }
@@ -131,7 +134,7 @@ TEST(ModelTrends, FiniteOverTheWholeOperatingRange) {
             const TyreForces f = m->evaluate({s, a * kDeg, w, 1.0});
             ASSERT_EQ(f.status, SolveStatus::ok) << name << " s=" << s << " a=" << a << " W=" << w;
             if (f.fx_N) {
-              ASSERT_TRUE(std::isfinite(*f.fx_N)) << name;
+              ASSERT_TRUE(std::isfinite(shear_fx(f))) << name;
             }
             ASSERT_TRUE(std::isfinite(*f.fy_N)) << name;
             ASSERT_EQ(*f.fz_N, w) << name;

@@ -1,5 +1,6 @@
 // Tests of the chapter 5 multi-spoke model on deformable soil (tyre/spoke.h). Each test is a claim
 // of the seed (section cited) or a property of the formulation; tolerances say why they are so.
+#include "tyre/root_find.h"
 #include "tyre/spoke.h"
 #include "tyre/tyre_map.h"
 
@@ -414,6 +415,41 @@ TEST(SpokeParams, InvalidParameterThrowsNamingField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("K1"), std::string::npos);
   }
+}
+
+TEST(SpokeAxleTorque, IsTheMomentOfTheTipForcesAboutTheHub) {
+  // r x f over the profile's spokes: the tip lies (R - DR) cos(theta) below the hub and x_m +
+  // offset ahead of it; only the tangential K4 eta_x has a moment (the radial forces pass through
+  // the hub). Checked on soft soil and on a hard surface, driving and braking.
+  for (const Soil& soil : {Soil{}, hard_surface(0.8)}) {
+    const SpokeModel m = model(soil);
+    for (double s : {-0.2, 0.0, 0.15}) {
+      std::vector<SpokeSample> p;
+      const TyreForces f = m.evaluate_profile(point(s, 5.0), p);
+      double moment = 0.0;
+      for (const SpokeSample& q : p) {
+        const double x = q.x_m + f.contact_offset_m.value_or(0.0);
+        const double depth = (m.params().radius_m - q.radial_deflection_m) * std::cos(q.theta_rad);
+        moment += -depth * q.fx_N - x * q.fz_N;  // about +y, the forward spin
+      }
+      EXPECT_NEAR(*f.axle_torque_Nm, -moment, 1e-9 * 5.2e3) << soil.name << " s=" << s;
+    }
+  }
+}
+
+TEST(SpokeAxleTorque, TowedWheelOnSoilDragsWithItsRollingResistanceAtAboutZeroSlip) {
+  // A towed wheel supplies no torque: its soil shear gives no moment about the axle, and its net
+  // force is the compaction drag of the radial spoke forces, sum f_r sin(theta) (eq. 5.11).
+  const SpokeModel m = model();
+  auto torque = [&](double s) { return *m.evaluate(point(s, 0.0)).axle_torque_Nm; };
+  const RootResult r = bisect(torque, -0.3, 0.3, 1e-10, 200);
+  ASSERT_TRUE(r.converged);
+  EXPECT_NEAR(r.x, 0.0, 0.02);  // about zero, at most slightly positive or negative
+  const TyreForces f = m.evaluate(point(r.x, 0.0));
+  EXPECT_LT(*f.fx_N, 0.0);
+  // Net = sum K4 eta_x cos - sum f_r sin, and the K4 eta_x part vanishes with the torque up to the
+  // tip-radius weighting (R - DR) against cos(theta): a few per cent of the drag.
+  EXPECT_NEAR(*f.fx_N, -*f.rolling_resistance_N, 0.05 * *f.rolling_resistance_N);
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
-// Straight-line pull on the Table 4.1 soil with the extended model: at steady state the summed
-// rear Fx equals the drawbar pull plus the rolling resistance of all four wheels, and the rear
-// slip is the slip at which the model gives that force at that load.
+// Straight-line pull on the Table 4.1 soil. The expected state comes from the tyre models alone,
+// evaluated directly (not through the vehicle): a towed front wheel runs where its model's axle
+// torque is zero, and there its net Fx is minus its rolling resistance; the rear wheels must then
+// deliver the pull plus that, and run at the slip where the rear model's net Fx is their share.
+// Run with the extended model at every wheel and with the DEFAULT tyres (the spoke model,
+// tabulated as the tractor uses it).
 #include <gtest/gtest.h>
 
 #include "tyre/root_find.h"
@@ -9,11 +12,29 @@
 using namespace offroad;
 using namespace offroad::test;
 
-TEST(DrawbarPull, RearTractionBalancesPullAndRollingResistanceAtTheModelsSlip) {
-  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model("extended"), vehicle::Placement{0, 0, 0, 1.0});
+namespace {
+
+// The slip at which the model's net Fx at load fz equals `fx` (bisection: Fx rises with s).
+double slip_for_net_fx(const tyre::TyreModel& m, double fz, double fx) {
+  auto residual = [&](double s) { return m.evaluate({s, 0.0, fz, 1.0}).fx_N.value() - fx; };
+  const tyre::RootResult root = tyre::bisect(residual, -0.5, 0.95, 1e-10, 200);
+  EXPECT_TRUE(root.converged);
+  return root.x;
+}
+
+// The towed wheel: the slip at which the model's axle torque vanishes.
+double towed_slip(const tyre::TyreModel& m, double fz) {
+  auto torque = [&](double s) { return m.evaluate({s, 0.0, fz, 1.0}).axle_torque_Nm.value(); };
+  const tyre::RootResult root = tyre::bisect(torque, -0.5, 0.5, 1e-10, 200);
+  EXPECT_TRUE(root.converged);
+  return root.x;
+}
+
+void expect_pull_balance(const vehicle::TractorSpec& spec, double pull_N) {
+  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec, vehicle::Placement{0, 0, 0, 1.0});
   vehicle::DrawbarSpec d;
   d.kind = vehicle::DrawbarKind::constant;
-  d.pull_N = 6.0e3;
+  d.pull_N = pull_N;
   rig.tractor->set_drawbar(d);
   vehicle::TractorControls c;
   c.drive.gear = 3;
@@ -21,28 +42,47 @@ TEST(DrawbarPull, RearTractionBalancesPullAndRollingResistanceAtTheModelsSlip) {
   rig.run(15.0, c);
   ASSERT_FALSE(rig.tractor->stopped());
   const vehicle::Tractor& t = *rig.tractor;
-  double rear_fx = 0.0, rolling = 0.0;
-  for (int i = 0; i < 4; ++i) rolling += -t.wheel(i).forces().rolling_resistance_N;
-  for (int i = 2; i < 4; ++i) rear_fx += t.wheel(i).forces().force_tyre_frame.x();
-  const double front_fx = t.wheel(0).forces().force_tyre_frame.x() + t.wheel(1).forces().force_tyre_frame.x();
-  std::printf("pull: rear Fx %.1f N, pull %.1f N, rolling resistance %.1f N, front Fx %.2f N, speed %.3f m/s\n",
-              rear_fx, -t.drawbar_force_N(), rolling, front_fx, t.forward_speed_mps());
   EXPECT_GT(t.forward_speed_mps(), 0.5);
-  EXPECT_NEAR(-t.drawbar_force_N(), d.pull_N, 1e-6 * d.pull_N);  // moving well above the hold speed
-  // 1 %: what is left of the transients after 15 s, plus the front tyres' small Fx.
-  EXPECT_NEAR(rear_fx, d.pull_N + rolling, 0.01 * (d.pull_N + rolling));
+  EXPECT_NEAR(-t.drawbar_force_N(), pull_N, 1e-6 * pull_N);  // moving well above the hold speed
 
+  // The force balance along the track: the four net Fx carry the pull (0.5 %: what is left of the
+  // transients after 15 s).
+  double sum_fx = 0.0;
+  for (int i = 0; i < 4; ++i) sum_fx += t.wheel(i).forces().force_tyre_frame.x();
+  EXPECT_NEAR(sum_fx, pull_N, 0.005 * pull_N);
+
+  // Towed front wheels, from the front model alone at the measured loads.
+  double front_fx_expected = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const vehicle::WheelForces& f = t.wheel(i).forces();
+    const tyre::TyreModel& m = t.direct_model(0, 0);
+    const double fz = f.force_tyre_frame.z();
+    const double s0 = towed_slip(m, fz);
+    const double fx0 = m.evaluate({s0, 0.0, fz, 1.0}).fx_N.value();
+    front_fx_expected += fx0;
+    // A towed wheel on soft soil: its net force drags (the compaction resistance), at about zero slip.
+    EXPECT_LT(fx0, 0.0);
+    EXPECT_NEAR(s0, 0.0, 0.02);
+    // 5 % of the rolling resistance plus 2 N: the tyre map's error near free rolling.
+    EXPECT_NEAR(f.force_tyre_frame.x(), fx0, 0.05 * std::abs(fx0) + 2.0) << "wheel " << i;
+  }
+  // Driven rear wheels: their share of the pull plus the front wheels' drag, at the rear model's slip.
   for (int i = 2; i < 4; ++i) {
     const vehicle::WheelForces& f = t.wheel(i).forces();
     const double omega_r = t.wheel_speed_radps(i) * t.wheel(i).params().rolling_radius_m;
     const double slip = 1.0 - f.forward_speed_mps / omega_r;  // eq. 4.8
-    const double fz = f.force_tyre_frame.z();
-    const double fx = f.force_tyre_frame.x();
-    const tyre::TyreModel& m = t.direct_model(1, 0);
-    auto residual = [&](double s) { return m.evaluate({s, 0.0, fz, 1.0}).fx_N.value() - fx; };
-    const tyre::RootResult root = tyre::bisect(residual, 0.0, 0.95, 1e-9, 200);
-    ASSERT_TRUE(root.converged);
-    std::printf("  wheel %d: slip %.5f, model's slip for Fx %.1f N at Fz %.1f N: %.5f\n", i, slip, fx, fz, root.x);
-    EXPECT_NEAR(slip, root.x, 0.02 * root.x);  // 2 %, the requirement
+    const double share = 0.5 * (pull_N - front_fx_expected);
+    const double expected = slip_for_net_fx(t.direct_model(1, 0), f.force_tyre_frame.z(), share);
+    EXPECT_NEAR(slip, expected, 0.03 * expected) << "wheel " << i;  // 3 %: the requirement's 2 % plus the map's error
   }
+}
+
+}  // namespace
+
+TEST(DrawbarPull, ExtendedTyresBalancePullAndRollingResistanceAtTheModelsSlip) {
+  expect_pull_balance(spec_with_model("extended"), 6.0e3);
+}
+
+TEST(DrawbarPull, DefaultTyresBalancePullAndRollingResistanceAtTheModelsSlip) {
+  expect_pull_balance(default_tractor().tractor, 6.0e3);
 }

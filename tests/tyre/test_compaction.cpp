@@ -1,0 +1,66 @@
+// The force convention of tyre/tyre_model.h for the strip models: the net Fx is the shear force
+// less Bekker's compaction resistance at the plate sinkage under W/(b l), the compaction has no
+// moment about the axle, and the shear force acts at the unloaded radius. Expected values are
+// Bekker's closed forms written out here (facts.md section 3), not the library's functions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "tyre/model_registry.h"
+
+using namespace offroad::tyre;
+
+namespace {
+
+// Table 4.1: K_c = 1.72 kN/m^1.9, K_phi = 1515 kN/m^2.9, n = 0.9; b = 0.204 m, l = 0.36 m, R = 0.42 m.
+double table41_compaction_resistance(double load_N) {
+  const double b = 0.204, l = 0.36, n = 0.9;
+  const double k = 1.72e3 / b + 1515e3;
+  const double z = std::pow(load_N / (b * l) / k, 1.0 / n);  // p = k z^n
+  return b * k * std::pow(z, n + 1.0) / (n + 1.0);           // R_c = b int_0^z p dz
+}
+
+const char* const kStripModels[] = {"empirical", "grecenko", "jurkat-brady", "extended"};
+
+}  // namespace
+
+TEST(Compaction, StripModelsReportBekkersResistanceInsideTheirNetForce) {
+  // 251.3 N at 5.2 kN (the plate sinkage 33 mm).
+  for (const char* name : kStripModels) {
+    const auto m = find_model(name)->make(TyreSpec{}, Soil{});
+    for (double w : {3.0e3, 5.2e3, 8.0e3}) {
+      const double rc = table41_compaction_resistance(w);
+      for (double s : {-0.3, 0.0, 0.1, 0.4}) {
+        const TyreForces f = m->evaluate({s, 0.1, w, 1.0});
+        ASSERT_TRUE(f.rolling_resistance_N && f.axle_torque_Nm) << name;
+        EXPECT_NEAR(*f.rolling_resistance_N, rc, 1e-9 * rc) << name << " W=" << w;
+        // The shear force (net + R_c) acts at R = 0.42 m; R_c has no moment.
+        EXPECT_NEAR(*f.axle_torque_Nm, 0.42 * (*f.fx_N + rc), 1e-9 * w) << name << " s=" << s;
+      }
+      // A towed wheel (no torque) runs at s = 0 and drags with the whole compaction resistance.
+      const TyreForces towed = m->evaluate({0.0, 0.0, w, 1.0});
+      EXPECT_NEAR(*towed.axle_torque_Nm, 0.0, 1e-9 * w) << name;
+      EXPECT_NEAR(*towed.fx_N, -rc, 1e-9 * rc) << name;
+    }
+  }
+}
+
+TEST(Compaction, NoCompactionResistanceOnAHardSurface) {
+  Soil hard;
+  hard.is_hard = true;
+  hard.friction_coefficient = 0.8;
+  hard.shear_deformation_modulus_m = 0.001;
+  for (const char* name : kStripModels) {
+    const TyreForces f = find_model(name)->make(TyreSpec{}, hard)->evaluate({0.0, 0.0, 5.2e3, 1.0});
+    EXPECT_EQ(*f.rolling_resistance_N, 0.0) << name;
+    EXPECT_EQ(*f.fx_N, 0.0) << name;
+  }
+}
+
+TEST(Compaction, SchwanghartIsLateralOnlyAndDefinesNoAxleTorque) {
+  const TyreForces f = find_model("schwanghart")->make(TyreSpec{}, Soil{})->evaluate({0.1, 0.1, 5.2e3, 1.0});
+  EXPECT_FALSE(f.fx_N.has_value());
+  EXPECT_FALSE(f.axle_torque_Nm.has_value());
+  EXPECT_NEAR(*f.rolling_resistance_N, table41_compaction_resistance(5.2e3), 1e-6);
+}

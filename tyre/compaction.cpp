@@ -1,0 +1,29 @@
+#include "tyre/compaction.h"
+
+#include <cmath>
+
+namespace offroad::tyre {
+
+double compaction_resistance_N(const Soil& soil, double width_m, double sinkage_m) {
+  if (soil.is_hard || !(sinkage_m > 0.0)) return 0.0;
+  const double n = soil.sinkage_exponent;
+  const double modulus = soil.cohesive_modulus / width_m + soil.frictional_modulus;  // eq. 3.2
+  return width_m * modulus * std::pow(sinkage_m, n + 1.0) / (n + 1.0);
+}
+
+double strip_sinkage_m(const Soil& soil, const StripContact& c, double load_N) {
+  return bekker_sinkage(soil, c.width_m, load_N / (c.width_m * c.length_m));
+}
+
+void finish_strip_forces(TyreForces& out, const Soil& soil, const StripContact& c, double load_N) {
+  const double z = strip_sinkage_m(soil, c, load_N);
+  const double resistance = compaction_resistance_N(soil, c.width_m, z);
+  out.rolling_resistance_N = resistance;
+  if (!out.sinkage_m) out.sinkage_m = z;
+  if (!out.fx_N) return;
+  const double shear = *out.fx_N;
+  out.fx_N = shear - resistance;
+  out.axle_torque_Nm = c.radius_m * shear;
+}
+
+}  // namespace offroad::tyre
