@@ -59,7 +59,9 @@ void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling,
   const EngineSpec& e = spec_.engine;
   const double n = overall_ratio(c.gear);
   const bool in_gear = n != 0.0;
-  const bool front_driven = spec_.front_drive_available && c.front_drive && in_gear;
+  // The front drive is taken off the gearbox output, so it couples the axles in neutral too (a
+  // parked tractor with front drive engaged holds its front wheels with the rear brakes).
+  const bool front_driven = spec_.front_drive_available && c.front_drive;
 
   // Generalised speeds q = (rear carrier, rear half-difference, front 1, front 2); wheel speeds
   // omega = G q. A locked differential drops the half-difference; front drive ties the front
@@ -72,7 +74,9 @@ void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling,
     g(2, 1) = 1.0;
     g(3, 1) = -1.0;
   }
-  // rho: front carrier speed over rear, so that the front rim runs front_lead times faster.
+  // rho: front carrier speed over rear, so that the front rim (omega R_front) runs front_lead times
+  // faster than the rear (omega R_rear), R the unloaded radii that slip is measured with:
+  // omega_f R_f = rho q_0 R_f = front_lead (R_r / R_f) q_0 R_f = front_lead q_0 R_r.
   const double rho = front_driven ? spec_.front_lead * rear_over_front_radius_ : 0.0;
   if (front_driven) {
     g(0, 0) = rho;
@@ -86,29 +90,28 @@ void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling,
 
   Vec4 omega0;
   for (int i = 0; i < 4; ++i) omega0[i] = wheels[i].omega_radps;
-  // Speeds of the new coordinates from the wheel speeds (least squares, exact when consistent).
-  Vec4 q0 = Vec4::Zero();
-  q0[0] = 0.5 * (omega0[2] + omega0[3]);
-  if (!locked) q0[1] = 0.5 * (omega0[2] - omega0[3]);
-  if (front_driven) q0[2] = 0.5 * (omega0[0] - omega0[1]);
-  else {
-    q0[2] = omega0[0];
-    q0[3] = omega0[1];
-  }
 
   Mat4 m = Mat4::Zero();
   Mat4 d = Mat4::Zero();
   Vec4 q_force = Vec4::Zero();
+  Vec4 q_momentum = Vec4::Zero();  // G^T J omega0
   for (int i = 0; i < 4; ++i) {
     const auto gi = g.row(i);
     m += wheels[i].inertia_kg_m2 * gi.transpose() * gi;
     d += wheels[i].tyre_damping_Nms * gi.transpose() * gi;
     q_force += wheels[i].tyre_torque_Nm * gi.transpose();
+    q_momentum += wheels[i].inertia_kg_m2 * omega0[i] * gi.transpose();
   }
   // Coordinates that no wheel uses (locked differential, driven front's second slot) keep a unit
   // mass so that the system stays regular; they carry no force and stay at zero.
   for (int k = 0; k < 4; ++k)
     if (g.col(k).squaredNorm() == 0.0) m(k, k) = 1.0;
+  // Speeds of the coordinates from the wheel speeds: the least-squares fit weighted by the wheel
+  // inertias, q0 = (G^T J G)^-1 G^T J omega0. It is exact when the wheel speeds are consistent with
+  // G (every step after the first with the same controls), and when they are not (the moment a
+  // differential lock or the front drive engages) it keeps the wheels' angular momentum about
+  // the coordinates: the engagement is a plastic impact, not a jump that adds energy.
+  const Vec4 q0 = m.ldlt().solve(q_momentum);
 
   double engine_speed = state_.engine_speed_radps;
   if (in_gear) {
@@ -188,6 +191,11 @@ void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling,
     const double rate = capacity[i] / b.lock_speed_radps;
     state_.brake_torque_Nm[i] =
         mode[i] == Mode::stick ? -rate * omega1[i] : (mode[i] == Mode::slide ? -capacity[i] * sense[i] : 0.0);
+    // What the transmission passed to the wheel over the step: its spin equation
+    // J (w1 - w0) / dt = T_drive + T_tyre - D_tyre (w1 - w0) + T_brake, solved for T_drive.
+    const double dw = omega1[i] - omega0[i];
+    state_.drive_torque_Nm[i] = wheels[i].inertia_kg_m2 * dw / dt - wheels[i].tyre_torque_Nm +
+                                wheels[i].tyre_damping_Nms * dw - state_.brake_torque_Nm[i];
   }
   if (in_gear) state_.engine_speed_radps = std::abs(n * q1[0]);
 }

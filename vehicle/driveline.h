@@ -54,7 +54,7 @@ struct DrivelineControls {
   double throttle = 0.0;        // [0, 1]: sets the governed speed from idle to high idle
   int gear = 0;                 // 0 neutral, 1..n forward, -1..-m reverse
   bool diff_lock = false;
-  bool front_drive = false;     // ignored unless front_drive_available
+  bool front_drive = false;     // engages the front axle drive; ignored unless front_drive_available
   double brake_left = 0.0;      // [0, 1], left rear wheel (steering brake)
   double brake_right = 0.0;     // [0, 1], right rear wheel
   double service_brake = 0.0;   // [0, 1], both rear wheels (pedals latched)
@@ -73,6 +73,11 @@ struct DrivelineState {
   double engine_speed_radps = 0.0;
   double engine_torque_Nm = 0.0;
   std::array<double, 4> brake_torque_Nm{};  // on each wheel, signed (opposing its spin)
+  // Torque the transmission (engine through gearbox, differentials and front drive) applied to
+  // each wheel over the last step, brakes apart; > 0 drives the wheel forward. Its power
+  // sum_i T_i omega_i is the engine's delivered power less what the engine's inertia took: the
+  // differentials and the front drive's lead move power between wheels but make or lose none.
+  std::array<double, 4> drive_torque_Nm{};
 };
 
 // Engine torque at engine speed w and throttle: full-load curve times the governor's fuel fraction,
@@ -81,8 +86,9 @@ double engine_torque(const EngineSpec& e, double throttle, double speed_radps, d
 
 class Driveline {
  public:
-  // rear_over_front_radius: rolling radius of the rear tyre over the front's (sets the front
-  // carrier's ratio under front drive).
+  // rear_over_front_radius: unloaded radius of the rear tyre over the front's, the radii slip is
+  // measured with (sets the front carrier's ratio under front drive, so that the rims run at
+  // front_lead).
   explicit Driveline(DrivelineSpec spec, double rear_over_front_radius = 1.0);
 
   // Advances the wheel speeds over dt; returns them in omega_out.
