@@ -67,3 +67,27 @@ TEST(TractorFile, UnknownKeysAndBadValuesAreOneLineErrors) {
   }
   std::remove(path.c_str());
 }
+
+// default-mfwd.yaml is default-2wd.yaml with the front drive: the two documents, read as YAML, are
+// the same tree once the name, the description and the two front-drive keys are set aside, so the
+// copy cannot drift from the default it stands beside.
+TEST(TractorFile, ShippedMfwdIsTheDefaultWithFrontDriveAndALead) {
+  auto tree_without_front_drive = [](const std::string& name) {
+    YAML::Node doc = YAML::LoadFile(scenarios::resolve_parameter_file(name, "tractor"));
+    doc.remove("name");
+    doc.remove("description");
+    YAML::Node driveline = doc["driveline"];
+    driveline.remove("front_drive_available");
+    driveline.remove("front_lead");
+    YAML::Emitter out;
+    out << doc;
+    return std::string(out.c_str());
+  };
+  EXPECT_EQ(tree_without_front_drive("default-mfwd"), tree_without_front_drive("default-2wd"));
+
+  const vehicle::TractorSpec mfwd = scenarios::load_tractor("default-mfwd");
+  EXPECT_EQ(mfwd.name, "default-mfwd");
+  EXPECT_TRUE(mfwd.driveline.front_drive_available);
+  EXPECT_DOUBLE_EQ(mfwd.driveline.front_lead, 1.03);
+  EXPECT_FALSE(scenarios::load_tractor("default-2wd").driveline.front_drive_available);
+}
