@@ -1,0 +1,308 @@
+// Front-wheel drive (issue 9, item 5): the transfer ties the rim speeds of the two axles at the
+// lead, so traction splits between them as the tyre models say it must; engaged, it lowers the
+// rear slip at a given drawbar pull.
+//
+// The predictions here come from the kinematics of the transfer and the tyre models' own API at the
+// wheel loads the vehicle measured, never from the vehicle's results:
+//   rim speeds coupled:  omega_f R_f = lead omega_r R_r, and both axles move at the chassis speed U,
+//                        so the front's kinematic ratio k = omega R / U is lead times the rear's;
+//   slip from k:         traction s = 1 - 1/k (eq. 4.8), braking s = k - 1 (eq. 4.9), which for
+//                        two wheels in traction is (1 - s_f) = (1 - s_r) / lead;
+//   force balance:       sum over the four wheels of Fx(s, W) = pull + what the vehicle adds at the
+//                        wheel centres (the rolling resistance it applies apart from Fx today).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "tyre/model_registry.h"
+#include "tyre/root_find.h"
+#include "vehicle_test_support.h"
+
+using namespace offroad;
+using namespace offroad::test;
+
+namespace {
+
+// Means over the last part of a straight pull on the Table 4.1 loam.
+struct SteadyPull {
+  double speed_mps = 0.0;
+  double pull_N = 0.0;
+  double centre_resistance_N = 0.0;  // sum of what the vehicle applies at the wheel centres, > 0 resisting
+  std::array<double, 4> slip{}, fx_N{}, fz_N{}, rim_speed_mps{}, drive_torque_Nm{};
+  double front_fx() const { return fx_N[0] + fx_N[1]; }
+  double rear_fx() const { return fx_N[2] + fx_N[3]; }
+  double rear_slip() const { return 0.5 * (slip[2] + slip[3]); }
+  double front_slip() const { return 0.5 * (slip[0] + slip[1]); }
+};
+
+constexpr double kRunS = 15.0;      // from 1 m/s: as the drawbar-pull test, long enough to settle
+constexpr double kAverageS = 2.0;   // the last 2 s are averaged
+
+vehicle::TractorSpec with_front_drive(vehicle::TractorSpec s, double lead) {
+  s.driveline.front_drive_available = true;
+  s.driveline.front_lead = lead;
+  return s;
+}
+
+SteadyPull pull_on_loam(const vehicle::TractorSpec& spec, bool front_drive, double pull_N) {
+  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec, vehicle::Placement{0, 0, 0, 1.0});
+  vehicle::DrawbarSpec d;
+  d.kind = vehicle::DrawbarKind::constant;
+  d.pull_N = pull_N;
+  rig.tractor->set_drawbar(d);
+  vehicle::TractorControls c;
+  c.drive.gear = 3;
+  c.drive.throttle = 1.0;
+  c.drive.front_drive = front_drive;
+  SteadyPull m;
+  const int total = static_cast<int>(std::lround(kRunS / rig.world.step_s()));
+  const int from = total - static_cast<int>(std::lround(kAverageS / rig.world.step_s()));
+  int step = 0, samples = 0;
+  const int steps = rig.run(kRunS, c, [&](const vehicle::Tractor& t) {
+    if (step++ < from) return;
+    ++samples;
+    m.speed_mps += t.forward_speed_mps();
+    m.pull_N += -t.drawbar_force_N();
+    for (int i = 0; i < 4; ++i) {
+      const vehicle::WheelForces& f = t.wheel(i).forces();
+      const std::size_t k = static_cast<std::size_t>(i);
+      m.centre_resistance_N += -f.rolling_resistance_N;
+      m.slip[k] += f.slip;
+      m.fx_N[k] += f.force_tyre_frame.x();
+      m.fz_N[k] += f.force_tyre_frame.z();
+      m.rim_speed_mps[k] += t.wheel_speed_radps(i) * t.wheel(i).params().unloaded_radius_m;
+      m.drive_torque_Nm[k] += t.driveline().state().drive_torque_Nm[k];
+    }
+  });
+  EXPECT_EQ(steps, total);
+  EXPECT_FALSE(rig.tractor->stopped());
+  EXPECT_EQ(rig.tractor->events().count(sim::EventKind::numerical_trouble), 0u);
+  const double n = samples > 0 ? 1.0 / samples : 0.0;
+  m.speed_mps *= n;
+  m.pull_N *= n;
+  m.centre_resistance_N *= n;
+  for (std::size_t k = 0; k < 4; ++k) {
+    m.slip[k] *= n;
+    m.fx_N[k] *= n;
+    m.fz_N[k] *= n;
+    m.rim_speed_mps[k] *= n;
+    m.drive_torque_Nm[k] *= n;
+  }
+  return m;
+}
+
+// Slip of a wheel whose rim runs k times the ground speed (eq. 4.8 driving, eq. 4.9 braking).
+double slip_of_ratio(double k) { return k >= 1.0 ? 1.0 - 1.0 / k : k - 1.0; }
+
+// The prediction from the tyre models alone: the rear kinematic ratio at which the four wheels,
+// each at its measured load, with the front at `lead` times the rear ratio, give the pull plus
+// the centre resistance the vehicle adds.
+struct Split {
+  double rear_slip = 0.0, front_slip = 0.0, front_fx_N = 0.0, rear_fx_N = 0.0;
+};
+
+Split predicted_split(const tyre::TyreModel& front, const tyre::TyreModel& rear, const SteadyPull& m, double lead,
+                      double pull_N) {
+  auto fx = [&](const tyre::TyreModel& model, double slip, double load) {
+    return model.evaluate({slip, 0.0, load, m.speed_mps}).fx_N.value();
+  };
+  auto axle_forces = [&](double k, double& f_front, double& f_rear) {
+    f_front = fx(front, slip_of_ratio(lead * k), m.fz_N[0]) + fx(front, slip_of_ratio(lead * k), m.fz_N[1]);
+    f_rear = fx(rear, slip_of_ratio(k), m.fz_N[2]) + fx(rear, slip_of_ratio(k), m.fz_N[3]);
+  };
+  auto residual = [&](double k) {
+    double f_front = 0.0, f_rear = 0.0;
+    axle_forces(k, f_front, f_rear);
+    return f_front + f_rear - (pull_N + m.centre_resistance_N);
+  };
+  // k from a rear wheel braking at s = -0.5 to one driving at s = 0.9; the total rises with k.
+  const tyre::RootResult root = tyre::bisect(residual, 0.5, 10.0, 1e-12, 200);
+  EXPECT_TRUE(root.converged);
+  Split p;
+  p.rear_slip = slip_of_ratio(root.x);
+  p.front_slip = slip_of_ratio(lead * root.x);
+  axle_forces(root.x, p.front_fx_N, p.rear_fx_N);
+  return p;
+}
+
+}  // namespace
+
+// The driveline alone: with the front drive engaged the mean front rim speed is the lead times the
+// mean rear rim speed after every step, whatever the torques; and the power the transmission
+// passes to the four wheels is the engine's delivered power less what its inertia took (the
+// transfer and the differentials make and lose none), so power that the lead sends round the
+// loop comes back through the other axle.
+TEST(FrontDrive, TheTransferTiesTheRimsAtTheLeadAndMakesNoPowerOfItsOwn) {
+  vehicle::DrivelineSpec spec;
+  spec.front_drive_available = true;
+  spec.front_lead = 1.05;
+  const double r_front = 0.4, r_rear = 0.775;
+  vehicle::Driveline d(spec, r_rear / r_front);
+  std::array<vehicle::WheelCoupling, 4> w{};
+  const double rear_omega = 1.6;
+  for (int i = 0; i < 4; ++i) {
+    vehicle::WheelCoupling& c = w[static_cast<std::size_t>(i)];
+    c.inertia_kg_m2 = i < 2 ? 3.0 : 40.0;
+    c.omega_radps = i < 2 ? rear_omega * spec.front_lead * r_rear / r_front : rear_omega;
+  }
+  // Unequal tyre torques and damping: the front wheels held back less than the rear, one side more.
+  const std::array<double, 4> torque{-900.0, -700.0, -2600.0, -3100.0};
+  const std::array<double, 4> damping{150.0, 120.0, 900.0, 1100.0};
+  vehicle::DrivelineControls c;
+  c.gear = 3;
+  c.throttle = 1.0;
+  c.front_drive = true;
+  const double dt = 1e-3;
+  d.set_engine_speed(rear_omega * d.overall_ratio(c.gear));
+  std::array<double, 4> out{};
+  for (int step = 0; step < 200; ++step) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      w[i].tyre_torque_Nm = torque[i] * (1.0 + 0.002 * step);
+      w[i].tyre_damping_Nms = damping[i];
+    }
+    const double engine_before = d.state().engine_speed_radps;
+    double slope = 0.0;
+    const double te = vehicle::engine_torque(spec.engine, c.throttle, engine_before, &slope);
+    d.step(c, w, dt, out);
+    const double front_rim = 0.5 * (out[0] + out[1]) * r_front;
+    const double rear_rim = 0.5 * (out[2] + out[3]) * r_rear;
+    // 1e-12: rounding of a 4 x 4 solve on speeds of order 1.
+    ASSERT_NEAR(front_rim, spec.front_lead * rear_rim, 1e-12 * rear_rim) << "step " << step;
+    // Power: the engine's torque over the step is its start torque plus the slope times the change
+    // (the driveline takes the governor implicitly), less the engine inertia's share.
+    const double engine_after = d.state().engine_speed_radps;
+    const double delivered = engine_after * (spec.efficiency * (te + slope * (engine_after - engine_before)) -
+                                             spec.engine.inertia_kg_m2 * (engine_after - engine_before) / dt);
+    double to_wheels = 0.0, largest = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double p = d.state().drive_torque_Nm[i] * out[i];
+      to_wheels += p;
+      largest = std::max(largest, std::abs(p));
+    }
+    // 1e-9 of the largest wheel's power: rounding in the solve and in J dw/dt with dw ~ 1e-3 dw.
+    ASSERT_NEAR(to_wheels, delivered, 1e-9 * largest) << "step " << step;
+    for (std::size_t i = 0; i < 4; ++i) w[i].omega_radps = out[i];
+  }
+}
+
+// Engaging the front drive while the axles turn at speeds that disagree with the lead keeps the
+// wheels' angular momentum about the coupled coordinates (a plastic engagement): in neutral, with
+// no torques, the carrier's momentum sum_i J_i omega_i G_i0 (G_i0 = rho for a front wheel, 1 for a
+// rear one) is the same before and after, and the differentials' half-differences are untouched.
+TEST(FrontDrive, EngagingWithMismatchedSpeedsKeepsTheWheelsMomentum) {
+  vehicle::DrivelineSpec spec;
+  spec.front_drive_available = true;
+  spec.front_lead = 1.03;
+  const double ratio = 0.775 / 0.4;
+  vehicle::Driveline d(spec, ratio);
+  std::array<vehicle::WheelCoupling, 4> w{};
+  const std::array<double, 4> inertia{3.0, 3.0, 40.0, 40.0};
+  const std::array<double, 4> omega{2.0, 2.2, 1.5, 1.4};  // front too slow for the lead (needs 2.93)
+  for (std::size_t i = 0; i < 4; ++i) {
+    w[i].inertia_kg_m2 = inertia[i];
+    w[i].omega_radps = omega[i];
+  }
+  vehicle::DrivelineControls c;  // neutral: nothing but the wheels' inertia
+  c.front_drive = true;
+  std::array<double, 4> out{};
+  d.step(c, w, 1e-3, out);
+  const double rho = spec.front_lead * ratio;
+  // The carrier's momentum, with the front carried at rho times the rear carrier.
+  const double before = rho * (inertia[0] * omega[0] + inertia[1] * omega[1]) + inertia[2] * omega[2] + inertia[3] * omega[3];
+  const double after = rho * (inertia[0] * out[0] + inertia[1] * out[1]) + inertia[2] * out[2] + inertia[3] * out[3];
+  EXPECT_NEAR(after, before, 1e-12 * before);
+  // Closed form of the carrier speed: that momentum over the carrier's inertia.
+  const double carrier = before / (rho * rho * (inertia[0] + inertia[1]) + inertia[2] + inertia[3]);
+  EXPECT_NEAR(0.5 * (out[2] + out[3]), carrier, 1e-12);
+  EXPECT_NEAR(0.5 * (out[0] + out[1]), rho * carrier, 1e-12);
+  // The differentials' half-differences are untouched.
+  EXPECT_NEAR(out[2] - out[3], omega[2] - omega[3], 1e-12);
+  EXPECT_NEAR(out[0] - out[1], omega[0] - omega[1], 1e-12);
+  // Without front_drive_available the input is ignored: the front wheels keep their own speeds.
+  vehicle::DrivelineSpec two_wd = spec;
+  two_wd.front_drive_available = false;
+  vehicle::Driveline d2(two_wd, ratio);
+  d2.step(c, w, 1e-3, out);
+  EXPECT_NEAR(out[0], omega[0], 1e-15 * omega[0]);
+  EXPECT_NEAR(out[1], omega[1], 1e-15 * omega[1]);
+}
+
+// Equal drawbar pull on the Table 4.1 loam: with the front axle pulling its share the rear tyres
+// need less force, so they run at less slip. The extended model at every wheel, called directly.
+TEST(FrontDrive, MfwdRunsAtLowerRearSlipThan2wdAtEqualPullWithTheExtendedModel) {
+  constexpr double kPull = 6.0e3;
+  const vehicle::TractorSpec two_wd = spec_with_model("extended");
+  const SteadyPull a = pull_on_loam(two_wd, false, kPull);
+  const SteadyPull b = pull_on_loam(with_front_drive(two_wd, 1.03), true, kPull);
+  EXPECT_NEAR(a.pull_N, kPull, 1e-6 * kPull);  // moving well above the hold speed
+  EXPECT_NEAR(b.pull_N, kPull, 1e-6 * kPull);
+  EXPECT_GT(a.rear_slip(), 0.0);
+  EXPECT_LT(b.rear_slip(), a.rear_slip());
+  // The front axle now pulls: its Fx goes from the small towed value to a share of the pull.
+  EXPECT_GT(b.front_fx(), a.front_fx() + 0.1 * kPull);
+  EXPECT_LT(b.rear_fx(), a.rear_fx());
+}
+
+// The same with the tractor's default tyres: the spoke model, tabulated as the tractor uses it.
+TEST(FrontDrive, MfwdRunsAtLowerRearSlipThan2wdAtEqualPullWithTheDefaultTyres) {
+  constexpr double kPull = 6.0e3;
+  const vehicle::TractorSpec two_wd = default_tractor().tractor;
+  const SteadyPull a = pull_on_loam(two_wd, false, kPull);
+  const SteadyPull b = pull_on_loam(with_front_drive(two_wd, 1.03), true, kPull);
+  EXPECT_NEAR(a.pull_N, kPull, 1e-6 * kPull);
+  EXPECT_NEAR(b.pull_N, kPull, 1e-6 * kPull);
+  EXPECT_GT(a.rear_slip(), 0.0);
+  EXPECT_LT(b.rear_slip(), a.rear_slip());
+  EXPECT_GT(b.front_fx(), a.front_fx() + 0.1 * kPull);
+  EXPECT_LT(b.rear_fx(), a.rear_fx());
+}
+
+// Lead 1.00 against 1.05 at 6 kN on the loam (extended, direct): the vehicle's steady slips and
+// axle forces are those the tyre models give when the rims are tied at the lead and the four
+// wheels carry the pull; and the lead moves traction from the rear to the front by the amount the
+// models predict.
+TEST(FrontDrive, TheLeadShiftsTractionFromRearToFrontAsTheTyreModelsPredict) {
+  constexpr double kPull = 6.0e3;
+  const vehicle::TractorSpec base = spec_with_model("extended");
+  // The tyre models themselves, from the registry, on the same tyres and soil.
+  const tyre::ModelInfo* extended = tyre::find_model("extended");
+  ASSERT_NE(extended, nullptr);
+  const auto front = extended->make(default_tractor().front_tyre, tyre::Soil{});
+  const auto rear = extended->make(default_tractor().rear_tyre, tyre::Soil{});
+  std::array<SteadyPull, 2> measured;
+  std::array<Split, 2> predicted;
+  const std::array<double, 2> leads{1.00, 1.05};
+  for (std::size_t k = 0; k < 2; ++k) {
+    measured[k] = pull_on_loam(with_front_drive(base, leads[k]), true, kPull);
+    const SteadyPull& m = measured[k];
+    predicted[k] = predicted_split(*front, *rear, m, leads[k], kPull);
+    const Split& p = predicted[k];
+    // The rims run at the lead (kinematics of the transfer, rounding only).
+    const double front_rim = 0.5 * (m.rim_speed_mps[0] + m.rim_speed_mps[1]);
+    const double rear_rim = 0.5 * (m.rim_speed_mps[2] + m.rim_speed_mps[3]);
+    EXPECT_NEAR(front_rim, leads[k] * rear_rim, 1e-9 * rear_rim) << "lead " << leads[k];
+    // Slips: 2 % of the rear slip (the drawbar-pull test's requirement; what is left of the
+    // transients after 15 s and the averaging window). The front slip is tied to the rear one by
+    // the lead, so the same 2 % of the rear slip bounds its error (at lead 1.05, ds_f/ds_r = 1/1.05).
+    EXPECT_NEAR(m.rear_slip(), p.rear_slip, 0.02 * p.rear_slip) << "lead " << leads[k];
+    EXPECT_NEAR(m.front_slip(), p.front_slip, 0.02 * p.rear_slip) << "lead " << leads[k];
+    // Axle forces: 1 % of what the four wheels carry (pull plus centre resistance), as the
+    // drawbar-pull test allows for the transients left after 15 s.
+    const double carried = kPull + m.centre_resistance_N;
+    EXPECT_NEAR(m.front_fx(), p.front_fx_N, 0.01 * carried) << "lead " << leads[k];
+    EXPECT_NEAR(m.rear_fx(), p.rear_fx_N, 0.01 * carried) << "lead " << leads[k];
+  }
+  // The shift: the lead makes the front rims run faster, so the front takes more and the rear
+  // less; measured against predicted within the same 1 % of the carried force, counted twice (an
+  // error in each of the two runs).
+  const double carried = kPull + measured[1].centre_resistance_N;
+  const double shift_front = measured[1].front_fx() - measured[0].front_fx();
+  const double shift_front_predicted = predicted[1].front_fx_N - predicted[0].front_fx_N;
+  const double shift_rear = measured[1].rear_fx() - measured[0].rear_fx();
+  const double shift_rear_predicted = predicted[1].rear_fx_N - predicted[0].rear_fx_N;
+  EXPECT_GT(shift_front_predicted, 0.0);
+  EXPECT_LT(shift_rear_predicted, 0.0);
+  EXPECT_NEAR(shift_front, shift_front_predicted, 0.02 * carried);
+  EXPECT_NEAR(shift_rear, shift_rear_predicted, 0.02 * carried);
+}
