@@ -135,6 +135,10 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
   // Assemble everything first: bad input fails before any output exists.
   const sim::Terrain terrain = build_terrain(s.terrain);
   const TractorWithTyres t = load_tractor_with_tyres(s.tractor, s.tractor_overrides);
+  // load_scenario refuses a front drive the tractor lacks; a Scenario built in code meets it here.
+  if (s.inputs.front_drive.exceeds(0.5) && !t.tractor.driveline.front_drive_available)
+    throw InputError("offroad: error: inputs.front_drive: the tractor '" + t.tractor.name +
+                     "' has no front drive (driveline.front_drive_available: false)");
   const bool write = !o.out_dir.empty();
   if (write) {
     std::error_code ec;
@@ -363,6 +367,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
     controls.drive.service_brake = s.inputs.service_brake.at(time);
     controls.drive.parking_brake = s.inputs.parking_brake.at(time) > 0.5;
     controls.drive.diff_lock = s.inputs.diff_lock.at(time) > 0.5;
+    controls.drive.front_drive = s.inputs.front_drive.at(time) > 0.5;
     if (!s.inputs.drawbar_pull_N.empty()) {
       drawbar.pull_N = s.inputs.drawbar_pull_N.at(time);
       if (drawbar.kind == vehicle::DrawbarKind::none) drawbar.kind = vehicle::DrawbarKind::constant;

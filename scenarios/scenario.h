@@ -39,6 +39,7 @@ struct InitialState {
 // Open-loop inputs; an empty timeline leaves the quantity to a driver or its default.
 struct InputTimelines {
   Timeline steer_rad, throttle, gear, brake_left, brake_right, service_brake, parking_brake, diff_lock, drawbar_pull_N;
+  Timeline front_drive;  // > 0.5 engages the front axle drive (a tractor with front_drive_available)
 };
 
 struct SpeedDriverSpec {

@@ -6,6 +6,7 @@
 
 #include "scenarios/course.h"
 #include "scenarios/parameter_files.h"
+#include "scenarios/tractor_file.h"
 
 namespace offroad::scenarios {
 
@@ -209,6 +210,7 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
   s.inputs.parking_brake = read_timeline(in, "parking_brake", dim::none, Rule::between(0.0, 1.0));
   s.inputs.diff_lock = read_timeline(in, "diff_lock", dim::none, Rule::between(0.0, 1.0));
   s.inputs.drawbar_pull_N = read_timeline(in, "drawbar_pull", dim::force, Rule::non_negative());
+  s.inputs.front_drive = read_timeline(in, "front_drive", dim::none, Rule::between(0.0, 1.0));
   in.finish();
 
   MapReader drivers = r.section("drivers");
@@ -270,6 +272,21 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   Scenario s = read_scenario(r, std::filesystem::path(path).parent_path().string());
   s.tractor_overrides = from_file;
   s.tractor_overrides.insert(s.tractor_overrides.end(), tractor.begin(), tractor.end());
+  // Front drive engaged on a tractor that has none: caught here, where the input's place is known.
+  double engaged_at = 0.0;
+  if (s.inputs.front_drive.exceeds(0.5, &engaged_at)) {
+    const vehicle::TractorSpec spec = load_tractor(s.tractor, s.tractor_overrides);
+    if (!spec.driveline.front_drive_available) {
+      MapReader in = r.section("inputs");
+      const std::string value = in.is_mapping("front_drive")
+                                    ? "(a timeline, on at " + format_for_humans(engaged_at, dim::time) + ")"
+                                    : in.text("front_drive", "");
+      in.fail("front_drive", value,
+              "the tractor '" + spec.name +
+                  "' has no front drive (driveline.front_drive_available: false); choose one that has, e.g. "
+                  "tractor: default-mfwd");
+    }
+  }
   return s;
 }
 

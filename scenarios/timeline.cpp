@@ -24,4 +24,13 @@ double Timeline::at(double t) const {
   return a.value + f * (b.value - a.value);
 }
 
+bool Timeline::exceeds(double level, double* from_s) const {
+  for (const Keyframe& k : keys_)
+    if (k.value > level) {
+      if (from_s != nullptr) *from_s = k.time_s;
+      return true;
+    }
+  return false;
+}
+
 }  // namespace offroad::scenarios

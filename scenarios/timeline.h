@@ -21,6 +21,9 @@ class Timeline {
   static Timeline constant(double value) { return Timeline({{0.0, value}}, Interpolation::step); }
 
   double at(double time_s) const;
+  // Whether the timeline ever exceeds `level`, and from which time: the first keyframe above it
+  // (stepped or linear, a timeline exceeds a level only where one of its keyframes does).
+  bool exceeds(double level, double* from_s = nullptr) const;
   bool empty() const { return keys_.empty(); }
   const std::vector<Keyframe>& keys() const { return keys_; }
   Interpolation interpolation() const { return interpolation_; }

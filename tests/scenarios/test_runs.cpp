@@ -1,10 +1,13 @@
 // The shipped scenarios as a user runs them, and the claims issue 5 makes of them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "command.h"
 #include "scenarios/parameter_files.h"
@@ -123,6 +126,74 @@ TEST(RunCommand, BadScenarioInputIsOneLineAndWritesNothing) {
   EXPECT_EQ(bad_size.exit_code, 2);
   EXPECT_EQ(bad_size.err, "offroad: error: --size = '1280x7': must be WIDTHxHEIGHT, even, from 16x16 to 7680x4320\n");
   EXPECT_FALSE(fs::exists(dir / "v.mp4"));
+}
+
+// inputs.front_drive: refused at loading, with its place, on a tractor without front drive (run and
+// check alike); on default-mfwd it engages, and with nothing to pull the 3 % lead makes the front
+// tyres push and the rear ones brake.
+TEST(RunCommand, FrontDriveNeedsATractorThatHasOne) {
+  const fs::path dir = scratch_dir("front-drive");
+  const std::string base = read_text(shipped("step_steer"));
+  ASSERT_EQ(base.back(), '\n');
+  const std::string rule =
+      "the tractor 'default-2wd' has no front drive (driveline.front_drive_available: false); choose one that has, "
+      "e.g. tractor: default-mfwd";
+  struct Case { std::string line, message; };
+  const Case cases[] = {
+      {"  front_drive: true\n", "FILE:18:16: error: inputs.front_drive = 'true': " + rule},
+      {"  front_drive: {interpolation: step, keys: [[0 s, 0], [3 s, 1]]}\n",
+       "FILE:18:16: error: inputs.front_drive = '(a timeline, on at 3 s)': " + rule},
+  };
+  const fs::path file = dir / "front.yaml";
+  for (const Case& c : cases) {
+    write_text(file, base + c.line);
+    const std::string expected = file.string() + c.message.substr(4) + "\n";
+    const auto run = run_offroad("run '" + file.string() + "' --out '" + (dir / "o").string() + "' --quiet", dir);
+    EXPECT_EQ(run.exit_code, 2) << c.line;
+    EXPECT_EQ(run.err, expected) << c.line;
+    EXPECT_FALSE(fs::exists(dir / "o"));
+    const auto check = run_offroad("check '" + file.string() + "'", dir);
+    EXPECT_EQ(check.exit_code, 2) << c.line;
+    EXPECT_EQ(check.err, expected) << c.line;
+  }
+  // Off, or never above 0.5, it asks nothing of the tractor.
+  write_text(file, base + "  front_drive: false\n");
+  EXPECT_NO_THROW(load_scenario(file.string()));
+
+  // Engaged on default-mfwd, straight at 20 km/h before the steer step: the last row.
+  write_text(file, base + "  front_drive: true\n");
+  const fs::path out = dir / "o-mfwd";
+  const auto r = run_offroad("run '" + file.string() + "' --out '" + out.string() +
+                                 "' --set tractor=default-mfwd --set duration=1.9s --no-plots --quiet",
+                             dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(read_text(out / "timeseries.csv"));
+  std::string header, line, last;
+  std::getline(csv, header);
+  while (std::getline(csv, line)) last = line;
+  auto cells = [](const std::string& text) {
+    std::vector<std::string> v;
+    std::stringstream ss(text);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(cell);
+    return v;
+  };
+  const auto names = cells(header), values = cells(last);
+  ASSERT_EQ(values.size(), names.size());
+  auto value = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(at, names.end()) << name;
+    return at == names.end() ? 0.0 : std::stod(values[static_cast<std::size_t>(at - names.begin())]);
+  };
+  // Nothing pulls, and the rims are tied at the lead: the front tyres push and brake the rear ones
+  // (power circulates through the ground and back through the transfer).
+  EXPECT_GT(value("fl_Fx_N"), 0.0);
+  EXPECT_LT(value("rl_Fx_N"), 0.0);
+  // Their slips are those of rims 3 % apart over the same ground speed: omega R / U is 1/(1 - s)
+  // driving (eq. 4.8) and 1 + s braking (eq. 4.9). 1e-3: the slips are the tyres' deflection
+  // states, 1.9 s after the start from free rolling, not yet exactly steady.
+  const double s_front = value("fl_slip"), s_rear = value("rl_slip");
+  auto ratio = [](double s) { return s >= 0.0 ? 1.0 / (1.0 - s) : 1.0 + s; };
+  EXPECT_NEAR(ratio(s_front), 1.03 * ratio(s_rear), 1e-3);
 }
 
 TEST(RunCommand, AnInterruptedRunLeavesAValidCsvAndASummarySayingSo) {

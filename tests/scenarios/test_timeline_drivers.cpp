@@ -18,6 +18,19 @@ TEST(Timeline, StepHoldsAndLinearInterpolates) {
   EXPECT_DOUBLE_EQ(ramp.at(1.5), 3.0);
 }
 
+TEST(Timeline, ExceedsALevelFromTheFirstKeyframeAboveIt) {
+  double from = -1.0;
+  EXPECT_FALSE(Timeline().exceeds(0.5));
+  EXPECT_FALSE(Timeline::constant(0.0).exceeds(0.5));
+  EXPECT_TRUE(Timeline::constant(1.0).exceeds(0.5, &from));
+  EXPECT_EQ(from, 0.0);
+  const Timeline on_off({{0.0, 0.0}, {2.0, 1.0}, {5.0, 0.0}}, Timeline::Interpolation::step);
+  EXPECT_TRUE(on_off.exceeds(0.5, &from));
+  EXPECT_EQ(from, 2.0);
+  // A linear ramp to exactly 0.5 never exceeds it.
+  EXPECT_FALSE(Timeline({{0.0, 0.0}, {1.0, 0.5}}, Timeline::Interpolation::linear).exceeds(0.5));
+}
+
 TEST(SpeedController, ConvergesOnAFirstOrderPlantWithoutSteadyError) {
   // Plant: dv/dt = (4 u - 0.2 v), i.e. a full command gives 20 m/s in the end.
   SpeedController c({5.0, 0.4, 0.15, 0.0});
