@@ -58,9 +58,10 @@ namespace {
 
 // A manoeuvre that exercises steering, throttle, brakes and gear: the controls are a pure
 // function of the step number.
-vehicle::TractorControls controls_at(int step) {
+vehicle::TractorControls controls_at(int step, bool front_drive = false) {
   vehicle::TractorControls c;
   const double t = step * 1e-3;
+  c.drive.front_drive = front_drive && t > 3.0;  // engaged part way, moving and steering
   c.drive.gear = 4;
   c.drive.throttle = t < 1.0 ? t : 1.0;
   c.steer_rad = t > 2.0 ? 0.3 * std::sin(0.8 * (t - 2.0)) : 0.0;
@@ -116,4 +117,31 @@ TEST(Allocation, StepLoopAllocatesNothingOnceWarm) {
     EXPECT_EQ(g_ode_allocs.load() - ode, 0) << model << ": ODE allocations in 5000 steps";
   }
   EXPECT_TRUE(g_hooks);
+}
+
+// The front drive engaged part way (a tractor with front_drive_available): the same two properties.
+TEST(Allocation, FrontDriveEngagedMidRunAllocatesNothingAndRepeatsBitForBit) {
+  vehicle::TractorSpec spec = spec_with_model("extended", vehicle::TyreMapMode::automatic);
+  spec.driveline.front_drive_available = true;
+  auto run = [&](bool count) {
+    Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec, vehicle::Placement{0, 0, 0.0, 1.0});
+    for (int i = 0; i < 200; ++i) rig.tractor->step(controls_at(i, true));
+    const long news = g_news.load(), ode = g_ode_allocs.load();
+    std::uint64_t h = 1469598103934665603ull;
+    for (int i = 200; i < 5200; ++i) {
+      rig.tractor->step(controls_at(i, true));
+      for (int w = 0; w < 4; ++w) {
+        const double x = rig.tractor->wheel_speed_radps(w);
+        unsigned char b[sizeof(double)];
+        std::memcpy(b, &x, sizeof x);
+        for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+      }
+    }
+    if (count) {
+      EXPECT_EQ(g_news.load() - news, 0) << "operator new calls in 5000 steps";
+      EXPECT_EQ(g_ode_allocs.load() - ode, 0) << "ODE allocations in 5000 steps";
+    }
+    return h;
+  };
+  EXPECT_EQ(run(true), run(false));
 }
