@@ -110,7 +110,7 @@ void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling,
   // inertias, q0 = (G^T J G)^-1 G^T J omega0. It is exact when the wheel speeds are consistent with
   // G (every step after the first with the same controls), and when they are not (the moment a
   // differential lock or the front drive engages) it keeps the wheels' angular momentum about
-  // the coordinates: the engagement is a plastic impact, not a jump that adds energy.
+  // the coordinates: the engagement is a plastic impact, not a jump that ignores one axle's momentum.
   const Vec4 q0 = m.ldlt().solve(q_momentum);
 
   double engine_speed = state_.engine_speed_radps;
