@@ -20,6 +20,9 @@ add_library(offroad_scenarios STATIC
   run_command.cpp
   study.cpp
   study_command.cpp
+  validation.cpp
+  validation_report.cpp
+  validate_command.cpp
 )
 target_include_directories(offroad_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offroad_scenarios PUBLIC offroad_render offroad_vehicle offroad_sim offroad_tyre yaml-cpp)

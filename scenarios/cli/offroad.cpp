@@ -9,6 +9,7 @@
 #include "scenarios/run_command.h"
 #include "scenarios/study_command.h"
 #include "scenarios/tyre_command.h"
+#include "scenarios/validate_command.h"
 #include "scenarios/yaml_reader.h"
 #include "tyre/model_registry.h"
 
@@ -80,6 +81,11 @@ int main(int argc, char** argv) {
   merge->add_option("--out", merge_options.out_dir, "output folder (default out/<study name>)");
   merge->add_flag("--quiet", merge_options.quiet, "no closing line");
 
+  offroad::scenarios::ValidateCommandOptions validate_options;
+  CLI::App* validate = app.add_subcommand(
+      "validate", "check every seed claim and closed form; report DIR/validation.md with figures in DIR/validation/");
+  validate->add_option("--out", validate_options.out_dir, "output folder")->capture_default_str();
+
   std::string list_what;
   CLI::App* list = app.add_subcommand("list", "list the shipped soils, tyres or the tyre models");
   list->add_option("what", list_what, "soils, tyres, tractors, scenarios or models")
@@ -106,6 +112,7 @@ int main(int argc, char** argv) {
     if (*run) return offroad::scenarios::run_command(run_options);
     if (*sweep) return offroad::scenarios::sweep_command(sweep_options);
     if (*merge) return offroad::scenarios::merge_command(merge_options);
+    if (*validate) return offroad::scenarios::validate_command(validate_options);
     if (*list) return list_command(list_what);
     if (*check) {
       std::printf("%s: ok (%s)\n", check_path.c_str(), offroad::scenarios::check_any_file(check_path).c_str());

@@ -1,0 +1,50 @@
+#include "scenarios/validate_command.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "scenarios/gnuplot.h"
+#include "scenarios/output_file.h"
+#include "scenarios/validation_report.h"
+#include "scenarios/yaml_reader.h"
+
+namespace offroad::scenarios {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kImageFolder = "validation";  // beside validation.md
+
+}  // namespace
+
+int validate_command(const ValidateCommandOptions& o) {
+  const std::string& dir = o.out_dir;
+  std::error_code ec;
+  if (dir.empty()) throw InputError("offroad: error: --out = '': must name a folder");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError("offroad: error: --out = '" + dir + "': exists and is not a folder");
+  const fs::path images = fs::path(dir) / kImageFolder;
+  fs::create_directories(images, ec);
+  if (ec || !fs::is_directory(images))
+    throw InputError("offroad: error: --out = '" + dir + "': cannot create folder '" + images.string() + "'" +
+                     (ec ? ": " + ec.message() : ""));
+  const std::string report = (fs::path(dir) / "validation.md").string();
+  check_writable("--out", report);
+  check_writable("--out", (images / "x.png").string());
+  require_gnuplot("validate");
+
+  const std::vector<ClaimResult> results = run_validation_claims();
+  int passed = 0;
+  for (const ClaimResult& r : results) {
+    if (r.outcome.pass) ++passed;
+    if (!r.outcome.plot.empty())
+      run_gnuplot(claim_plot_script(r), (images / (std::string(r.claim->id) + ".png")).string());
+  }
+  write_file_atomically(report, validation_markdown(results, kImageFolder));
+  std::printf("offroad validate: %zu claims, %d pass, %zu fail; report %s\n", results.size(), passed,
+              results.size() - static_cast<std::size_t>(passed), report.c_str());
+  return 0;
+}
+
+}  // namespace offroad::scenarios
