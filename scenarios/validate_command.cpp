@@ -24,6 +24,7 @@ int validate_command(const ValidateCommandOptions& o) {
   if (dir.empty()) throw InputError("offroad: error: --out = '': must name a folder");
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError("offroad: error: --out = '" + dir + "': exists and is not a folder");
+  require_gnuplot("validate");
   const fs::path images = fs::path(dir) / kImageFolder;
   fs::create_directories(images, ec);
   if (ec || !fs::is_directory(images))
@@ -32,7 +33,6 @@ int validate_command(const ValidateCommandOptions& o) {
   const std::string report = (fs::path(dir) / "validation.md").string();
   check_writable("--out", report);
   check_writable("--out", (images / "x.png").string());
-  require_gnuplot("validate");
 
   const std::vector<ClaimResult> results = run_validation_claims();
   int passed = 0;

@@ -43,7 +43,8 @@ std::unique_ptr<tyre::TyreModel> make_model(std::string_view name, const tyre::T
 
 std::string fmt(double v, int digits = 4) {
   char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  if (v == std::round(v) && std::abs(v) < 1e7) std::snprintf(buf, sizeof buf, "%.0f", v);  // 20000, not 2e+04
+  else std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 
