@@ -43,7 +43,8 @@ std::unique_ptr<tyre::TyreModel> make_model(std::string_view name, const tyre::T
 
 std::string fmt(double v, int digits = 4) {
   char buf[48];
-  if (v == std::round(v) && std::abs(v) < 1e7) std::snprintf(buf, sizeof buf, "%.0f", v);  // 20000, not 2e+04
+  // Whole numbers and values from 1000 up print in full (20000, 12630), not as 2e+04.
+  if ((v == std::round(v) || std::abs(v) >= 1e3) && std::abs(v) < 1e7) std::snprintf(buf, sizeof buf, "%.0f", v);
   else std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
@@ -892,6 +893,191 @@ ClaimOutcome fig_7_15() {
           ok, {panel}};
 }
 
+// A curve y(x) per parameter value of a spoke model evaluation, checked to rise (or fall) along x
+// at every parameter value; optionally also concave (each step adds less than the one before).
+struct CurveCheck {
+  bool ok = true;
+  std::string violation;
+  void need(bool holds, const std::string& what) {
+    if (!holds && ok) {
+      ok = false;
+      violation = what;
+    }
+  }
+};
+
+ClaimOutcome fig_7_5() {
+  const auto m = spoke_on(loam());
+  const std::vector<double> alphas = range(0.0, 30.0, 2.5);
+  PlotPanel panel{"Lateral force against slip angle by slip, spoke model, loam (Fig. 7.5), W = 5.2 kN", "slip angle (deg)",
+                  "F_y (kN)", {}};
+  CurveCheck c;
+  std::vector<double> at30;
+  for (double s : {0.05, 0.1, 0.3}) {
+    std::vector<double> y;
+    for (double a : alphas) y.push_back(fy_of(*m, s, a * kDeg, 5200.0));
+    for (std::size_t i = 1; i < y.size(); ++i)
+      c.need(y[i] > y[i - 1], "not rising at s = " + fmt(s) + ", alpha = " + fmt(alphas[i]) + " deg");
+    for (std::size_t i = 2; i < y.size(); ++i)
+      c.need(y[i] - y[i - 1] < y[i - 1] - y[i - 2], "not saturating at s = " + fmt(s) + ", alpha = " + fmt(alphas[i]) + " deg");
+    at30.push_back(y.back());
+    panel.series.push_back(series("s = " + fmt(s * 100.0) + " %", alphas, y, 1.0, 1e-3));
+  }
+  return {"Fy(30 deg) = " + fmt_list(at30) + " N at s = 5, 10, 30 %" + (c.ok ? "" : "; " + c.violation),
+          "Fy rises with slip angle in a saturating (exponential-like) way over 0-30 deg (section 7.3)", c.ok, {panel}};
+}
+
+ClaimOutcome fig_7_6() {
+  const auto m = spoke_on(loam());
+  const std::vector<double> alphas = range(0.0, 30.0, 5.0);
+  PlotPanel panel{"Longitudinal force against slip angle by slip, spoke model, loam (Fig. 7.6), W = 5.2 kN",
+                  "slip angle (deg)", "F_x (kN)", {}};
+  CurveCheck c;
+  std::vector<double> drop;
+  for (double s : {0.05, 0.1, 0.2, 0.3}) {
+    std::vector<double> y;
+    for (double a : alphas) y.push_back(fx_of(*m, s, a * kDeg, 5200.0));
+    for (std::size_t i = 1; i < y.size(); ++i)
+      c.need(y[i] < y[i - 1], "not falling at s = " + fmt(s) + ", alpha " + fmt(alphas[i - 1]) + " -> " + fmt(alphas[i]) + " deg");
+    drop.push_back(y.front() - y.back());
+    panel.series.push_back(series("s = " + fmt(s * 100.0) + " %", alphas, y, 1.0, 1e-3));
+  }
+  return {"Fx(0 deg) - Fx(30 deg) = " + fmt_list(drop) + " N at s = 5, 10, 20, 30 %" + (c.ok ? "" : "; " + c.violation),
+          "Fx falls as the slip angle grows, 0-30 deg, at every slip 5-30 % (section 7.3)", c.ok, {panel}};
+}
+
+ClaimOutcome fig_7_11() {
+  const auto m = spoke_on(loam());
+  const std::vector<double> slips = {0.0, 0.1, 0.2, 0.3, 0.5, 0.8};
+  PlotPanel panel{"Lateral force against slip by slip angle, spoke model, loam (Fig. 7.11), W = 5.2 kN", "slip s (%)",
+                  "F_y (kN)", {}};
+  CurveCheck c;
+  std::vector<double> at0;
+  for (double a : {5.0, 10.0, 20.0}) {
+    std::vector<double> y;
+    for (double s : slips) y.push_back(fy_of(*m, s, a * kDeg, 5200.0));
+    for (std::size_t i = 1; i < y.size(); ++i)
+      c.need(y[i] < y[i - 1], "not falling at alpha = " + fmt(a) + " deg, s " + fmt(slips[i - 1]) + " -> " + fmt(slips[i]) +
+                                  ": " + fmt(y[i - 1]) + " -> " + fmt(y[i]) + " N");
+    at0.push_back(y.front());
+    panel.series.push_back(series("alpha = " + fmt(a) + " deg", slips, y, 100.0, 1e-3));
+  }
+  return {"Fy(s = 0) = " + fmt_list(at0) + " N at alpha = 5, 10, 20 deg" + (c.ok ? "" : "; " + c.violation),
+          "Fy falls as wheel slip grows from 0 to 80 % at every slip angle (section 7.4)", c.ok, {panel}};
+}
+
+ClaimOutcome fig_7_13() {
+  const auto m = spoke_on(loam());
+  const std::vector<double> slips = range(0.0, 0.6, 0.05);
+  PlotPanel panel{"Longitudinal force against slip by load, spoke model, loam (Fig. 7.13), alpha = 0", "slip s (%)",
+                  "F_x (kN)", {}};
+  std::vector<double> slopes;
+  for (double w : kCarpetLoads_N) {
+    std::vector<double> y;
+    for (double s : slips) y.push_back(fx_of(*m, s, 0.0, w));
+    slopes.push_back((y[index_of(slips, 0.2)] - y[index_of(slips, 0.1)]) / 0.1);
+    panel.series.push_back(series("W = " + fmt(w / 1e3) + " kN", slips, y, 100.0, 1e-3));
+  }
+  bool ok = true;
+  for (std::size_t k = 1; k < slopes.size(); ++k) ok = ok && slopes[k] > slopes[k - 1];
+  return {"dFx/ds over s = 10-20 % = " + fmt_list(slopes) + " N at W = 2-10 kN",
+          "the slope of Fx against slip rises with load (section 7.4)", ok, {panel}};
+}
+
+ClaimOutcome fig_7_1() {
+  const auto m = spoke_on(loam());
+  const std::vector<double> loads = {2e3, 4e3, 6e3, 8e3, 10e3, 12e3};
+  std::vector<double> z, dr;
+  CurveCheck c;
+  for (double w : loads) {
+    const std::optional<ContactProfile> p = contact_profile(*m, {0.0, 0.0, w, 1.0}, true);
+    if (!p) throw std::runtime_error("spoke model gives no static profile");
+    if (p->forces.status != tyre::SolveStatus::ok)
+      throw std::runtime_error("solver status " + std::string(tyre::to_string(p->forces.status)) + " at W = " + fmt(w) + " N");
+    double zmax = 0.0, drmax = 0.0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < p->spokes.size(); ++i) {
+      if (p->spokes[i].sinkage_m > zmax) at = i;
+      zmax = std::max(zmax, p->spokes[i].sinkage_m);
+      drmax = std::max(drmax, p->spokes[i].radial_deflection_m);
+    }
+    const std::size_t n = p->spokes.size();
+    // The deepest spoke is one of the middle two (the spokes sit at +-(k + 1/2) spacing).
+    c.need(n >= 2 && (at == n / 2 || at + 1 == n / 2), "sinkage not deepest at the centre at W = " + fmt(w) + " N");
+    z.push_back(zmax);
+    dr.push_back(drmax);
+  }
+  for (std::size_t i = 1; i < loads.size(); ++i) {
+    c.need(z[i] > z[i - 1], "sinkage not rising at W = " + fmt(loads[i]) + " N");
+    c.need(dr[i] > dr[i - 1], "deflection not rising at W = " + fmt(loads[i]) + " N");
+  }
+  PlotPanel panel{"Static tyre on the loam (Fig. 7.1): largest sinkage and radial deflection against load", "load W (kN)",
+                  "(mm)", {series("sinkage", loads, z, 1e-3, 1e3), series("radial deflection", loads, dr, 1e-3, 1e3)}};
+  std::vector<double> zmm, drmm;
+  for (double v : z) zmm.push_back(v * 1e3);
+  for (double v : dr) drmm.push_back(v * 1e3);
+  return {"sinkage " + fmt_list(zmm, 3) + " mm, deflection " + fmt_list(drmm, 3) + " mm at W = 2-12 kN" + (c.ok ? "" : "; " + c.violation),
+          "static tyre: sinkage and radial deflection deepest at the centre, both rising with load (section 7.2)", c.ok, {panel}};
+}
+
+// The simple model (chapter 3) on the loam, rolling at s = 0: sinkage and rolling resistance
+// against load (Figs. 6.5 and 6.7).
+ClaimOutcome simple_against_load(bool rolling_resistance) {
+  const auto m = make_model("simple", front_tyre(), loam());
+  const std::vector<double> loads = range(1e3, 10e3, 1e3);
+  std::vector<double> y;
+  for (double w : loads) {
+    const Point p = evaluate(*m, 0.0, 0.0, w);
+    const std::optional<double>& v = rolling_resistance ? p.all.rolling_resistance_N : p.all.sinkage_m;
+    if (!v) throw std::runtime_error(std::string("simple gives no ") + (rolling_resistance ? "rolling resistance" : "sinkage"));
+    y.push_back(*v);
+  }
+  CurveCheck c;
+  for (std::size_t i = 1; i < y.size(); ++i) c.need(y[i] > y[i - 1], "not rising at W = " + fmt(loads[i]) + " N");
+  if (!rolling_resistance)
+    for (std::size_t i = 2; i < y.size(); ++i)
+      c.need(y[i] - y[i - 1] < y[i - 1] - y[i - 2], "slope not falling at W = " + fmt(loads[i]) + " N");
+  PlotPanel panel{rolling_resistance ? "Rolling resistance against load, simple model, loam (Fig. 6.7), s = 0"
+                                     : "Sinkage against load, simple model, loam (Fig. 6.5), s = 0",
+                  "load W (kN)", rolling_resistance ? "rolling resistance (N)" : "sinkage (mm)",
+                  {series("simple model", loads, y, 1e-3, rolling_resistance ? 1.0 : 1e3)}};
+  const std::size_t i5 = index_of(loads, 5e3);
+  return {rolling_resistance ? "RR = " + fmt(y.front()) + ", " + fmt(y[i5]) + ", " + fmt(y.back()) + " N at 1, 5, 10 kN" + (c.ok ? "" : "; " + c.violation)
+                             : "sinkage = " + fmt(y.front() * 1e3, 3) + ", " + fmt(y[i5] * 1e3, 3) + ", " + fmt(y.back() * 1e3, 3) +
+                                   " mm at 1, 5, 10 kN" + (c.ok ? "" : "; " + c.violation),
+          rolling_resistance ? "rolling resistance rises with load (section 6.2)"
+                             : "sinkage rises with load, its slope falling (section 6.2)",
+          c.ok, {panel}};
+}
+ClaimOutcome fig_6_5() { return simple_against_load(false); }
+ClaimOutcome fig_6_7() { return simple_against_load(true); }
+
+// Section 5.6 (2): with the soil made infinitely stiff the spoke model becomes the on-road spoke
+// model: moduli x 1e6, no cohesion, tan(phi) = mu and K = 1e-6 m against dry concrete.
+ClaimOutcome spoke_stiff_soil_limit() {
+  const double mu = concrete().friction_coefficient;
+  tyre::Soil stiff = loam();
+  stiff.cohesive_modulus *= 1e6;
+  stiff.frictional_modulus *= 1e6;
+  stiff.cohesion_Pa = stiff.adhesion_Pa = 0.0;
+  stiff.friction_angle_rad = stiff.rubber_friction_angle_rad = std::atan(mu);
+  stiff.shear_deformation_modulus_m = 1e-6;
+  const auto soft = spoke_on(stiff), hard = spoke_on(concrete());
+  WorstError err;
+  for (double s : {-0.3, 0.05, 0.2}) {
+    for (double a : {2.0, 10.0}) {
+      const Point ps = evaluate(*soft, s, a * kDeg, 5200.0), ph = evaluate(*hard, s, a * kDeg, 5200.0);
+      const double scale = std::max(std::abs(ph.fx), std::abs(ph.fy));
+      const std::string at = "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg";
+      err.add(std::max(std::abs(ps.fx - ph.fx), std::abs(ps.fy - ph.fy)) / scale, at);
+      if (ps.all.contact_length_m && ph.all.contact_length_m)
+        err.add(std::abs(*ps.all.contact_length_m - *ph.all.contact_length_m) / *ph.all.contact_length_m, "contact length, " + at);
+    }
+  }
+  return {err.text("max difference / larger force"), "the spoke model on dry concrete (mu " + fmt(mu) + "): Fx, Fy, contact length",
+          err.value <= 0.02, {}};
+}
+
 // ---------------------------------------------------------------------------------------------
 // The spoke tyre on hard ground (dry concrete) against its own data: section 5 chose K1..K7 to
 // match its hard-ground behaviour.
@@ -1013,6 +1199,9 @@ const std::vector<Claim> kClaims = {
      "mobility number and the Gee-Clough and McAllister fits, applied at the operating load", "1e-12 W", &empirical_mobility_fits},
     {"schwanghart-stiff-tread", S::tyre_closed_forms, "section 2.1.3.2",
      "Schwanghart with a rigid tread, constant pressure and no sidewall is Grecenko at s = 0", "0.5 %", &schwanghart_stiff_limit},
+    {"spoke-stiff-soil", S::tyre_closed_forms, "section 5.6 (2), 8.1 (15)",
+     "spoke model: an infinitely stiff soil gives the on-road (hard-surface) spoke model", "2 % of the larger force",
+     &spoke_stiff_soil_limit},
     // Tyre trends
     {"fig-4.5", S::tyre_trends, "Fig. 4.5, 6.8", "extended model: lateral force rises with the tyre stiffness C'",
      "strict order at each of 45 slip angles", &fig_4_5},
@@ -1026,6 +1215,12 @@ const std::vector<Claim> kClaims = {
      "strict order at each of 45 slip angles", &fig_4_9_lateral},
     {"fig-4.9-longitudinal", S::tyre_trends, "Fig. 4.9, 7.6", "extended model: longitudinal force falls as the slip angle grows",
      "strict order at each of 48 slips", &fig_4_9_longitudinal},
+    {"fig-6.5", S::tyre_trends, "Fig. 6.5, section 6.2", "simple model: sinkage rises with load at a falling rate",
+     "strict rise and strictly falling steps, 1 kN apart", &fig_6_5},
+    {"fig-6.7", S::tyre_trends, "Fig. 6.7, section 6.2", "simple model: rolling resistance rises with load",
+     "strict rise at each 1 kN step", &fig_6_7},
+    {"fig-7.1", S::tyre_trends, "Fig. 7.1, section 7.2", "spoke model, static tyre: sinkage and deflection peak at the centre and grow with load",
+     "strict rise at each step of 2 kN", &fig_7_1},
     {"fig-5.14", S::tyre_trends, "Fig. 5.14, 7.7", "spoke model: lateral force rises with slip angle at every load",
      "strict rise at each 2.5 deg step", &fig_5_14},
     {"fig-5.15", S::tyre_trends, "Fig. 5.15, 7.13", "spoke model: longitudinal force rises with slip at every load",
@@ -1047,12 +1242,20 @@ const std::vector<Claim> kClaims = {
     {"fig-7.4", S::tyre_trends, "Fig. 7.4, section 7.2",
      "spoke model: at constant slip the longitudinal force rises about linearly with load over +-20 % of 5.2 kN",
      "strict rise; every point within 5 % of Fx(5.2 kN) of the chord", &fig_7_4},
+    {"fig-7.5", S::tyre_trends, "Fig. 7.5, section 7.3", "spoke model: lateral force rises with slip angle in a saturating way",
+     "strict rise and strictly shrinking steps of 2.5 deg", &fig_7_5},
+    {"fig-7.6", S::tyre_trends, "Fig. 7.6, section 7.3", "spoke model: longitudinal force falls as the slip angle grows",
+     "strict fall at each 5 deg step", &fig_7_6},
     {"fig-7.9-slope", S::tyre_trends, "Fig. 7.9, section 7.3", "spoke model: the aligning moment's initial slope rises with load",
      "strict order over 2-10 kN", &fig_7_9_slope},
     {"fig-7.9-peak", S::tyre_trends, "Fig. 7.9, section 7.3", "spoke model: the aligning moment peaks and then falls with slip angle",
      "peak inside 0-45 deg, at least 5 % lower at 45 deg", &fig_7_9_peak},
     {"fig-7.10", S::tyre_trends, "Fig. 7.10, section 7.3", "spoke model: the initial slope of Mz against Fy (the trail) falls with load",
      "strict order over 2-10 kN", &fig_7_10},
+    {"fig-7.11", S::tyre_trends, "Fig. 7.11, section 7.4", "spoke model: lateral force falls as wheel slip grows",
+     "strict fall at each step of slip", &fig_7_11},
+    {"fig-7.13", S::tyre_trends, "Fig. 7.13, section 7.4", "spoke model: the slope of Fx against slip rises with load",
+     "strict order over 2-10 kN", &fig_7_13},
     {"fig-7.15", S::tyre_trends, "Fig. 7.15, section 7.4",
      "spoke model, friction ellipse at 5.2 kN: braking leaves more lateral force than traction at equal |Fx|",
      "strict, at 3 levels of |Fx| and 6 slip angles", &fig_7_15},
