@@ -677,8 +677,10 @@ ClaimOutcome hard_versus_loam(bool lateral) {
       }
     }
     const std::string name = lateral ? "alpha = " + fmt(p) + " deg" : "s = " + fmt(p * 100.0) + " %";
+    const int colour = static_cast<int>(panel.series.size() / 2) + 1;
     panel.series.push_back(series(name + ", concrete", kCarpetLoads_N, yh, 1e-3, 1e-3));
     panel.series.push_back(series(name + ", loam", kCarpetLoads_N, ys, 1e-3, 1e-3, true));
+    panel.series[panel.series.size() - 2].line_type = panel.series.back().line_type = colour;
   }
   return {"smallest ratio concrete/loam " + fmt(worst_ratio, 3) + " (at " + worst_at + ")" + (ok ? "" : "; " + violation),
           std::string("concrete gives more ") + (lateral ? "Fy" : "Fx") + " than the loam at every load 2-10 kN and " +

@@ -32,6 +32,7 @@ struct PlotSeries {
   std::string title;
   std::vector<std::pair<double, double>> points;
   bool dashed = false;
+  int line_type = 0;  // gnuplot line type (colour); 0: the next in turn. Curves that belong together share one.
 };
 
 struct PlotPanel {

@@ -109,7 +109,8 @@ std::string claim_plot_script(const ClaimResult& result) {
       const PlotSeries& ser = *drawn[i];
       if (i > 0) s << ", \\\n     ";
       s << block << " index " << i << " with " << (ser.points.size() == 1 ? "points pt 7 ps 1.5" : "linespoints pt 7 ps 0.4 lw 2")
-        << (ser.dashed ? " dt 2" : "") << " title " << gnuplot_text(ser.title);
+        << (ser.dashed ? " dt 2" : "") << (ser.line_type > 0 ? " lt " + std::to_string(ser.line_type) : std::string())
+        << " title " << gnuplot_text(ser.title);
     }
     s << "\n";
   }
