@@ -60,6 +60,9 @@ std::string fmt_list(const std::vector<double>& v, int digits = 4) {
 struct Point {
   double fx, fy, mz;
   tyre::TyreForces all;
+  // The shear part of the net Fx (tyre/tyre_model.h): the seed's closed forms and chapter 4's
+  // figures are sums of shear stresses, without the compaction resistance the models add.
+  double shear_x() const { return fx + all.rolling_resistance_N.value_or(0.0); }
 };
 Point evaluate(const tyre::TyreModel& m, double slip, double alpha_rad, double load_N) {
   const tyre::TyreForces f = m.evaluate({slip, alpha_rad, load_N, 1.0});
@@ -73,6 +76,11 @@ double fx_of(const tyre::TyreModel& m, double s, double a, double w) {
   const Point p = evaluate(m, s, a, w);
   if (!p.all.fx_N) throw std::runtime_error(std::string(m.name()) + " gives no Fx");
   return p.fx;
+}
+double shear_fx_of(const tyre::TyreModel& m, double s, double a, double w) {
+  const Point p = evaluate(m, s, a, w);
+  if (!p.all.fx_N) throw std::runtime_error(std::string(m.name()) + " gives no Fx");
+  return p.shear_x();
 }
 double fy_of(const tyre::TyreModel& m, double s, double a, double w) {
   const Point p = evaluate(m, s, a, w);
@@ -244,7 +252,7 @@ ClaimOutcome grecenko_closed_form_claim() {
       const auto [ex, ey] = grecenko_closed_form(loam(), s, a * kDeg, 5200.0);
       const Point p = evaluate(*m, s, a * kDeg, 5200.0);
       const double scale = std::hypot(ex, ey);
-      err.add(std::hypot(p.fx - ex, p.fy - ey) / scale, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
+      err.add(std::hypot(p.shear_x() - ex, p.fy - ey) / scale, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
     }
   }
   return {err.text("max error / resultant"),
@@ -256,7 +264,7 @@ ClaimOutcome grecenko_equivalence() {
   const auto m = make_model("grecenko", front_tyre(), loam());
   WorstError err;
   for (double x : {0.02, 0.1, 0.25, 0.6, 1.0}) {
-    const double fx = fx_of(*m, x, 0.0, 5200.0);
+    const double fx = shear_fx_of(*m, x, 0.0, 5200.0);
     const double fy = fy_of(*m, 0.0, std::atan(x), 5200.0);
     err.add(std::abs(fx - fy) / fx, "x = " + fmt(x));
   }
@@ -272,7 +280,7 @@ ClaimOutcome extended_stiff_limit() {
     for (double a : kGridAlphasDeg) {
       const auto [gx, gy] = grecenko_closed_form(loam(), s, a * kDeg, 5200.0);
       const Point p = evaluate(*m, s, a * kDeg, 5200.0);
-      err.add(std::hypot(p.fx - gx, p.fy - gy) / std::hypot(gx, gy), "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
+      err.add(std::hypot(p.shear_x() - gx, p.fy - gy) / std::hypot(gx, gy), "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
     }
   }
   return {err.text("max error / resultant"), "Grecenko's closed form (eq. 2.29-2.34) at C'x = C'y = 1e13 N/m^3",
@@ -288,7 +296,7 @@ ClaimOutcome extended_initial_slopes() {
   const tyre::TyreSpec& t = front_tyre();
   const auto m = make_model("extended", t, strong);
   const double h = 1e-4;
-  const double cs = fx_of(*m, h, 0.0, 5200.0) / h, ca = fy_of(*m, 0.0, h, 5200.0) / h;
+  const double cs = shear_fx_of(*m, h, 0.0, 5200.0) / h, ca = fy_of(*m, 0.0, h, 5200.0) / h;
   const double b = t.contact_width_m, l = t.contact_length_m;
   const double cs_expected = t.longitudinal_stiffness_N_per_m3 * b * l * l / 2.0;
   const double ca_expected = t.lateral_stiffness_N_per_m3 * b * l * l / 2.0;
@@ -307,7 +315,7 @@ ClaimOutcome jurkat_brady_road() {
     for (double a : kGridAlphasDeg) {
       const auto [ex, ey] = road_model(mu, t.longitudinal_stiffness_N_per_m3, t.lateral_stiffness_N_per_m3, s, a * kDeg, 5200.0);
       const Point p = evaluate(*m, s, a * kDeg, 5200.0);
-      err.add(std::hypot(p.fx - ex, p.fy - ey) / 5200.0, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
+      err.add(std::hypot(p.shear_x() - ex, p.fy - ey) / 5200.0, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
     }
   }
   return {err.text("max error / W"),
@@ -326,7 +334,7 @@ ClaimOutcome jurkat_brady_dugoff() {
     for (double a : kGridAlphasDeg) {
       const auto [ex, ey] = dugoff(mu, c, c, s, a * kDeg, 5200.0);
       const Point p = evaluate(*m, s, a * kDeg, 5200.0);
-      err.add(std::hypot(p.fx - ex, p.fy - ey) / 5200.0, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
+      err.add(std::hypot(p.shear_x() - ex, p.fy - ey) / 5200.0, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
     }
   }
   return {err.text("max error / W"), "Dugoff's f(L) = L (2 - L) closed form, C'y = C'x, dry concrete", err.value <= 1e-9, {}};
@@ -344,7 +352,7 @@ ClaimOutcome empirical_ellipse() {
       const double lfc_max = c.lateral_force_coefficient_max * std::sqrt(1.0 - ratio * ratio);  // eq. 2.11
       const double lfc = lfc_max * (1.0 - std::exp(-c.lateral_shape_factor_per_rad * a * kDeg));  // eq. 2.2
       const Point p = evaluate(*m, s, a * kDeg, 5200.0);
-      err.add(std::hypot(p.fx - cot * 5200.0, p.fy - lfc * 5200.0) / 5200.0, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
+      err.add(std::hypot(p.shear_x() - cot * 5200.0, p.fy - lfc * 5200.0) / 5200.0, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
     }
   }
   return {err.text("max error / W"), "LFC = LFC'max sqrt(1 - (COT/COTmax)^2)(1 - e^(-B alpha)), COT = COTmax (1 - e^(-B_s |s|)); tyre file's constants",
@@ -362,7 +370,7 @@ ClaimOutcome empirical_locked() {
                      std::sqrt(lfc * lfc * std::cos(ar) * std::cos(ar) + cot * cot * std::sin(ar) * std::sin(ar));
     const Point p = evaluate(*m, -1.0, ar, 5200.0);
     // Opposite the sliding velocity (cos alpha, -sin alpha) of the contact point.
-    err.add(std::hypot(p.fx + r * std::cos(ar), p.fy - r * std::sin(ar)) / 5200.0, "alpha = " + fmt(a) + " deg");
+    err.add(std::hypot(p.shear_x() + r * std::cos(ar), p.fy - r * std::sin(ar)) / 5200.0, "alpha = " + fmt(a) + " deg");
   }
   return {err.text("max error / W"), "resultant W COTmax LFC'max / sqrt(LFC'^2 cos^2 alpha + COTmax^2 sin^2 alpha) against the sliding",
           err.value <= 1e-12, {}};
@@ -381,7 +389,7 @@ ClaimOutcome empirical_krick() {
       const double c_alpha = c.lateral_shape_factor_per_rad * c.lateral_force_coefficient_max * w;
       const double fy = (1.0 - c.krick_coefficient_per_N * fx) * c_alpha * a * kDeg;  // eq. 2.10
       const Point p = evaluate(*m, s, a * kDeg, w);
-      err.add(std::hypot(p.fx - fx, p.fy - fy) / w, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
+      err.add(std::hypot(p.shear_x() - fx, p.fy - fy) / w, "s = " + fmt(s) + ", alpha = " + fmt(a) + " deg");
     }
   }
   return {err.text("max error / W"), "Fy = (1 - C_T Fx) C_alpha alpha, C_alpha = B LFC'max W; tyre file's C_T", err.value <= 1e-12, {}};
@@ -468,7 +476,7 @@ ClaimOutcome extended_family(const std::vector<double>& params, bool stiffness, 
   for (double p : params) {
     const auto m = stiffness ? extended_with(p * 1e3, 0.0) : extended_with(0.0, p);
     std::vector<double> y;
-    for (double x : xs) y.push_back(lateral ? fy_of(*m, 0.0, x * kDeg, 5200.0) / 5200.0 : fx_of(*m, x, 0.0, 5200.0) / 5200.0);
+    for (double x : xs) y.push_back(lateral ? fy_of(*m, 0.0, x * kDeg, 5200.0) / 5200.0 : shear_fx_of(*m, x, 0.0, 5200.0) / 5200.0);
     fam.parameter.push_back(p);
     fam.y.push_back(y);
     panel.series.push_back(series(stiffness ? "C' = " + fmt(p) + " kN/m^3" : "K = " + fmt(p * 1e3) + " mm", xs, y,
@@ -533,7 +541,7 @@ ClaimOutcome fig_4_9_longitudinal() {
                   "F_x / W", {}};
   for (double a : alphas) {
     std::vector<double> y;
-    for (double s : slips) y.push_back(fx_of(*m, s, a * kDeg, 5200.0) / 5200.0);
+    for (double s : slips) y.push_back(shear_fx_of(*m, s, a * kDeg, 5200.0) / 5200.0);
     fam.parameter.push_back(a);
     fam.y.push_back(y);
     panel.series.push_back(series("alpha = " + fmt(a) + " deg", slips, y, 100.0));

@@ -6,8 +6,8 @@ grid:                           # the cartesian product, first key outermost
   terrain.soil: [sandy-loam-table-4.1, grenville-loam-24, lete-sand]
   # Each soil's critical steer falls from the 40 deg steering stop to straight ahead over about
   # 1 kN of pull, at higher pulls on the stronger soils; the grid spans all three falls.
-  inputs.drawbar_pull: [8 kN, 8.2 kN, 8.4 kN, 8.6 kN, 8.8 kN, 9 kN, 9.5 kN, 9.75 kN, 10 kN, 10.25 kN, 10.5 kN,
-                        10.75 kN, 11 kN, 11.25 kN, 11.5 kN, 12 kN]
+  inputs.drawbar_pull: [10 kN, 10.2 kN, 10.4 kN, 10.6 kN, 10.8 kN, 11 kN, 11.5 kN, 11.75 kN, 12 kN, 12.25 kN,
+                        12.5 kN, 12.75 kN, 13 kN, 13.25 kN, 13.5 kN, 14 kN]
 # A case that does not stall before the end (at the steering stop) has empty stall columns.
 metrics: [stall_steer_rad, stall_time_s, stall_rear_slip, stalled, end_time_s, distance_m]
 plot:

@@ -69,8 +69,8 @@ TEST(ShippedScenarios, SideslopeCrabAndDriftGrowWithTheSlope) {
 }
 
 TEST(ShippedScenarios, StallInTurnMorePullStallsAtASmallerSteerAngle) {
-  const RunSummary light = run("stall_in_turn", {{"inputs.drawbar_pull", "8.2 kN"}});
-  const RunSummary heavy = run("stall_in_turn", {{"inputs.drawbar_pull", "8.6 kN"}});
+  const RunSummary light = run("stall_in_turn", {{"inputs.drawbar_pull", "10.2 kN"}});
+  const RunSummary heavy = run("stall_in_turn", {{"inputs.drawbar_pull", "10.6 kN"}});
   ASSERT_EQ(light.stop_reason, "stall");
   ASSERT_EQ(heavy.stop_reason, "stall");
   EXPECT_LT(heavy.metric("stall_steer_rad"), light.metric("stall_steer_rad"));

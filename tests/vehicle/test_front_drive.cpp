@@ -28,7 +28,6 @@ namespace {
 struct SteadyPull {
   double speed_mps = 0.0;
   double pull_N = 0.0;
-  double centre_resistance_N = 0.0;  // sum of what the vehicle applies at the wheel centres, > 0 resisting
   std::array<double, 4> slip{}, fx_N{}, fz_N{}, rim_speed_mps{}, drive_torque_Nm{};
   double front_fx() const { return fx_N[0] + fx_N[1]; }
   double rear_fx() const { return fx_N[2] + fx_N[3]; }
@@ -67,7 +66,6 @@ SteadyPull pull_on_loam(const vehicle::TractorSpec& spec, bool front_drive, doub
     for (int i = 0; i < 4; ++i) {
       const vehicle::WheelForces& f = t.wheel(i).forces();
       const std::size_t k = static_cast<std::size_t>(i);
-      m.centre_resistance_N += -f.rolling_resistance_N;
       m.slip[k] += f.slip;
       m.fx_N[k] += f.force_tyre_frame.x();
       m.fz_N[k] += f.force_tyre_frame.z();
@@ -81,7 +79,6 @@ SteadyPull pull_on_loam(const vehicle::TractorSpec& spec, bool front_drive, doub
   const double n = samples > 0 ? 1.0 / samples : 0.0;
   m.speed_mps *= n;
   m.pull_N *= n;
-  m.centre_resistance_N *= n;
   for (std::size_t k = 0; k < 4; ++k) {
     m.slip[k] *= n;
     m.fx_N[k] *= n;
@@ -114,7 +111,7 @@ Split predicted_split(const tyre::TyreModel& front, const tyre::TyreModel& rear,
   auto residual = [&](double k) {
     double f_front = 0.0, f_rear = 0.0;
     axle_forces(k, f_front, f_rear);
-    return f_front + f_rear - (pull_N + m.centre_resistance_N);
+    return f_front + f_rear - pull_N;
   };
   // k from a rear wheel braking at s = -0.5 to one driving at s = 0.9; the total rises with k.
   const tyre::RootResult root = tyre::bisect(residual, 0.5, 10.0, 1e-12, 200);
@@ -287,16 +284,16 @@ TEST(FrontDrive, TheLeadShiftsTractionFromRearToFrontAsTheTyreModelsPredict) {
     // the lead, so the same 2 % of the rear slip bounds its error (at lead 1.05, ds_f/ds_r = 1/1.05).
     EXPECT_NEAR(m.rear_slip(), p.rear_slip, 0.02 * p.rear_slip) << "lead " << leads[k];
     EXPECT_NEAR(m.front_slip(), p.front_slip, 0.02 * p.rear_slip) << "lead " << leads[k];
-    // Axle forces: 1 % of what the four wheels carry (pull plus centre resistance), as the
+    // Axle forces: 1 % of what the four wheels carry (the pull: their net forces), as the
     // drawbar-pull test allows for the transients left after 15 s.
-    const double carried = kPull + m.centre_resistance_N;
+    const double carried = kPull;
     EXPECT_NEAR(m.front_fx(), p.front_fx_N, 0.01 * carried) << "lead " << leads[k];
     EXPECT_NEAR(m.rear_fx(), p.rear_fx_N, 0.01 * carried) << "lead " << leads[k];
   }
   // The shift: the lead makes the front rims run faster, so the front takes more and the rear
   // less; measured against predicted within the same 1 % of the carried force, counted twice (an
   // error in each of the two runs).
-  const double carried = kPull + measured[1].centre_resistance_N;
+  const double carried = kPull;
   const double shift_front = measured[1].front_fx() - measured[0].front_fx();
   const double shift_front_predicted = predicted[1].front_fx_N - predicted[0].front_fx_N;
   const double shift_rear = measured[1].rear_fx() - measured[0].rear_fx();
