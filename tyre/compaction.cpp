@@ -15,15 +15,16 @@ double strip_sinkage_m(const Soil& soil, const StripContact& c, double load_N) {
   return bekker_sinkage(soil, c.width_m, load_N / (c.width_m * c.length_m));
 }
 
-void finish_strip_forces(TyreForces& out, const Soil& soil, const StripContact& c, double load_N) {
+TyreForces finished_strip_forces(TyreForces out, const Soil& soil, const StripContact& c, double load_N) {
   const double z = strip_sinkage_m(soil, c, load_N);
   const double resistance = compaction_resistance_N(soil, c.width_m, z);
   out.rolling_resistance_N = resistance;
   if (!out.sinkage_m) out.sinkage_m = z;
-  if (!out.fx_N) return;
+  if (!out.fx_N) return out;
   const double shear = *out.fx_N;
   out.fx_N = shear - resistance;
   out.axle_torque_Nm = c.radius_m * shear;
+  return out;
 }
 
 }  // namespace offroad::tyre

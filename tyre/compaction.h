@@ -23,16 +23,12 @@ double compaction_resistance_N(const Soil& soil, double width_m, double sinkage_
 // (eq. 3.2 inverted; Bekker's flexible tyre, whose carcass is softer than the soil).
 double strip_sinkage_m(const Soil& soil, const StripContact& contact, double load_N);
 
-// Takes a strip model's answer whose fx_N is the shear force (the sum of the patch's shear stresses,
-// eq. 4.15) and turns it into the net force of the convention: fx_N = shear - R_c,
+// A strip model's answer whose fx_N is the shear force (the sum of the patch's shear stresses,
+// eq. 4.15), turned into the net force of the convention: fx_N = shear - R_c,
 // rolling_resistance_N = R_c at the plate sinkage above (also the sinkage_m, unless the model
 // gives its own), axle_torque_Nm = R shear. A model that
 // defines no Fx (Schwanghart's is lateral only) keeps Fx and the axle torque undefined.
-void finish_strip_forces(TyreForces& out, const Soil& soil, const StripContact& contact, double load_N);
-inline TyreForces finished_strip_forces(TyreForces out, const Soil& soil, const StripContact& contact, double load_N) {
-  finish_strip_forces(out, soil, contact, load_N);
-  return out;
-}
+TyreForces finished_strip_forces(TyreForces out, const Soil& soil, const StripContact& contact, double load_N);
 
 // The contact of a strip model's parameters (fields contact_width_m, contact_length_m, radius_m).
 template <class Params>

@@ -303,11 +303,11 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
     // resistance is inside Fx and has no moment about the axle. It is a resistance to rolling,
     // so it fades out below the hold speed, where the wheel stands in its rut and only the tread's
     // deflection spring holds it (docs/models.md, "Force convention").
-    rr = f.rolling_resistance_N.value_or(0.0);
+    const double compaction = f.rolling_resistance_N.value_or(0.0);
     const double rolling = std::min(std::abs(motion_.forward_speed_mps) / p.rolling_resistance_hold_speed_mps, 1.0);
-    fx_model = dir * (f.fx_N.value_or(0.0) + (1.0 - rolling) * rr);
+    fx_model = dir * (f.fx_N.value_or(0.0) + (1.0 - rolling) * compaction);
+    rr = rolling * compaction;  // the part of the compaction resistance in fx_model
     axle = dir * f.axle_torque_Nm.value_or(0.0);
-    rr *= rolling;
     fy_model = f.fy_N.value_or(0.0);
     // Forces are applied at the point below the wheel centre; a model whose contact centre lies
     // ahead of it (the spoke models on soft soil) gives Mz about that centre, so the lateral

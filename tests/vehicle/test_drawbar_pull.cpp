@@ -32,14 +32,7 @@ double towed_slip(const tyre::TyreModel& m, double fz) {
 
 void expect_pull_balance(const vehicle::TractorSpec& spec, double pull_N) {
   Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec, vehicle::Placement{0, 0, 0, 1.0});
-  vehicle::DrawbarSpec d;
-  d.kind = vehicle::DrawbarKind::constant;
-  d.pull_N = pull_N;
-  rig.tractor->set_drawbar(d);
-  vehicle::TractorControls c;
-  c.drive.gear = 3;
-  c.drive.throttle = 1.0;
-  rig.run(15.0, c);
+  rig.run(15.0, constant_pull(*rig.tractor, pull_N));
   ASSERT_FALSE(rig.tractor->stopped());
   const vehicle::Tractor& t = *rig.tractor;
   EXPECT_GT(t.forward_speed_mps(), 0.5);

@@ -46,13 +46,7 @@ vehicle::TractorSpec with_front_drive(vehicle::TractorSpec s, double lead) {
 
 SteadyPull pull_on_loam(const vehicle::TractorSpec& spec, bool front_drive, double pull_N) {
   Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec, vehicle::Placement{0, 0, 0, 1.0});
-  vehicle::DrawbarSpec d;
-  d.kind = vehicle::DrawbarKind::constant;
-  d.pull_N = pull_N;
-  rig.tractor->set_drawbar(d);
-  vehicle::TractorControls c;
-  c.drive.gear = 3;
-  c.drive.throttle = 1.0;
+  vehicle::TractorControls c = constant_pull(*rig.tractor, pull_N);
   c.drive.front_drive = front_drive;
   SteadyPull m;
   const int total = static_cast<int>(std::lround(kRunS / rig.world.step_s()));
@@ -226,10 +220,10 @@ TEST(FrontDrive, EngagingWithMismatchedSpeedsKeepsTheWheelsMomentum) {
 }
 
 // Equal drawbar pull on the Table 4.1 loam: with the front axle pulling its share the rear tyres
-// need less force, so they run at less slip. The extended model at every wheel, called directly.
-TEST(FrontDrive, MfwdRunsAtLowerRearSlipThan2wdAtEqualPullWithTheExtendedModel) {
+// need less force, so they run at less slip.
+namespace {
+void expect_front_drive_lowers_rear_slip(const vehicle::TractorSpec& two_wd) {
   constexpr double kPull = 6.0e3;
-  const vehicle::TractorSpec two_wd = spec_with_model("extended");
   const SteadyPull a = pull_on_loam(two_wd, false, kPull);
   const SteadyPull b = pull_on_loam(with_front_drive(two_wd, 1.03), true, kPull);
   EXPECT_NEAR(a.pull_N, kPull, 1e-6 * kPull);  // moving well above the hold speed
@@ -240,19 +234,16 @@ TEST(FrontDrive, MfwdRunsAtLowerRearSlipThan2wdAtEqualPullWithTheExtendedModel) 
   EXPECT_GT(b.front_fx(), a.front_fx() + 0.1 * kPull);
   EXPECT_LT(b.rear_fx(), a.rear_fx());
 }
+}  // namespace
 
-// The same with the tractor's default tyres: the spoke model, tabulated as the tractor uses it.
+// The extended model at every wheel, called directly.
+TEST(FrontDrive, MfwdRunsAtLowerRearSlipThan2wdAtEqualPullWithTheExtendedModel) {
+  expect_front_drive_lowers_rear_slip(spec_with_model("extended"));
+}
+
+// The tractor's default tyres: the spoke model, tabulated as the tractor uses it.
 TEST(FrontDrive, MfwdRunsAtLowerRearSlipThan2wdAtEqualPullWithTheDefaultTyres) {
-  constexpr double kPull = 6.0e3;
-  const vehicle::TractorSpec two_wd = default_tractor().tractor;
-  const SteadyPull a = pull_on_loam(two_wd, false, kPull);
-  const SteadyPull b = pull_on_loam(with_front_drive(two_wd, 1.03), true, kPull);
-  EXPECT_NEAR(a.pull_N, kPull, 1e-6 * kPull);
-  EXPECT_NEAR(b.pull_N, kPull, 1e-6 * kPull);
-  EXPECT_GT(a.rear_slip(), 0.0);
-  EXPECT_LT(b.rear_slip(), a.rear_slip());
-  EXPECT_GT(b.front_fx(), a.front_fx() + 0.1 * kPull);
-  EXPECT_LT(b.rear_fx(), a.rear_fx());
+  expect_front_drive_lowers_rear_slip(default_tractor().tractor);
 }
 
 // Lead 1.00 against 1.05 at 6 kN on the loam (extended, direct): the vehicle's steady slips and
