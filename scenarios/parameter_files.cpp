@@ -138,6 +138,7 @@ tyre::TyreSpec read_tyre(MapReader& r) {
   t.lateral_stiffness_N_per_m3 = r.required_quantity("lateral_stiffness", dim::stress_per_length, Rule::positive());
   t.tread_stiffness_N_per_m3 = r.quantity("tread_stiffness", dim::stress_per_length, t.lateral_stiffness_N_per_m3, Rule::positive());
   t.deflection_m = r.quantity("deflection", dim::length, t.deflection_m, Rule::non_negative());
+  t.rated_load_N = r.quantity("rated_load", dim::force, t.rated_load_N, Rule::positive());
   t.relaxation_length_m = r.quantity("relaxation_length", dim::length, t.unloaded_radius_m, Rule::positive());
   t.longitudinal_relaxation_length_m =
       r.quantity("longitudinal_relaxation_length", dim::length, 0.5 * t.relaxation_length_m, Rule::positive());
@@ -156,11 +157,11 @@ tyre::TyreSpec read_tyre(MapReader& r) {
   e.finish();
 
   MapReader s = r.section("spoke");
-  t.spoke.radial_force_max_N = s.quantity("radial_force_max", dim::force, t.spoke.radial_force_max_N, Rule::positive());
+  t.spoke.radial_force_max_N_per_rad = s.quantity("radial_force_max", dim::force_per_angle, t.spoke.radial_force_max_N_per_rad, Rule::positive());
   t.spoke.radial_shape_per_m = s.quantity("radial_shape", dim::per_length, t.spoke.radial_shape_per_m, Rule::positive());
-  t.spoke.circumferential_N_per_m =
-      s.quantity("circumferential_stiffness", dim::force_per_length, t.spoke.circumferential_N_per_m, Rule::positive());
-  t.spoke.lateral_N_per_m = s.quantity("lateral_stiffness", dim::force_per_length, t.spoke.lateral_N_per_m, Rule::positive());
+  t.spoke.circumferential_N_per_m_per_rad =
+      s.quantity("circumferential_stiffness", dim::force_per_length_per_angle, t.spoke.circumferential_N_per_m_per_rad, Rule::positive());
+  t.spoke.lateral_N_per_m_per_rad = s.quantity("lateral_stiffness", dim::force_per_length_per_angle, t.spoke.lateral_N_per_m_per_rad, Rule::positive());
   t.spoke.lateral_softening = s.quantity("lateral_softening", dim::none, t.spoke.lateral_softening, Rule::non_negative());
   t.spoke.lateral_softening_exponent =
       s.quantity("lateral_softening_exponent", dim::none, t.spoke.lateral_softening_exponent, Rule::positive());

@@ -1,6 +1,6 @@
 kind: scenario
 name: stall_in_turn
-description: "Table 4.1 sandy loam, 10.4 kN drawbar pull, steer ramped up at constant governed engine speed until the tractor stalls"
+description: "Table 4.1 sandy loam, 12.4 kN drawbar pull, steer ramped up at constant governed engine speed until the tractor stalls"
 tractor: default-2wd
 terrain:
   shape: flat
@@ -14,7 +14,7 @@ inputs:
   steer:                   # ramped from straight ahead to the stop
     interpolation: linear
     keys: [[3 s, 0 deg], [38 s, 40 deg]]
-  drawbar_pull: 10.4 kN    # a constant pull at the hitch; the stall map sweeps it
+  drawbar_pull: 12.4 kN    # a constant pull at the hitch; the stall map sweeps it
 stop:
   stall:
     speed_below: 0.1 m/s

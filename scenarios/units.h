@@ -32,6 +32,8 @@ inline constexpr Dimension per_length{0, -1, 0, 0};
 inline constexpr Dimension per_angle{0, 0, 0, -1};
 inline constexpr Dimension per_force{-1, -1, 2, 0};
 inline constexpr Dimension force_per_length{1, 0, -2, 0};
+inline constexpr Dimension force_per_angle{1, 1, -2, -1};           // N/rad: spoke K1 per radian of arc
+inline constexpr Dimension force_per_length_per_angle{1, 0, -2, -1};  // N/m/rad: spoke K4, K5
 inline constexpr Dimension stress_per_length{1, -2, -2, 0};  // N/m^3: C'x, C'y
 inline constexpr Dimension weight_density{1, -2, -2, 0};     // N/m^3: unit weight
 // Bekker moduli: K_c in N/m^(n+1), K_phi in N/m^(n+2).

@@ -697,10 +697,10 @@ SpokeModel::SpokeModel(Params params, Soil soil) : params_(params), soil_(std::m
   const SpokeStiffness& k = params_.stiffness;
   require(params_.radius_m > 0.0, "radius_m", params_.radius_m, "> 0");
   require(params_.contact_width_m > 0.0, "contact_width_m", params_.contact_width_m, "> 0");
-  require(k.radial_force_max_N > 0.0, "K1 radial_force_max_N", k.radial_force_max_N, "> 0");
+  require(k.radial_force_max_N_per_rad > 0.0, "K1 radial_force_max_N_per_rad", k.radial_force_max_N_per_rad, "> 0");
   require(k.radial_shape_per_m > 0.0, "K2 radial_shape_per_m", k.radial_shape_per_m, "> 0");
-  require(k.circumferential_N_per_m > 0.0, "K4 circumferential_N_per_m", k.circumferential_N_per_m, "> 0");
-  require(k.lateral_N_per_m > 0.0, "K5 lateral_N_per_m", k.lateral_N_per_m, "> 0");
+  require(k.circumferential_N_per_m_per_rad > 0.0, "K4 circumferential_N_per_m_per_rad", k.circumferential_N_per_m_per_rad, "> 0");
+  require(k.lateral_N_per_m_per_rad > 0.0, "K5 lateral_N_per_m_per_rad", k.lateral_N_per_m_per_rad, "> 0");
   require(k.lateral_softening >= 0.0, "K6 lateral_softening", k.lateral_softening, ">= 0");
   require(k.lateral_softening_exponent > 0.0, "K7 lateral_softening_exponent", k.lateral_softening_exponent, "> 0");
   require(k.spacing_rad >= M_PI / 1000.0 && k.spacing_rad <= 10.0 * M_PI / 180.0, "spacing_rad", k.spacing_rad,
@@ -711,11 +711,12 @@ SpokeModel::SpokeModel(Params params, Soil soil) : params_(params), soil_(std::m
   tyre_.width_m = params_.contact_width_m;
   tyre_.spacing_rad = k.spacing_rad;
   tyre_.linear_radial = false;
-  tyre_.radial_force_max_N = k.radial_force_max_N;
+  // Per radian of arc (tyre_spec.h): each spoke has its spacing's share.
+  tyre_.radial_force_max_N = k.radial_force_max_N_per_rad * k.spacing_rad;
   tyre_.radial_shape_per_m = k.radial_shape_per_m;
-  tyre_.circumferential_N_per_m = k.circumferential_N_per_m;
+  tyre_.circumferential_N_per_m = k.circumferential_N_per_m_per_rad * k.spacing_rad;
   tyre_.lateral = true;
-  tyre_.lateral_N_per_m = k.lateral_N_per_m;
+  tyre_.lateral_N_per_m = k.lateral_N_per_m_per_rad * k.spacing_rad;
   tyre_.lateral_softening = k.lateral_softening;
   tyre_.lateral_softening_exponent = k.lateral_softening_exponent;
 }

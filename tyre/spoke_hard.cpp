@@ -244,6 +244,7 @@ TyreForces detail::patch_forces(PatchSums& sums, double load, bool search_conver
   out.fz_N = sums.fz;
   out.rolling_resistance_N = sums.rr;
   out.axle_torque_Nm = sums.axle_torque;
+  out.tyre_deflection_m = sums.dr_max;
   out.sinkage_m = sums.z_max;
   out.contact_length_m = sums.spokes > 0 ? sums.x_front - sums.x_rear + t.radius_m * t.spacing_rad : 0.0;
   out.contact_offset_m = x_centre;  // where the vehicle applies Fx, Fy and Mz (docs, interpretation 6)

@@ -33,6 +33,7 @@ namespace detail {
 // The sums of a patch's spokes, shared by the soft-soil march (tyre/spoke.cpp) and the hard-surface one.
 struct PatchSums {
   double fx = 0.0, fy = 0.0, fz = 0.0, mz = 0.0, rr = 0.0, z_max = 0.0;
+  double dr_max = 0.0;       // largest radial spoke deflection DR
   double axle_torque = 0.0;  // -(moment of the tip forces about the axle): the torque the axle supplies
   double x_front = -1e300, x_rear = 1e300;  // tip positions ahead of the wheel centre
   bool ok = true;
@@ -60,6 +61,7 @@ void add_spoke(PatchSums& sums, const Spoke& st, double radius_m, double theta, 
   sums.fz += fz;
   sums.mz += x * fy - st.eta_y * fx;
   sums.rr += st.fr * s;
+  sums.dr_max = std::max(sums.dr_max, st.dr);
   // The tip lies x ahead of and (R - DR) cos(theta) below the axle (the surface it runs on, eq.
   // 5.15 / 5.23 / 2.56). The moment about the axle (+y, the forward spin) of the ground force on
   // it is -(R - DR) cos(theta) fx - x fz; the radial part f_r passes through the hub and cancels,

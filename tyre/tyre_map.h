@@ -21,7 +21,7 @@ namespace offroad::tyre {
 struct TyreMapGrid {
   int slips = 41;            // >= 5, odd so that s = 0 is a node
   int slip_angles = 25;      // >= 3
-  int loads = 11;            // >= 2
+  int loads = 13;            // >= 2
   double slip_angle_max_rad = 1.5533430342749532;  // 89 deg
   double load_max_N = 40.0e3;  // > 0
 };

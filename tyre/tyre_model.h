@@ -55,6 +55,7 @@ struct TyreForces {
   std::optional<double> rolling_resistance_N;  // compaction resistance, already part of fx_N (> 0 opposes rolling)
   std::optional<double> axle_torque_Nm;        // torque the axle must supply at steady state (> 0 driving)
   std::optional<double> sinkage_m;
+  std::optional<double> tyre_deflection_m;    // the carcass's own radial deflection (spoke models: the largest DR)
   std::optional<double> contact_length_m;
   // Distance of the contact centre ahead of the point below the wheel centre, along x; empty means 0.
   std::optional<double> contact_offset_m;

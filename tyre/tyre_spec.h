@@ -20,16 +20,22 @@ struct EmpiricalConstants {
   double krick_coefficient_per_N = 5.0e-5;      // C_T, eq. 2.10, 1/N; >= 0
 };
 
-// Spoke stiffness parameters of chapter 5 (eq. 5.2, 5.9, 5.10), fitted by the seed to hard-ground
-// data for the 7.50 x 18 tyre.
+// Spoke stiffness parameters of chapter 5 (eq. 5.2, 5.9, 5.10). The magnitudes K1, K4 and K5 are
+// read per radian of tread arc: a spoke of spacing d theta has K1 d theta, K4 d theta, K5 d theta,
+// so that the spacing is a numerical choice and not a property of the tyre. The seed's values
+// (4.8 kN, 64 1/m, 14 kN/m, 15.4 kN/m) fit no such reading of its 7.50 x 18 tyre's hard-ground
+// behaviour, so K1, K2, K4 and K5 are calibrated on hard ground as section 5.3 did; K6 and K7 are
+// the seed's (docs/models.md 10.6). Defaults: the 7.50 x 18 (scenarios/tyres/7.50x18-table-4.1.yaml).
 struct SpokeStiffness {
-  double radial_force_max_N = 4.8e3;           // K1, eq. 5.2; > 0
-  double radial_shape_per_m = 64.0;            // K2, eq. 5.2, 1/m; > 0
-  double circumferential_N_per_m = 14.0e3;     // K4, eq. 5.9; > 0
-  double lateral_N_per_m = 15.4e3;             // K5, eq. 5.10; > 0
-  double lateral_softening = 100.0;            // K6, eq. 5.10 (with DR in metres); >= 0
-  double lateral_softening_exponent = 1.95;    // K7, eq. 5.10; > 0
-  double spacing_rad = 0.017453292519943295;   // d theta between spokes (1 deg); in (0, 10 deg]
+  double radial_force_max_N_per_rad = 62.6e3;           // K1, eq. 5.2, per rad of arc; > 0
+  double radial_shape_per_m = 3.52;                     // K2, eq. 5.2, 1/m; > 0
+  double circumferential_N_per_m_per_rad = 252.8e3;     // K4, eq. 5.9, per rad of arc: C'x b R; > 0
+  double lateral_N_per_m_per_rad = 106.0e3;             // K5, eq. 5.10, per rad of arc; > 0
+  double lateral_softening = 100.0;                     // K6, eq. 5.10 (with DR in metres); >= 0
+  double lateral_softening_exponent = 1.95;             // K7, eq. 5.10; > 0
+  // d theta between spokes: 1.5 deg, a numerical choice (the magnitudes are per radian), forces
+  // within 0.3 % of a 0.25 deg spacing (docs/models.md 10.6); in (0, 10 deg].
+  double spacing_rad = 0.026179938779914945;
 };
 
 struct TyreSpec {
@@ -43,7 +49,8 @@ struct TyreSpec {
   double longitudinal_stiffness_N_per_m3 = 2950.0e3;  // C'x, Table 4.1 (per unit slip); > 0
   double lateral_stiffness_N_per_m3 = 1115.0e3;       // C'y, Table 4.1 (per rad); > 0
   double tread_stiffness_N_per_m3 = 1115.0e3;         // C', eq. 2.19 (Schwanghart); > 0
-  double deflection_m = 0.04;        // delta, eq. 2.3 (mobility number), loaded deflection; >= 0
+  double deflection_m = 0.04;        // delta, eq. 2.3 (mobility number), loaded deflection on hard ground; >= 0
+  double rated_load_N = 5.2e3;       // the load at which deflection_m is measured (Table 4.1's W); > 0
   double relaxation_length_m = 0.42;               // l_r, eq. 2.13, lateral: about the rolling radius; > 0
   double longitudinal_relaxation_length_m = 0.21;  // l_r for Fx (estimate: half the lateral); > 0
 

@@ -119,8 +119,9 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     p.unloaded_radius_m = ts.unloaded_radius_m;
     p.rolling_radius_m = ts.unloaded_radius_m;
     p.static_load_N = w_static;
-    p.vertical_damping_N_s_per_m =
-        2.0 * ax.tyre_vertical_damping_ratio * std::sqrt(ax.tyre_vertical_stiffness_N_per_m * quarter_mass);
+    // Damping against the vertical spring the wheel stands on at its start (tyre and soil in series).
+    const double k_vertical = soils[static_cast<std::size_t>(origin_ground.soil)].vertical.stiffness_N_per_m(w_static);
+    p.vertical_damping_N_s_per_m = 2.0 * ax.tyre_vertical_damping_ratio * std::sqrt(k_vertical * quarter_mass);
     p.transient.longitudinal_relaxation_length_m = ts.longitudinal_relaxation_length_m;
     p.transient.lateral_relaxation_length_m = ts.relaxation_length_m;
     const WheelSoil& home = soils[static_cast<std::size_t>(origin_ground.soil)];

@@ -26,7 +26,10 @@ struct AxleSpec {
   TyreMapMode tyre_map = TyreMapMode::automatic;
   double track_m = 1.5;        // wheel centre to wheel centre; > 0
   double wheel_inertia_kg_m2 = 3.0;  // spin inertia of one wheel and tyre; > 0
-  double tyre_vertical_stiffness_N_per_m = 130.0e3;  // k_t, tyre alone (the soil adds its sinkage); > 0
+  // k_t, tyre alone (the soil adds its sinkage), for tyre models without a carcass (the strip
+  // models); the spoke models give their own deflection. Shipped files: the tyre file's
+  // rated_load / deflection (a test checks it). > 0
+  double tyre_vertical_stiffness_N_per_m = 130.0e3;
   double tyre_vertical_damping_ratio = 0.15;  // of critical, for the static load on the wheel; in [0, 2]
 };
 

@@ -71,7 +71,7 @@ std::string map_key(std::string_view model, const tyre::TyreSpec& t, const tyre:
 #if defined(__GLIBCXX__) && defined(__x86_64__)
   // Tripwires: a field added to one of these structs must be added to the key below, or two
   // different inputs would share a map. (Sizes of x86-64 with libstdc++.)
-  static_assert(sizeof(tyre::TyreSpec) == 248, "TyreSpec changed: add the new field to map_key");
+  static_assert(sizeof(tyre::TyreSpec) == 256, "TyreSpec changed: add the new field to map_key");
   static_assert(sizeof(tyre::EmpiricalConstants) == 40, "EmpiricalConstants changed: add the new field to map_key");
   static_assert(sizeof(tyre::SpokeStiffness) == 56, "SpokeStiffness changed: add the new field to map_key");
   static_assert(sizeof(tyre::ModelOptions) == 32, "ModelOptions changed: add the new field to map_key");
@@ -83,14 +83,14 @@ std::string map_key(std::string_view model, const tyre::TyreSpec& t, const tyre:
   k.add(t.name);
   for (double v : {t.unloaded_radius_m, t.section_width_m, t.section_height_m, t.contact_width_m, t.contact_length_m,
                    t.longitudinal_stiffness_N_per_m3, t.lateral_stiffness_N_per_m3, t.tread_stiffness_N_per_m3,
-                   t.deflection_m, t.relaxation_length_m, t.longitudinal_relaxation_length_m})
+                   t.deflection_m, t.rated_load_N, t.relaxation_length_m, t.longitudinal_relaxation_length_m})
     k.add(v);
   const tyre::EmpiricalConstants& e = t.empirical;
   for (double v : {e.lateral_force_coefficient_max, e.lateral_shape_factor_per_rad, e.traction_coefficient_max,
                    e.traction_shape_factor, e.krick_coefficient_per_N})
     k.add(v);
   const tyre::SpokeStiffness& sp = t.spoke;
-  for (double v : {sp.radial_force_max_N, sp.radial_shape_per_m, sp.circumferential_N_per_m, sp.lateral_N_per_m,
+  for (double v : {sp.radial_force_max_N_per_rad, sp.radial_shape_per_m, sp.circumferential_N_per_m_per_rad, sp.lateral_N_per_m_per_rad,
                    sp.lateral_softening, sp.lateral_softening_exponent, sp.spacing_rad})
     k.add(v);
   const tyre::ModelOptions& o = t.models;
@@ -183,23 +183,29 @@ void clear_tyre_map_cache() {
 VerticalLoadTable::VerticalLoadTable(const tyre::TyreModel& model, const tyre::Soil& soil, double b, double l,
                                      double k_t, double load_max, int nodes) {
   if (nodes < 3 || !(k_t > 0.0) || !(load_max > 0.0)) throw std::invalid_argument("VerticalLoadTable: bad arguments");
-  load_.resize(static_cast<std::size_t>(nodes));
-  deflection_.resize(load_.size());
-  sinkage_.resize(load_.size());
-  for (int i = 0; i < nodes; ++i) {
+  load_.assign(1, 0.0);
+  deflection_.assign(1, 0.0);
+  sinkage_.assign(1, 0.0);
+  for (int i = 1; i < nodes; ++i) {
     const double w = load_max * i / (nodes - 1.0);
-    double z = 0.0;
-    if (i > 0) {
-      const tyre::TyreForces f = forces_at(model, 0.0, 0.0, w);
-      z = f.sinkage_m ? *f.sinkage_m : tyre::bekker_sinkage(soil, b, w / (b * l));
-      if (!std::isfinite(z) || z < 0.0) throw std::runtime_error("VerticalLoadTable: model gives a bad sinkage");
-    }
-    load_[i] = w;
-    sinkage_[i] = z;
-    deflection_[i] = w / k_t + z;
-    if (i > 0 && !(deflection_[i] > deflection_[i - 1]))
-      throw std::runtime_error("VerticalLoadTable: deflection does not grow with load");
+    const tyre::TyreForces f = forces_at(model, 0.0, 0.0, w);
+    // A load the model cannot carry (a spoke tyre bottoming out, or a solve that did not meet
+    // the load) ends the table: beyond its last node the last segment continues (load_N).
+    if (f.status != tyre::SolveStatus::ok) break;
+    const double z = f.sinkage_m ? *f.sinkage_m : tyre::bekker_sinkage(soil, b, w / (b * l));
+    if (!std::isfinite(z) || z < 0.0) throw std::runtime_error("VerticalLoadTable: model gives a bad sinkage");
+    // The tyre's own deflection where the model has a carcass (the spoke models): one source of
+    // truth for the tyre's vertical stiffness. Else the tractor file's k_t.
+    const double tyre_part = f.tyre_deflection_m ? *f.tyre_deflection_m : w / k_t;
+    if (!std::isfinite(tyre_part) || tyre_part < 0.0)
+      throw std::runtime_error("VerticalLoadTable: model gives a bad tyre deflection");
+    const double d = tyre_part + z;
+    if (!(d > deflection_.back())) break;
+    load_.push_back(w);
+    sinkage_.push_back(z);
+    deflection_.push_back(d);
   }
+  if (load_.size() < 3) throw std::runtime_error("VerticalLoadTable: the model carries too little of the load range");
 }
 
 double VerticalLoadTable::load_N(double d) const {
@@ -209,6 +215,11 @@ double VerticalLoadTable::load_N(double d) const {
   i = std::clamp<std::size_t>(i, 1, n - 1);  // beyond the table: the last segment continues
   const double f = (d - deflection_[i - 1]) / (deflection_[i] - deflection_[i - 1]);
   return load_[i - 1] + f * (load_[i] - load_[i - 1]);
+}
+
+double VerticalLoadTable::stiffness_N_per_m(double w) const {
+  const double d = deflection_m(w), h = 1e-4 * std::max(d, 1e-3);
+  return (load_N(d + h) - load_N(std::max(d - h, 0.0))) / (d + h - std::max(d - h, 0.0));
 }
 
 double VerticalLoadTable::deflection_m(double w) const {

@@ -54,8 +54,10 @@ TyreMapCacheStats tyre_map_cache_stats();
 void clear_tyre_map_cache();  // drops the store's maps and zeroes the counts
 
 // Vertical load against total deflection d (tyre deflection plus soil sinkage):
-// d(W) = W / k_t + z(W), z from the tyre model's own sinkage at free rolling (or Bekker's plate
-// sinkage under W/(b l) if the model gives none), tabulated over [0, load_max] and inverted.
+// d(W) = delta_t(W) + z(W), both from the tyre model at free rolling: z its sinkage (or Bekker's
+// plate sinkage under W/(b l) if it gives none), delta_t its carcass deflection where it has a
+// carcass (the spoke models), else W / k_t with the tractor file's k_t; tabulated over
+// [0, load_max] and inverted.
 class VerticalLoadTable {
  public:
   VerticalLoadTable() = default;
@@ -63,6 +65,7 @@ class VerticalLoadTable {
                     double contact_length_m, double tyre_stiffness_N_per_m, double load_max_N, int nodes = 64);
   double load_N(double deflection_m) const;       // 0 for d <= 0
   double deflection_m(double load_N) const;       // the inverse
+  double stiffness_N_per_m(double load_N) const;  // dW/dd there (tyre and soil in series)
   double sinkage_m(double load_N) const;          // z(W)
 
  private:

@@ -6,8 +6,8 @@ grid:                           # the cartesian product, first key outermost
   terrain.soil: [sandy-loam-table-4.1, grenville-loam-24, lete-sand]
   # Each soil's critical steer falls from the 40 deg steering stop to straight ahead over about
   # 1 kN of pull, at higher pulls on the stronger soils; the grid spans all three falls.
-  inputs.drawbar_pull: [10 kN, 10.2 kN, 10.4 kN, 10.6 kN, 10.8 kN, 11 kN, 11.5 kN, 11.75 kN, 12 kN, 12.25 kN,
-                        12.5 kN, 12.75 kN, 13 kN, 13.25 kN, 13.5 kN, 14 kN]
+  inputs.drawbar_pull: [12 kN, 12.2 kN, 12.4 kN, 12.6 kN, 12.8 kN, 13 kN, 13.25 kN, 13.5 kN, 13.75 kN, 14 kN,
+                        14.25 kN, 14.5 kN, 14.75 kN, 15 kN, 15.5 kN, 16 kN]
 # A case that does not stall before the end (at the steering stop) has empty stall columns.
 metrics: [stall_steer_rad, stall_time_s, stall_rear_slip, stalled, end_time_s, distance_m]
 plot:

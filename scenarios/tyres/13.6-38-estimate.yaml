@@ -8,7 +8,8 @@ source: "size code for radius and section (facts.md section 5); contact patch, s
 unloaded_radius: 0.775 m
 section_width: 0.345 m
 section_height: 0.29 m
-deflection: 0.04 m            # estimate: the loaded deflection of the 7.50 x 18, at about 9.5 kN
+deflection: 0.04 m            # estimate: the loaded deflection of the 7.50 x 18, on hard ground
+rated_load: 9.5 kN            # the static rear wheel load of the default tractor, the load of that deflection
 
 # Contact patch (estimates): no published patch for this tyre was found, so b = 0.30 m (the lugs
 # carry across most of the section) and l = 2 sqrt(2 R delta) = 0.50 m for the 0.04 m deflection of a 0.775 m radius.
@@ -34,14 +35,15 @@ empirical:
   traction_shape_factor: 19.4
   krick_coefficient: 2.7e-5 1/N       # estimate: the front tyre's 5e-5 scaled by 5.2/9.5 kN
 
-# Spoke set (estimates): radial force scaled with the static load (4.8 kN x 9.5/5.2), shape with
-# the radius (64 1/m x 0.42/0.775); circumferential and lateral tip stiffness scaled with the
-# contact width (x 0.30/0.204); softening as for the 7.50 x 18.
+# Spoke set, per radian of tread arc, calibrated on hard ground by the rule of the 7.50 x 18
+# (docs/models.md 10.6): K2 for K2 DR = 0.14 at the 0.04 m deflection; K1 for that deflection at
+# 9.5 kN (contact length 0.494 m against this file's 0.50 m); K4 = C'x b R; K5 for a hard-ground
+# cornering stiffness of C'y b l^2 / 2 = 41.8 kN/rad; K6 and K7 the seed's.
 spoke:
-  radial_force_max: 8.8 kN            # K1
-  radial_shape: 35 1/m                # K2
-  circumferential_stiffness: 20.6 kN/m  # K4
-  lateral_stiffness: 22.6 kN/m        # K5
-  lateral_softening: 100              # K6, with DR in metres
-  lateral_softening_exponent: 1.95    # K7
-  spacing: 1 deg
+  radial_force_max: 160 kN/rad           # K1
+  radial_shape: 3.52 1/m                 # K2
+  circumferential_stiffness: 686 kN/m/rad  # K4 = 2950 kN/m^3 x 0.30 m x 0.775 m
+  lateral_stiffness: 301 kN/m/rad        # K5
+  lateral_softening: 100                 # K6, with DR in metres
+  lateral_softening_exponent: 1.95       # K7
+  spacing: 1.5 deg                       # numerical (K1, K4, K5 are per radian): forces within 0.3 % of 0.25 deg

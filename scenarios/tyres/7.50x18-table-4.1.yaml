@@ -8,7 +8,8 @@ source: "seed, Table 4.1 and section 5.3; radius and section from the 7.50-18 si
 unloaded_radius: 0.42 m
 section_width: 0.19 m
 section_height: 0.19 m
-deflection: 0.04 m            # loaded deflection for the mobility number (eq. 2.3): l^2/(8R) for l = 0.36 m
+deflection: 0.04 m            # loaded deflection on hard ground at the rated load: l^2/(8R) for l = 0.36 m
+rated_load: 5.2 kN            # Table 4.1's W, the load of that deflection
 
 # Contact patch and tread stiffness (Table 4.1).
 contact_width: 0.204 m
@@ -31,15 +32,22 @@ empirical:
   traction_shape_factor: 12.5
   krick_coefficient: 5e-5 1/N
 
-# Spoke stiffness parameters of chapter 5 (section 5.3), fitted by the seed to hard-ground data.
+# Spoke stiffness parameters of chapter 5 (section 5.3). K1, K4 and K5 are per radian of tread arc
+# (a 1 deg spoke has 1/57.3 of them). The seed's 4.8 kN, 64 1/m, 14 kN/m and 15.4 kN/m fit no reading
+# of this tyre on hard ground, so the set is calibrated there as section 5.3 did, against this file's
+# own data (docs/models.md 10.6): K2 so that a spoke works at the point of its radial law where the
+# seed's set works (K2 DR = 0.14 at the rated load, the 0.04 m deflection); K1 so that the tyre
+# deflects 0.04 m at 5.2 kN on a rigid surface (contact length 0.359 m against Table 4.1's 0.36 m);
+# K4 = C'x b R, the tread's circumferential stiffness per radian; K5 so that the cornering stiffness
+# on hard ground is C'y b l^2 / 2 (14.7 kN/rad) with the softening of K6, K7, which are the seed's.
 spoke:
-  radial_force_max: 4.8 kN            # K1
-  radial_shape: 64 1/m                # K2
-  circumferential_stiffness: 14 kN/m  # K4
-  lateral_stiffness: 15.4 kN/m        # K5
-  lateral_softening: 100              # K6, with DR in metres
-  lateral_softening_exponent: 1.95    # K7
-  spacing: 1 deg
+  radial_force_max: 62.6 kN/rad          # K1 (seed: 4.8 kN)
+  radial_shape: 3.52 1/m                 # K2 (seed: 64 1/m)
+  circumferential_stiffness: 252.8 kN/m/rad  # K4 = 2950 kN/m^3 x 0.204 m x 0.42 m (seed: 14 kN/m)
+  lateral_stiffness: 106 kN/m/rad        # K5 (seed: 15.4 kN/m)
+  lateral_softening: 100                 # K6, with DR in metres (seed)
+  lateral_softening_exponent: 1.95       # K7 (seed)
+  spacing: 1.5 deg                       # numerical (K1, K4, K5 are per radian): forces within 0.3 % of 0.25 deg
 
 # Choices where the seed offers alternatives (the defaults, written out).
 models:

@@ -13,6 +13,7 @@
 #include "scenarios/parameter_files.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_file.h"
+#include "tyre/model_registry.h"
 
 namespace fs = std::filesystem;
 using namespace offroad::scenarios;
@@ -49,8 +50,74 @@ TEST(ShippedScenarios, LaneChangeOnConcreteStaysInsideTheCones) {
   EXPECT_EQ(concrete.stop_reason, "end of time");
   // The course was driven: the tractor ends beyond the last section (x0 + 110 m), back on its line.
   EXPECT_GT(concrete.metric("final_x_m"), 120.0);
-  const RunSummary soil = run("lane_change_soil");
-  EXPECT_GT(soil.metric("max_path_deviation_m"), concrete.metric("max_path_deviation_m"));
+}
+
+namespace {
+
+// The largest |front slip angle| of a run and the |front Fy| at that sample, from its time series.
+struct FrontPeak {
+  double slip_angle_rad = 0.0, fy_N = 0.0, fz_N = 0.0;
+};
+FrontPeak front_peak_of_run(const std::string& name) {
+  const fs::path dir = scratch_dir("front-peak-" + name);
+  RunOptions options;
+  options.out_dir = dir.string();
+  options.plots = false;
+  run_scenario(load_scenario(shipped(name)), options);
+  std::istringstream csv(read_text(dir / "timeseries.csv"));
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  {
+    std::istringstream h(line);
+    for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
+  }
+  auto column = [&](const std::string& key) {
+    const auto it = std::find(header.begin(), header.end(), key);
+    EXPECT_NE(it, header.end()) << key;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t alpha = column("fl_slip_angle_rad"), fy = column("fl_Fy_N"), fz = column("fl_Fz_N");
+  FrontPeak peak;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
+    if (std::abs(v[alpha]) > peak.slip_angle_rad) peak = {std::abs(v[alpha]), std::abs(v[fy]), v[fz]};
+  }
+  return peak;
+}
+
+}  // namespace
+
+// Issue 5 expected the soil lane change to deviate more from its path than the concrete one. With
+// the calibrated tyres it does not (0.093 m against 0.144 m at 20 km/h): the Stanley driver's
+// 3 m preview steers in ahead of each curve, its steady cross-track error is about
+// v (alpha_f - preview x curvature) / gain, and the soil's larger front slip angle offsets the
+// preview (docs/scenarios.md). What the soil does change is the slip angle the same course needs:
+// alpha = Fy / C_alpha at the front wheel, with C_alpha from the tyre model alone (the default
+// spoke tyre evaluated directly on each soil at the wheel's load), so the ratio of the peak front
+// slip angles is the ratio of the cornering compliances times that of the forces (15 %: the
+// transient lag of the relaxation length, and Fy is not quite linear at 2-3 deg).
+TEST(ShippedScenarios, LaneChangeOnSoilNeedsTheSlipAngleItsCorneringStiffnessGives) {
+  const FrontPeak concrete = front_peak_of_run("lane_change"), soil = front_peak_of_run("lane_change_soil");
+  const offroad::tyre::TyreSpec tyre = load_tyre("7.50x18-table-4.1");
+  const offroad::tyre::ModelInfo* spoke = offroad::tyre::find_model("spoke");
+  ASSERT_NE(spoke, nullptr);
+  auto c_alpha = [&](const std::string& soil_name, double load) {
+    const auto m = spoke->make(tyre, load_soil(soil_name));
+    const double a = 0.5 * std::acos(-1.0) / 180.0;
+    return (*m->evaluate({0.0, a, load, 1.0}).fy_N - *m->evaluate({0.0, -a, load, 1.0}).fy_N) / (2.0 * a);
+  };
+  const double expected = (soil.fy_N / c_alpha("sandy-loam-table-4.1", soil.fz_N)) /
+                          (concrete.fy_N / c_alpha("concrete-dry", concrete.fz_N));
+  EXPECT_NEAR(soil.slip_angle_rad / concrete.slip_angle_rad, expected, 0.15 * expected);
+  EXPECT_GT(soil.slip_angle_rad, 1.3 * concrete.slip_angle_rad);  // C_alpha: 14 kN/rad on concrete, 10 on the loam
+  // Without the preview's anticipation the cross-track error is about v alpha_f / gain, and the
+  // soil, with its larger slip angles, deviates more (issue 5's expectation).
+  const std::vector<Override> short_preview = {{"drivers.path.preview", "0.1 m"}};
+  EXPECT_GT(run("lane_change_soil", short_preview).metric("max_path_deviation_m"),
+            run("lane_change", short_preview).metric("max_path_deviation_m"));
 }
 
 TEST(ShippedScenarios, SideslopeCrabAndDriftGrowWithTheSlope) {
@@ -69,8 +136,8 @@ TEST(ShippedScenarios, SideslopeCrabAndDriftGrowWithTheSlope) {
 }
 
 TEST(ShippedScenarios, StallInTurnMorePullStallsAtASmallerSteerAngle) {
-  const RunSummary light = run("stall_in_turn", {{"inputs.drawbar_pull", "10.2 kN"}});
-  const RunSummary heavy = run("stall_in_turn", {{"inputs.drawbar_pull", "10.6 kN"}});
+  const RunSummary light = run("stall_in_turn", {{"inputs.drawbar_pull", "12.3 kN"}});
+  const RunSummary heavy = run("stall_in_turn", {{"inputs.drawbar_pull", "12.6 kN"}});
   ASSERT_EQ(light.stop_reason, "stall");
   ASSERT_EQ(heavy.stop_reason, "stall");
   EXPECT_LT(heavy.metric("stall_steer_rad"), light.metric("stall_steer_rad"));

@@ -61,14 +61,38 @@ TEST(ShippedFiles, TheDefaultTyreIsTable41) {
   EXPECT_DOUBLE_EQ(t.lateral_stiffness_N_per_m3, 1115e3);
   // The struct's defaults and the shipped file say the same thing.
   EXPECT_DOUBLE_EQ(t.unloaded_radius_m, defaults.unloaded_radius_m);
-  EXPECT_DOUBLE_EQ(t.spoke.radial_force_max_N, defaults.spoke.radial_force_max_N);
+  EXPECT_DOUBLE_EQ(t.spoke.radial_force_max_N_per_rad, defaults.spoke.radial_force_max_N_per_rad);
   EXPECT_DOUBLE_EQ(t.spoke.radial_shape_per_m, defaults.spoke.radial_shape_per_m);
-  EXPECT_DOUBLE_EQ(t.spoke.circumferential_N_per_m, defaults.spoke.circumferential_N_per_m);
-  EXPECT_DOUBLE_EQ(t.spoke.lateral_N_per_m, defaults.spoke.lateral_N_per_m);
+  EXPECT_DOUBLE_EQ(t.spoke.circumferential_N_per_m_per_rad, defaults.spoke.circumferential_N_per_m_per_rad);
+  EXPECT_DOUBLE_EQ(t.spoke.lateral_N_per_m_per_rad, defaults.spoke.lateral_N_per_m_per_rad);
   EXPECT_DOUBLE_EQ(t.spoke.lateral_softening, defaults.spoke.lateral_softening);
   EXPECT_DOUBLE_EQ(t.spoke.lateral_softening_exponent, defaults.spoke.lateral_softening_exponent);
   EXPECT_NEAR(t.spoke.spacing_rad, defaults.spoke.spacing_rad, 1e-17);
   EXPECT_DOUBLE_EQ(t.empirical.lateral_force_coefficient_max, defaults.empirical.lateral_force_coefficient_max);
+}
+
+// Section 5.3 chose the spoke stiffnesses to match the tyre's hard-ground behaviour; the shipped
+// tyres are calibrated so (docs/models.md 10.6). The expected values are each file's own data, not
+// the model: on dry concrete at the file's rated load the spoke tyre deflects the file's deflection
+// (10 %), its contact is the file's contact length (15 %), and its cornering stiffness is the strip
+// models' C'y b l^2 / 2 (eq. 4.13/4.14; 25 %).
+TEST(ShippedFiles, EverySpokeTyreIsCalibratedOnHardGround) {
+  const tyre::Soil concrete = scenarios::load_soil("concrete-dry");
+  const tyre::ModelInfo* spoke = tyre::find_model("spoke");
+  ASSERT_NE(spoke, nullptr);
+  for (const fs::path& f : shipped("tyres")) {
+    const tyre::TyreSpec t = scenarios::load_tyre(f.string());
+    const auto m = spoke->make(t, concrete);
+    const double w = t.rated_load_N, da = 0.5 * std::numbers::pi / 180.0;
+    const tyre::TyreForces free = m->evaluate({0.0, 0.0, w, 1.0});
+    ASSERT_EQ(free.status, tyre::SolveStatus::ok) << f;
+    ASSERT_TRUE(free.tyre_deflection_m && free.contact_length_m) << f;
+    EXPECT_NEAR(*free.tyre_deflection_m, t.deflection_m, 0.10 * t.deflection_m) << f;
+    EXPECT_NEAR(*free.contact_length_m, t.contact_length_m, 0.15 * t.contact_length_m) << f;
+    const double c_alpha = (*m->evaluate({0.0, da, w, 1.0}).fy_N - *m->evaluate({0.0, -da, w, 1.0}).fy_N) / (2.0 * da);
+    const double expected = t.lateral_stiffness_N_per_m3 * t.contact_width_m * t.contact_length_m * t.contact_length_m / 2.0;
+    EXPECT_NEAR(c_alpha, expected, 0.25 * expected) << f;
+  }
 }
 
 // Every model, every shipped soil, s in [-0.9, 0.95], alpha in [0, 45 deg], W in [1, 15] kN: finite

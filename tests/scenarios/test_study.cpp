@@ -89,8 +89,8 @@ TEST(Study, ShardSpecIsOneBasedIOfN) {
 }
 
 TEST(Study, KnownMetricsAreExactlyWhatTheRunnerReportsForAStall) {
-  // 11.5 kN on the Table 4.1 loam stalls within seconds, so every metric, the stall's too, is there.
-  const Scenario sc = load_scenario(kScenario, {{"inputs.drawbar_pull", "11.5 kN"}, {"duration", "8 s"}});
+  // 13.5 kN on the Table 4.1 loam stalls within seconds, so every metric, the stall's too, is there.
+  const Scenario sc = load_scenario(kScenario, {{"inputs.drawbar_pull", "13.5 kN"}, {"duration", "8 s"}});
   const RunSummary s = run_scenario(sc, RunOptions{});
   ASSERT_EQ(s.stop_reason, "stall");
   std::vector<std::string> names;
@@ -144,7 +144,7 @@ TEST(Study, ResultsAreBitIdenticalOnOneAndTwoThreads) {
   // two worlds stepping at the same time on two threads, sharing the cached maps.
   const Study st = load_study(study_file(
       "threads", "set:\n  duration: 4 s\ngrid:\n  terrain.soil: [sandy-loam-table-4.1, lete-sand]\n"
-                 "  inputs.drawbar_pull: [0 kN, 11.5 kN]\n"));
+                 "  inputs.drawbar_pull: [0 kN, 13.5 kN]\n"));
   std::vector<std::size_t> numbers{1, 2, 3, 4};
   const std::vector<Scenario> scenarios = validate_cases(st, numbers);
   auto csv_with = [&](int jobs) {
@@ -158,7 +158,7 @@ TEST(Study, ResultsAreBitIdenticalOnOneAndTwoThreads) {
   const std::string one = csv_with(1);
   EXPECT_EQ(csv_with(2), one);
   EXPECT_EQ(csv_with(4), one);  // more threads than cores, and as many as cases
-  EXPECT_NE(one.find("\n2,sandy-loam-table-4.1,11.5 kN,stall,"), std::string::npos) << one;
+  EXPECT_NE(one.find("\n2,sandy-loam-table-4.1,13.5 kN,stall,"), std::string::npos) << one;
   EXPECT_NE(one.find("\n1,sandy-loam-table-4.1,0 kN,end of time,"), std::string::npos) << one;
 }
 

@@ -34,7 +34,7 @@ const std::string kSmallStudy =
     "  duration: 5 s\n"
     "grid:\n"
     "  terrain.soil: [sandy-loam-table-4.1, lete-sand]\n"
-    "  inputs.drawbar_pull: [0 kN, 11.5 kN, 15 kN]\n"
+    "  inputs.drawbar_pull: [0 kN, 13.5 kN, 17 kN]\n"
     "metrics: [stall_steer_rad, stall_time_s, stalled, end_time_s, distance_m]\n"
     "plot: {x: inputs.drawbar_pull, y: stall_steer_rad, series: terrain.soil, y_unit: deg}\n";
 
@@ -97,7 +97,7 @@ TEST(SweepCommand, OneAndTwoThreadsWriteTheSameResultsAndThePlot) {
   EXPECT_EQ(rows[0][4], "");
   EXPECT_EQ(rows[0][6], "0");
   EXPECT_EQ(rows[4][1], "lete-sand");
-  EXPECT_EQ(rows[4][2], "11.5 kN");
+  EXPECT_EQ(rows[4][2], "13.5 kN");
   const std::string png = read_text(dir / "two" / "small.png");
   ASSERT_GT(png.size(), 8u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
@@ -155,7 +155,7 @@ TEST(MergeCommand, RefusesMissingDuplicateAndForeignCases) {
   // A table of another study: the same keys, other values.
   const fs::path other = dir / "other.yaml";
   std::string other_text = kSmallStudy;
-  other_text.replace(other_text.find("15 kN"), 5, "14 kN");
+  other_text.replace(other_text.find("17 kN"), 5, "16 kN");
   write_text(other, other_text);
   const fs::path s3 = shards / "results-shard-3-of-3.csv";
   ASSERT_EQ(run_offroad("sweep " + quoted(other) + " --quiet --shard 3/3 --out " + quoted(shards), dir).exit_code, 0);
@@ -164,8 +164,8 @@ TEST(MergeCommand, RefusesMissingDuplicateAndForeignCases) {
                              dir);
   expect_error(r, study, out,
                s3.string() +
-                   ":2: error: case = '3': inputs.drawbar_pull = '14 kN' is not case 3 of study 'small' "
-                   "(inputs.drawbar_pull = '15 kN'); were the cases run from another study file?");
+                   ":2: error: case = '3': inputs.drawbar_pull = '16 kN' is not case 3 of study 'small' "
+                   "(inputs.drawbar_pull = '17 kN'); were the cases run from another study file?");
 }
 
 TEST(SweepCommand, TheStallMapGivesASmallerCriticalSteerForMorePull) {
@@ -176,7 +176,7 @@ TEST(SweepCommand, TheStallMapGivesASmallerCriticalSteerForMorePull) {
   write_text(study,
              "kind: study\nname: map\nscenario: " + kScenario +
                  "\nset:\n  duration: 12 s\ngrid:\n  terrain.soil: [sandy-loam-table-4.1]\n"
-                 "  inputs.drawbar_pull: [10.6 kN, 10.8 kN, 11 kN, 11.5 kN]\n"
+                 "  inputs.drawbar_pull: [12.6 kN, 12.8 kN, 13 kN, 14 kN]\n"
                  "metrics: [stall_steer_rad, stalled]\n"
                  "plot: {x: inputs.drawbar_pull, y: stall_steer_rad, y_unit: deg}\n");
   const auto r = run_offroad("sweep " + quoted(study) + " --quiet --jobs 2 --out " + quoted(dir / "o"), dir);

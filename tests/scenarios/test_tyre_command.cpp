@@ -167,7 +167,7 @@ TEST(TyreCommand, BadValuesOnTheCommandLine) {
       {"--set tyre.contact_widht=0.2m", "--set tyre.contact_widht: error: contact_widht = '0.2m': unknown key (known: "
                                         "contact_length, contact_width, deflection, description, empirical, kind, "
                                         "lateral_stiffness, longitudinal_relaxation_length, longitudinal_stiffness, "
-                                        "models, name, relaxation_length, section_height, section_width, source, spoke, "
+                                        "models, name, rated_load, relaxation_length, section_height, section_width, source, spoke, "
                                         "tread_stiffness, unloaded_radius)"},
       {"--set wheel.x=1", "offroad: error: --set 'wheel.x=1': prefix 'wheel' must be tyre or soil"},
   };

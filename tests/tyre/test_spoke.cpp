@@ -108,12 +108,16 @@ TEST(SpokeRolling, SinkageStaysAtMaximumInCompactedRegion) {
 }
 
 // Section 7.3, Fig. 7.5 / 7.7: on soft soil Fy rises with slip angle in a saturating way, with no
-// peak up to 30 deg.
+// peak up to 30 deg. At large wheel slip the shear displacement points mostly backwards and turns
+// towards the side only slowly with alpha (tan beta = (1 - s) tan(alpha) / s, eq. 5.35-5.36), so
+// Fy saturates later: at s = 0.3 the range is 0-45 deg, where beta reaches 67 deg (at s = 0.1 and
+// 30 deg it is 79 deg).
 TEST(SpokeRolling, LateralForceSaturatesWithSlipAngleWithoutPeakTo30Deg) {
   const SpokeModel m = model();
   for (double slip : {0.05, 0.1, 0.3}) {
     std::vector<double> fy;
-    for (double a = 0.0; a <= 30.0 + 1e-9; a += 2.5) fy.push_back(*m.evaluate(point(slip, a)).fy_N);
+    const double alpha_max = slip < 0.2 ? 30.0 : 45.0;
+    for (double a = 0.0; a <= alpha_max + 1e-9; a += 2.5) fy.push_back(*m.evaluate(point(slip, a)).fy_N);
     for (size_t i = 1; i < fy.size(); ++i) EXPECT_GT(fy[i], fy[i - 1]) << "slip " << slip << " step " << i;
     // Saturating: each 2.5 deg step adds less than the one before it (concave), and the last 5 deg
     // add less than half of what the first 5 deg add.
@@ -265,8 +269,14 @@ TEST(SpokeHardLimit, StiffSoilApproachesHardSurfaceModelWithin2Percent) {
     Soil soil;
     double mu;
   } cases[] = {{stiff, mu}, {strong, 1e6}};
+  // At 1 deg spacing: with tips that never slide, a spoke entering the patch brings its stuck
+  // tip force at once, and at the shipped 1.5 deg that step in F_z (about 1 % of the load when
+  // braking at s = -0.3) is more than the load tolerance; the limit itself is the claim here.
+  TyreSpec spec;
+  spec.spoke.spacing_rad = 1.0 * kDeg;
   for (const auto& c : cases) {
-    const SpokeModel soft = model(c.soil), hard = model(hard_surface(c.mu));
+    const SpokeModel soft(SpokeModel::params_from(spec, c.soil), c.soil);
+    const SpokeModel hard(SpokeModel::params_from(spec, hard_surface(c.mu)), hard_surface(c.mu));
     for (double s : {-0.3, 0.05, 0.2}) {
       for (double a : {2.0, 10.0}) {
         const TyreForces fs = soft.evaluate(point(s, a)), fh = hard.evaluate(point(s, a));
@@ -366,8 +376,11 @@ TEST(SpokeTable, TabulatedWithinOnePercentOfPeakForce) {
 // centre. A tip is (R - DR) sin(theta) + eta_x cos(theta) ahead of the wheel centre and x_m ahead of
 // the contact centre, so their difference is the offset, for every sample. The moment about the
 // point below the hub, which a vehicle applying the forces there needs, is then Mz + Fy x_c. On
-// Table 4.1 soil the patch reaches far forward (front tip 0.23 m ahead, rear tip 0.02 m behind), so
-// the offset is about 0.1 m; on a hard surface the static tyre is symmetric and the offset is 0.
+// Table 4.1 soil the patch reaches further forward than back: the undeformed tread enters the
+// surface where the circle of radius R about the hub meets it, at height h = R - DR_0 - Z above the
+// undisturbed surface, and leaves, undeflected, from the rut's floor (the soil does not recover), so
+// x_front = sqrt(R^2 - h^2), x_rear = -sqrt(R^2 - (h + Z)^2), with DR_0 the deflection below the hub
+// and Z the sinkage; on a hard surface the static tyre is symmetric and the offset is 0.
 TEST(SpokeContactOffset, RecoveredFromEverySampleAndAheadOnSoftSoil) {
   const SpokeModel m = model();
   const double R = m.tyre().radius_m;
@@ -378,8 +391,12 @@ TEST(SpokeContactOffset, RecoveredFromEverySampleAndAheadOnSoftSoil) {
       ASSERT_EQ(f.status, SolveStatus::ok);
       ASSERT_TRUE(f.contact_offset_m.has_value());
       const double xc = *f.contact_offset_m;
-      double x_min = 1e300, x_max = -1e300, mz_below_hub = 0.0;
+      double x_min = 1e300, x_max = -1e300, mz_below_hub = 0.0, dr_below_hub = 0.0, theta_below_hub = 1e300;
       for (const SpokeSample& q : p) {
+        if (std::abs(q.theta_rad) < std::abs(theta_below_hub)) {
+          theta_below_hub = q.theta_rad;
+          dr_below_hub = q.radial_deflection_m;
+        }
         const double tip = (R - q.radial_deflection_m) * std::sin(q.theta_rad) + q.eta_x_m * std::cos(q.theta_rad);
         // Both sides are the same sum of terms of 0.1-0.2 m: equal to rounding, 1e-12 m.
         EXPECT_NEAR(tip - q.x_m, xc, 1e-12) << "s " << s << " a " << a << " theta " << q.theta_rad;
@@ -390,8 +407,12 @@ TEST(SpokeContactOffset, RecoveredFromEverySampleAndAheadOnSoftSoil) {
       EXPECT_NEAR(0.5 * (x_min + x_max), 0.0, 1e-12);  // x_m is measured from the middle of the line
       // Sums of 30-40 spoke moments of up to 100 N m each: 1e-9 N m of rounding.
       EXPECT_NEAR(mz_below_hub, *f.mz_Nm + *f.fy_N * xc, 1e-9) << "s " << s << " a " << a;
-      EXPECT_GT(xc, 0.05) << "s " << s << " a " << a;
-      EXPECT_LT(xc, 0.15) << "s " << s << " a " << a;
+      ASSERT_TRUE(f.sinkage_m.has_value());
+      const double z = *f.sinkage_m, h = R - dr_below_hub - z;
+      const double x_front = std::sqrt(R * R - h * h), x_rear = -std::sqrt(R * R - (h + z) * (h + z));
+      // 10 %: the spokes are 1 deg apart (7 mm of tread) and the tips move by eta_x.
+      EXPECT_NEAR(xc, 0.5 * (x_front + x_rear), 0.1 * 0.5 * (x_front + x_rear)) << "s " << s << " a " << a;
+      EXPECT_GT(xc, 0.0) << "s " << s << " a " << a;
       // evaluate() reports the same offset as the profile (both stop on the same load tolerance).
       EXPECT_NEAR(*m.evaluate(point(s, a)).contact_offset_m, xc, 1e-4);
     }
@@ -406,9 +427,26 @@ TEST(SpokeContactOffset, RecoveredFromEverySampleAndAheadOnSoftSoil) {
   }
 }
 
+// K1, K4 and K5 are per radian of arc, so the spoke spacing is a numerical choice: the shipped
+// 1.5 deg gives the forces of a 0.25 deg spacing within 0.5 % of the peak force, on soil and on a
+// hard surface, driving, braking and cornering.
+TEST(SpokeSpacing, ForcesConvergeAsTheSpacingShrinks) {
+  for (const Soil& soil : {Soil{}, hard_surface(0.8)}) {
+    TyreSpec fine_spec;
+    fine_spec.spoke.spacing_rad = 0.25 * kDeg;
+    const SpokeModel shipped = model(soil), fine(SpokeModel::params_from(fine_spec, soil), soil);
+    const double peak = std::abs(*fine.evaluate(point(0.0, 60.0)).fy_N);
+    for (const OperatingPoint& op : {point(0.1, 0.0), point(-0.2, 0.0), point(0.0, 10.0), point(0.2, 5.0), point(0.0, 2.0)}) {
+      const TyreForces a = shipped.evaluate(op), b = fine.evaluate(op);
+      EXPECT_NEAR(*a.fx_N, *b.fx_N, 0.005 * peak) << soil.name << " s " << op.slip << " alpha " << op.slip_angle_rad;
+      EXPECT_NEAR(*a.fy_N, *b.fy_N, 0.005 * peak) << soil.name << " s " << op.slip << " alpha " << op.slip_angle_rad;
+    }
+  }
+}
+
 TEST(SpokeParams, InvalidParameterThrowsNamingField) {
   SpokeParams p;
-  p.stiffness.radial_force_max_N = -1.0;
+  p.stiffness.radial_force_max_N_per_rad = -1.0;
   try {
     SpokeModel m(p, Soil{});
     FAIL() << "no throw";
@@ -437,19 +475,45 @@ TEST(SpokeAxleTorque, IsTheMomentOfTheTipForcesAboutTheHub) {
   }
 }
 
-TEST(SpokeAxleTorque, TowedWheelOnSoilDragsWithItsRollingResistanceAtAboutZeroSlip) {
-  // A towed wheel supplies no torque: its soil shear gives no moment about the axle, and its net
-  // force is the compaction drag of the radial spoke forces, sum f_r sin(theta) (eq. 5.11).
-  const SpokeModel m = model();
-  auto torque = [&](double s) { return *m.evaluate(point(s, 0.0)).axle_torque_Nm; };
+// The slip (eq. 4.8, against the unloaded radius R) at which the axle torque vanishes: a towed wheel.
+double towed_slip(const SpokeModel& m, double load) {
+  auto torque = [&](double s) { return *m.evaluate(point(s, 0.0, load)).axle_torque_Nm; };
   const RootResult r = bisect(torque, -0.3, 0.3, 1e-10, 200);
-  ASSERT_TRUE(r.converged);
-  EXPECT_NEAR(r.x, 0.0, 0.02);  // about zero, at most slightly positive or negative
-  const TyreForces f = m.evaluate(point(r.x, 0.0));
+  EXPECT_TRUE(r.converged);
+  return r.x;
+}
+
+TEST(SpokeAxleTorque, TowedOnHardGroundRollsAtTheRadiusOfADeflectedTyre) {
+  // A deflected pneumatic tyre rolls freely at about R_e = R - delta/3 (the tread is nearly
+  // inextensible, so it travels 2 pi R_e a turn, between the loaded and unloaded radii): eq. 4.8
+  // with R then gives s = 1 - R_e/R = delta/(3R) for a towed wheel, not zero.
+  const SpokeModel m = model(hard_surface(0.8));
+  const double R = m.params().radius_m;
+  for (double load : {2.6e3, 5.2e3, 10.4e3}) {
+    const double s0 = towed_slip(m, load);
+    const TyreForces f = m.evaluate(point(s0, 0.0, load));
+    ASSERT_TRUE(f.tyre_deflection_m.has_value());
+    EXPECT_NEAR(s0, *f.tyre_deflection_m / (3.0 * R), 0.1 * *f.tyre_deflection_m / (3.0 * R)) << "load " << load;
+    EXPECT_NEAR(*f.fx_N, 0.0, 1e-3 * load) << "load " << load;  // no compaction on a hard surface
+  }
+}
+
+TEST(SpokeAxleTorque, TowedWheelOnSoilDragsWithItsRollingResistanceNearFreeRolling) {
+  // A towed wheel supplies no torque: its soil shear gives no moment about the axle, and its net
+  // force is the compaction drag of the radial spoke forces, sum f_r sin(theta) (eq. 5.11). It runs
+  // near the free-rolling slip of its deflected carcass, delta/(3R) (the test above).
+  const SpokeModel m = model();
+  const double s0 = towed_slip(m, 5.2e3);
+  const TyreForces f = m.evaluate(point(s0, 0.0));
+  ASSERT_TRUE(f.tyre_deflection_m.has_value());
+  EXPECT_NEAR(s0, *f.tyre_deflection_m / (3.0 * m.params().radius_m), 0.02);
   EXPECT_LT(*f.fx_N, 0.0);
-  // Net = sum K4 eta_x cos - sum f_r sin, and the K4 eta_x part vanishes with the torque up to the
-  // tip-radius weighting (R - DR) against cos(theta): a few per cent of the drag.
-  EXPECT_NEAR(*f.fx_N, -*f.rolling_resistance_N, 0.05 * *f.rolling_resistance_N);
+  // Net = sum K4 eta_x cos - sum f_r sin. The torque is sum K4 eta_x (R - DR) + sum eta_x cos fz
+  // (the tip forces of eq. 5.25 about the hub), so at zero torque the K4 eta_x part of Fx vanishes
+  // only up to the weighting cos(theta) against (R - DR)/R: the patch reaches theta = 35 deg on this
+  // soil (cos 0.82), and the tangential forces of its two ends, of opposite signs, are weighted
+  // differently by up to 10 %.
+  EXPECT_NEAR(*f.fx_N, -*f.rolling_resistance_N, 0.10 * *f.rolling_resistance_N);
 }
 
 }  // namespace

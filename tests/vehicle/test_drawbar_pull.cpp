@@ -53,9 +53,12 @@ void expect_pull_balance(const vehicle::TractorSpec& spec, double pull_N) {
     const double s0 = towed_slip(m, fz);
     const double fx0 = m.evaluate({s0, 0.0, fz, 1.0}).fx_N.value();
     front_fx_expected += fx0;
-    // A towed wheel on soft soil: its net force drags (the compaction resistance), at about zero slip.
+    // A towed wheel on soft soil: its net force drags (the compaction resistance), near the
+    // free-rolling slip of its carcass, delta/(3R) against the unloaded radius of eq. 4.8 (0 for a
+    // model without a carcass; tests/tyre SpokeAxleTorque.*).
     EXPECT_LT(fx0, 0.0);
-    EXPECT_NEAR(s0, 0.0, 0.02);
+    const double delta = m.evaluate({s0, 0.0, fz, 1.0}).tyre_deflection_m.value_or(0.0);
+    EXPECT_NEAR(s0, delta / (3.0 * t.wheel(i).params().unloaded_radius_m), 0.02);
     // 5 % of the rolling resistance plus 2 N: the tyre map's error near free rolling.
     EXPECT_NEAR(f.force_tyre_frame.x(), fx0, 0.05 * std::abs(fx0) + 2.0) << "wheel " << i;
   }
