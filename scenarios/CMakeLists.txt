@@ -20,6 +20,7 @@ add_library(offroad_scenarios STATIC
   run_command.cpp
   study.cpp
   study_command.cpp
+  steady_pull.cpp
   validation.cpp
   validation_report.cpp
   validate_command.cpp

@@ -9,9 +9,13 @@
 #include <stdexcept>
 
 #include "scenarios/parameter_files.h"
+#include "scenarios/steady_pull.h"
+#include "scenarios/tractor_file.h"
 #include "scenarios/tyre_profile.h"
 #include "tyre/model_registry.h"
+#include "tyre/root_find.h"
 #include "tyre/soil.h"
+#include "vehicle/tractor.h"
 
 namespace offroad::scenarios {
 
@@ -1177,6 +1181,165 @@ ClaimOutcome hard_lateral_saturation() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The tractor: the shipped default tractor with its default tyres (default-2wd; default-mfwd with
+// the front drive engaged) on the Table 4.1 loam, in the straight constant pull that the vehicle
+// tests share (scenarios/steady_pull.h: 15 s from 1 m/s, the last 2 s averaged). The oracles are
+// the tractor's tyre models made through the registry from its tyre files and evaluated alone at
+// the wheel loads the vehicle measured, never through the vehicle.
+
+struct PullSweep {
+  std::vector<double> pulls_N;
+  std::vector<SteadyPull> two_wd, mfwd;
+};
+
+const TractorWithTyres& tractor_2wd() {
+  static const TractorWithTyres t = load_tractor_with_tyres("default-2wd");
+  return t;
+}
+
+// Pulls from light work to near the 2WD tractor's limit on the loam (it stalls a little above
+// 10 kN, its rear wheels spinning): five runs per drive, about 50 ms each with the mapped tyres.
+const PullSweep& pull_sweep() {
+  static const PullSweep sweep = [] {
+    PullSweep s;
+    s.pulls_N = {2e3, 4e3, 6e3, 8e3, 9e3};
+    const TractorWithTyres mfwd = load_tractor_with_tyres("default-mfwd");
+    for (double pull : s.pulls_N) {
+      SteadyPullCase c;
+      c.pull_N = pull;
+      const TractorWithTyres& two = tractor_2wd();
+      s.two_wd.push_back(run_steady_pull(two.tractor, two.front_tyre, two.rear_tyre, loam(), c));
+      c.front_drive = true;
+      s.mfwd.push_back(run_steady_pull(mfwd.tractor, mfwd.front_tyre, mfwd.rear_tyre, loam(), c));
+    }
+    return s;
+  }();
+  return sweep;
+}
+
+std::unique_ptr<tyre::TyreModel> axle_model(const vehicle::AxleSpec& axle, const tyre::TyreSpec& tyre) {
+  return make_model(axle.tyre_model.empty() ? vehicle::default_tyre_model() : axle.tyre_model, tyre, loam());
+}
+
+double axle_torque_of(const tyre::TyreModel& m, double s, double w) {
+  const Point p = evaluate(m, s, 0.0, w);
+  if (!p.all.axle_torque_Nm) throw std::runtime_error(std::string(m.name()) + " gives no axle torque");
+  return *p.all.axle_torque_Nm;
+}
+
+// The slip at which the model's axle torque at load w is `torque` (it rises with slip).
+double slip_for_torque(const tyre::TyreModel& m, double w, double torque, double lo, double hi) {
+  const tyre::RootResult r = tyre::bisect([&](double s) { return axle_torque_of(m, s, w) - torque; }, lo, hi, 1e-10, 200);
+  if (!r.converged) throw std::runtime_error("no slip gives an axle torque of " + fmt(torque) + " N m");
+  return r.x;
+}
+
+ClaimOutcome tractor_wheel_balance() {
+  const std::size_t k6 = index_of(pull_sweep().pulls_N, 6e3);
+  const SteadyPull& m = pull_sweep().two_wd[k6];
+  if (!m.completed) throw std::runtime_error("the 6 kN pull did not run to its end");
+  const TractorWithTyres& t = tractor_2wd();
+  const auto front = axle_model(t.tractor.front, t.front_tyre);
+  const auto rear = axle_model(t.tractor.rear, t.rear_tyre);
+  auto mean = [&](int a, double SteadyWheel::*q) { return 0.5 * (m.wheel[a].*q + m.wheel[a + 1].*q); };
+  // Towed front wheels: where their model's axle torque vanishes, its net Fx is minus its
+  // compaction resistance.
+  const double wf = mean(0, &SteadyWheel::fz_N), sf = mean(0, &SteadyWheel::slip), fxf = mean(0, &SteadyWheel::fx_N);
+  const double s0 = slip_for_torque(*front, wf, 0.0, -0.2, 0.2);
+  const Point p0 = evaluate(*front, s0, 0.0, wf);
+  const double rc = p0.all.rolling_resistance_N.value_or(0.0);
+  const double towed_torque = mean(0, &SteadyWheel::drive_torque_Nm);
+  // Driven rear wheels: the slip at which their model's axle torque is what the driveline gave
+  // them, and the model's net Fx there.
+  const double wr = mean(2, &SteadyWheel::fz_N), sr = mean(2, &SteadyWheel::slip), fxr = mean(2, &SteadyWheel::fx_N);
+  const double tr = mean(2, &SteadyWheel::drive_torque_Nm);
+  const double s_t = slip_for_torque(*rear, wr, tr, 0.0, 0.95);
+  const double fx_t = fx_of(*rear, s_t, 0.0, wr);
+  const bool ok = std::abs(fxf + rc) <= 0.05 * rc + 2.0 && std::abs(sf - s0) <= 0.005 &&
+                  std::abs(sr - s_t) <= 0.03 * s_t && std::abs(fxr - fx_t) <= 0.02 * fx_t;
+
+  const std::vector<double> slips = range(-0.05, 0.5, 0.01);
+  std::vector<double> fx_front, fx_rear, tq_front, tq_rear, drag;
+  for (double s : slips) {
+    fx_front.push_back(fx_of(*front, s, 0.0, wf));
+    fx_rear.push_back(fx_of(*rear, s, 0.0, wr));
+    tq_front.push_back(axle_torque_of(*front, s, wf));
+    tq_rear.push_back(axle_torque_of(*rear, s, wr));
+    drag.push_back(-rc);
+  }
+  auto point = [](std::string title, double x, double y, int lt) {
+    return PlotSeries{std::move(title), {{x, y}}, false, lt};
+  };
+  const std::string front_name = std::string(front->name()) + " model, front at " + fmt(wf / 1e3, 3) + " kN";
+  const std::string rear_name = std::string(rear->name()) + " model, rear at " + fmt(wr / 1e3, 3) + " kN";
+  auto curve = [&](std::string title, const std::vector<double>& y, double ys, int lt, bool dashed = false) {
+    PlotSeries p = series(std::move(title), slips, y, 100.0, ys, dashed);
+    p.line_type = lt;
+    return p;
+  };
+  PlotPanel forces{"Net Fx against slip: tyre models alone, and the tractor (2WD, 6 kN pull, loam)",
+                   "slip s (%)", "net F_x (kN)",
+                   {curve(front_name, fx_front, 1e-3, 1), curve("front -R_c (at zero torque)", drag, 1e-3, 1, true),
+                    curve(rear_name, fx_rear, 1e-3, 2), point("tractor, towed front wheel", sf * 100.0, fxf / 1e3, 3),
+                    point("tractor, driven rear wheel", sr * 100.0, fxr / 1e3, 4)}};
+  PlotPanel torques{"Axle torque against slip: tyre models alone, and the tractor", "slip s (%)",
+                    "axle torque (kN m)",
+                    {curve(front_name, tq_front, 1e-3, 1), curve(rear_name, tq_rear, 1e-3, 2),
+                     point("tractor, towed front wheel", sf * 100.0, towed_torque / 1e3, 3),
+                     point("tractor, driven rear wheel", sr * 100.0, tr / 1e3, 4)}};
+  return {"towed front: s = " + fmt(sf, 3) + ", axle torque " + fmt(towed_torque, 3) + " N m, Fx = " + fmt(fxf) +
+              " N; driven rear: s = " + fmt(sr) + ", axle torque " + fmt(tr) + " N m, Fx = " + fmt(fxr) + " N",
+          "towed: the front model's zero-torque slip s0 = " + fmt(s0, 3) + ", Fx = -R_c = " + fmt(-rc) +
+              " N (the model's net Fx there " + fmt(p0.fx) + " N); driven: the rear model gives that torque at s = " +
+              fmt(s_t) + ", Fx = " + fmt(fx_t) + " N",
+          ok,
+          {forces, torques}};
+}
+
+ClaimOutcome tractor_drawbar_pull() {
+  const PullSweep& sw = pull_sweep();
+  std::vector<double> s2, s4, s4_front, kn;
+  bool ok = true;
+  std::string violation;
+  for (std::size_t k = 0; k < sw.pulls_N.size(); ++k) {
+    const SteadyPull &a = sw.two_wd[k], &b = sw.mfwd[k];
+    // Below the stall: every run steady and moving (a stalled tractor stands with its wheels spinning).
+    for (const SteadyPull* r : {&a, &b})
+      if (!r->completed || r->speed_mps < 0.1) {
+        ok = false;
+        violation += "; stalled or stopped at " + fmt(sw.pulls_N[k] / 1e3) + " kN";
+      }
+    s2.push_back(a.rear_slip());
+    s4.push_back(b.rear_slip());
+    s4_front.push_back(b.front_slip());
+    kn.push_back(sw.pulls_N[k] / 1e3);
+    if (!(b.rear_slip() < a.rear_slip())) {
+      ok = false;
+      violation += "; MFWD not lower at " + fmt(kn.back()) + " kN";
+    }
+    if (k > 0 && !(a.rear_slip() > s2[k - 1] && b.rear_slip() > s4[k - 1])) {
+      ok = false;
+      violation += "; slip not rising from " + fmt(kn[k - 1]) + " to " + fmt(kn.back()) + " kN";
+    }
+  }
+  auto against_slip = [&](std::string title, const std::vector<double>& slip, int lt, bool dashed) {
+    PlotSeries p = series(std::move(title), slip, kn, 100.0, 1.0, dashed);
+    p.line_type = lt;
+    return p;
+  };
+  PlotPanel panel{"Drawbar pull against wheel slip, default tractor and tyres on the Table 4.1 loam, 3rd gear",
+                  "wheel slip s (%)", "drawbar pull (kN)",
+                  {against_slip("2WD, rear wheels", s2, 1, false), against_slip("MFWD (lead 1.03), rear wheels", s4, 2, false),
+                   against_slip("MFWD (lead 1.03), front wheels", s4_front, 2, true)}};
+  return {"rear slip at " + fmt_list(kn) + " kN: 2WD " + fmt_list(s2, 3) + "; MFWD " + fmt_list(s4, 3) + " (front " +
+              fmt_list(s4_front, 3) + ")" + violation,
+          "MFWD rear slip below 2WD's at every pull; rear slip rising strictly with pull for both; every run steady "
+          "and moving (below the stall)",
+          ok,
+          {panel}};
+}
+
+// ---------------------------------------------------------------------------------------------
 
 using S = ClaimSection;
 
@@ -1279,6 +1442,16 @@ const std::vector<Claim> kClaims = {
     {"hard-lateral-saturation", S::hard_ground, "Fig. 5.6, 6.33; section 2.1.1",
      "spoke tyre on dry concrete: Fy saturates or peaks at the slip angles of road tractor tyres", "8-25 deg",
      &hard_lateral_saturation},
+    // The tractor
+    {"tractor-wheel-balance", S::vehicle, "eq. 4.8; docs/models.md section 1 (force convention)",
+     "default tractor, 6 kN pull on the loam: the towed front wheel runs where its model's axle torque vanishes, with "
+     "Fx = -R_c; the driven rear wheel has the model's Fx at the slip where the model's axle torque is the driveline's",
+     "towed: Fx within 5 % of R_c + 2 N, slip within 0.005 of s0; driven: slip within 3 %, Fx within 2 % (the tyre map's "
+     "error and the transients left; tests/vehicle/test_drawbar_pull.cpp)",
+     &tractor_wheel_balance},
+    {"tractor-drawbar-pull", S::vehicle, "eq. 4.8 (slip); issue 9, item 5 (the seed has no drawbar figure)",
+     "default tractor on the loam, constant pulls 2-9 kN: drawbar pull against rear slip, 2WD and MFWD",
+     "strict, at 5 pulls", &tractor_drawbar_pull},
 };
 
 }  // namespace

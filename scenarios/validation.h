@@ -22,7 +22,7 @@ enum class ClaimSection {
   tyre_closed_forms,  // a model against a closed form of the seed (or a limit it reduces to)
   tyre_trends,        // a trend the seed reports in one of its figures
   hard_ground,        // the spoke tyre on a hard surface against its own data (section 5 calibration)
-  vehicle,            // the tractor: wheel balances, drawbar pull (none yet)
+  vehicle,            // the tractor in a steady pull: wheel balances, drawbar pull against slip
 };
 
 std::string_view section_title(ClaimSection section);

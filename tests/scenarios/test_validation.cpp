@@ -77,7 +77,7 @@ std::map<std::string, ReportRow> parse_report(const std::string& markdown) {
   return rows;
 }
 
-// Every claim run once for the whole test program (the run costs about a second).
+// Every claim run once for the whole test program (the run costs about 1.5 s, 0.6 s of it the tractor claims).
 const std::vector<ClaimResult>& fresh_results() {
   static const std::vector<ClaimResult> results = offroad::scenarios::run_validation_claims();
   return results;

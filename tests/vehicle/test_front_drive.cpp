@@ -8,8 +8,8 @@
 //                        so the front's kinematic ratio k = omega R / U is lead times the rear's;
 //   slip from k:         traction s = 1 - 1/k (eq. 4.8), braking s = k - 1 (eq. 4.9), which for
 //                        two wheels in traction is (1 - s_f) = (1 - s_r) / lead;
-//   force balance:       sum over the four wheels of Fx(s, W) = pull + what the vehicle adds at the
-//                        wheel centres (the rolling resistance it applies apart from Fx today).
+//   force balance:       sum over the four wheels of the net Fx(s, W) = pull (the compaction
+//                        resistance is inside the net Fx; the vehicle adds no force of its own).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -24,19 +24,7 @@ using namespace offroad::test;
 
 namespace {
 
-// Means over the last part of a straight pull on the Table 4.1 loam.
-struct SteadyPull {
-  double speed_mps = 0.0;
-  double pull_N = 0.0;
-  std::array<double, 4> slip{}, fx_N{}, fz_N{}, rim_speed_mps{}, drive_torque_Nm{};
-  double front_fx() const { return fx_N[0] + fx_N[1]; }
-  double rear_fx() const { return fx_N[2] + fx_N[3]; }
-  double rear_slip() const { return 0.5 * (slip[2] + slip[3]); }
-  double front_slip() const { return 0.5 * (slip[0] + slip[1]); }
-};
-
-constexpr double kRunS = 15.0;      // from 1 m/s: as the drawbar-pull test, long enough to settle
-constexpr double kAverageS = 2.0;   // the last 2 s are averaged
+using scenarios::SteadyPull;
 
 vehicle::TractorSpec with_front_drive(vehicle::TractorSpec s, double lead) {
   s.driveline.front_drive_available = true;
@@ -44,42 +32,15 @@ vehicle::TractorSpec with_front_drive(vehicle::TractorSpec s, double lead) {
   return s;
 }
 
+// The shared straight pull (scenarios/steady_pull.h: 15 s from 1 m/s, the last 2 s averaged) on the
+// Table 4.1 loam with the default tractor's tyres.
 SteadyPull pull_on_loam(const vehicle::TractorSpec& spec, bool front_drive, double pull_N) {
-  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec, vehicle::Placement{0, 0, 0, 1.0});
-  vehicle::TractorControls c = constant_pull(*rig.tractor, pull_N);
-  c.drive.front_drive = front_drive;
-  SteadyPull m;
-  const int total = static_cast<int>(std::lround(kRunS / rig.world.step_s()));
-  const int from = total - static_cast<int>(std::lround(kAverageS / rig.world.step_s()));
-  int step = 0, samples = 0;
-  const int steps = rig.run(kRunS, c, [&](const vehicle::Tractor& t) {
-    if (step++ < from) return;
-    ++samples;
-    m.speed_mps += t.forward_speed_mps();
-    m.pull_N += -t.drawbar_force_N();
-    for (int i = 0; i < 4; ++i) {
-      const vehicle::WheelForces& f = t.wheel(i).forces();
-      const std::size_t k = static_cast<std::size_t>(i);
-      m.slip[k] += f.slip;
-      m.fx_N[k] += f.force_tyre_frame.x();
-      m.fz_N[k] += f.force_tyre_frame.z();
-      m.rim_speed_mps[k] += t.wheel_speed_radps(i) * t.wheel(i).params().unloaded_radius_m;
-      m.drive_torque_Nm[k] += t.driveline().state().drive_torque_Nm[k];
-    }
-  });
-  EXPECT_EQ(steps, total);
-  EXPECT_FALSE(rig.tractor->stopped());
-  EXPECT_EQ(rig.tractor->events().count(sim::EventKind::numerical_trouble), 0u);
-  const double n = samples > 0 ? 1.0 / samples : 0.0;
-  m.speed_mps *= n;
-  m.pull_N *= n;
-  for (std::size_t k = 0; k < 4; ++k) {
-    m.slip[k] *= n;
-    m.fx_N[k] *= n;
-    m.fz_N[k] *= n;
-    m.rim_speed_mps[k] *= n;
-    m.drive_torque_Nm[k] *= n;
-  }
+  scenarios::SteadyPullCase c;
+  c.pull_N = pull_N;
+  c.front_drive = front_drive;
+  const SteadyPull m =
+      scenarios::run_steady_pull(spec, default_tractor().front_tyre, default_tractor().rear_tyre, tyre::Soil{}, c);
+  EXPECT_TRUE(m.completed);
   return m;
 }
 
@@ -87,8 +48,7 @@ SteadyPull pull_on_loam(const vehicle::TractorSpec& spec, bool front_drive, doub
 double slip_of_ratio(double k) { return k >= 1.0 ? 1.0 - 1.0 / k : k - 1.0; }
 
 // The prediction from the tyre models alone: the rear kinematic ratio at which the four wheels,
-// each at its measured load, with the front at `lead` times the rear ratio, give the pull plus
-// the centre resistance the vehicle adds.
+// each at its measured load, with the front at `lead` times the rear ratio, give the pull.
 struct Split {
   double rear_slip = 0.0, front_slip = 0.0, front_fx_N = 0.0, rear_fx_N = 0.0;
 };
@@ -99,8 +59,8 @@ Split predicted_split(const tyre::TyreModel& front, const tyre::TyreModel& rear,
     return model.evaluate({slip, 0.0, load, m.speed_mps}).fx_N.value();
   };
   auto axle_forces = [&](double k, double& f_front, double& f_rear) {
-    f_front = fx(front, slip_of_ratio(lead * k), m.fz_N[0]) + fx(front, slip_of_ratio(lead * k), m.fz_N[1]);
-    f_rear = fx(rear, slip_of_ratio(k), m.fz_N[2]) + fx(rear, slip_of_ratio(k), m.fz_N[3]);
+    f_front = fx(front, slip_of_ratio(lead * k), m.wheel[0].fz_N) + fx(front, slip_of_ratio(lead * k), m.wheel[1].fz_N);
+    f_rear = fx(rear, slip_of_ratio(k), m.wheel[2].fz_N) + fx(rear, slip_of_ratio(k), m.wheel[3].fz_N);
   };
   auto residual = [&](double k) {
     double f_front = 0.0, f_rear = 0.0;
@@ -267,8 +227,8 @@ TEST(FrontDrive, TheLeadShiftsTractionFromRearToFrontAsTheTyreModelsPredict) {
     predicted[k] = predicted_split(*front, *rear, m, leads[k], kPull);
     const Split& p = predicted[k];
     // The rims run at the lead (kinematics of the transfer, rounding only).
-    const double front_rim = 0.5 * (m.rim_speed_mps[0] + m.rim_speed_mps[1]);
-    const double rear_rim = 0.5 * (m.rim_speed_mps[2] + m.rim_speed_mps[3]);
+    const double front_rim = 0.5 * (m.wheel[0].rim_speed_mps + m.wheel[1].rim_speed_mps);
+    const double rear_rim = 0.5 * (m.wheel[2].rim_speed_mps + m.wheel[3].rim_speed_mps);
     EXPECT_NEAR(front_rim, leads[k] * rear_rim, 1e-9 * rear_rim) << "lead " << leads[k];
     // Slips: 2 % of the rear slip (the drawbar-pull test's requirement; what is left of the
     // transients after 15 s and the averaging window). The front slip is tied to the rear one by

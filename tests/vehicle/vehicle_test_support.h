@@ -7,6 +7,7 @@
 #include <memory>
 #include <numbers>
 
+#include "scenarios/steady_pull.h"
 #include "scenarios/tractor_file.h"
 #include "sim/terrain.h"
 #include "sim/world.h"
@@ -45,18 +46,9 @@ inline vehicle::TractorSpec spec_with_model(const std::string& model, vehicle::T
   return s;
 }
 
-// The straight pulls of the drawbar and front-drive tests: a constant drawbar pull, and the
-// controls they drive with (3rd gear, full throttle).
-inline vehicle::TractorControls constant_pull(vehicle::Tractor& tractor, double pull_N) {
-  vehicle::DrawbarSpec d;
-  d.kind = vehicle::DrawbarKind::constant;
-  d.pull_N = pull_N;
-  tractor.set_drawbar(d);
-  vehicle::TractorControls c;
-  c.drive.gear = 3;
-  c.drive.throttle = 1.0;
-  return c;
-}
+// The straight pulls of the drawbar, front-drive and power-balance tests: the one constant-pull
+// set-up, shared with the tractor claims of `offroad validate` (scenarios/steady_pull.h).
+using scenarios::constant_pull;
 
 struct Rig {
   sim::World world;
