@@ -75,7 +75,13 @@ TEST(Video, AnInterruptedRunLeavesAPlayableVideo) {
   write_text(dir / "interrupt.sh", std::string(OFFROAD_BINARY) + " run '" + shipped("step_steer") +
                                        "' --set duration=600s --video '" + video.string() +
                                        "' --size 320x180 --no-plots --quiet --out '" + (dir / "o").string() +
-                                       "' & pid=$!; sleep 3; kill -INT $pid; wait $pid; echo $? > '" +
+                                       "' & pid=$!; "
+                                       // Interrupt once the encoder has begun its file (written beside the
+                                       // video and renamed at the end; the tyre maps take a while to build on
+                                       // a loaded machine), at most 120 s on.
+                                       "for i in $(seq 1200); do compgen -G '" + video.string() +
+                                       ".tmp-*' > /dev/null && break; sleep 0.1; done; "
+                                       "sleep 1; kill -INT $pid; wait $pid; echo $? > '" +
                                        (dir / "rc").string() + "'\n");
   ASSERT_EQ(std::system(("bash '" + (dir / "interrupt.sh").string() + "'").c_str()), 0);
   EXPECT_EQ(read_text(dir / "rc"), "130\n");
