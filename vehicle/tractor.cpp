@@ -185,6 +185,155 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   wheel_local_[3] = Eigen::Vector3d(0.0, -tr, ride_height[3]) - chassis_cg_vehicle_;
   hitch_local_ = Eigen::Vector3d(spec.hitch_x_m, 0.0, spec.hitch_height_m) - chassis_cg_vehicle_;
   for (int i = 0; i < 4; ++i) coupling_[static_cast<std::size_t>(i)].inertia_kg_m2 = inertia_[static_cast<std::size_t>(i)];
+
+  start_in_static_equilibrium(origin, r, placement.forward_speed_mps == 0.0);
+}
+
+// The static start (docs/models.md section 11, "Rest and static start"). The bodies stand in the
+// design pose: chassis parallel to the ground plane at the placement, wheel centres at their
+// flat-ground static ride heights. On a slope that is not an equilibrium: the loads shift
+// between the wheels, the tyres deflect and sink by other amounts, and the tread springs must
+// carry the slope's pull; left so, the tractor drops onto the slope and slides by the spring
+// deflections in the first second (issue 9). This moves it into the equilibrium before t = 0,
+// alternating two steps until the loads stop changing:
+//  1. Wheel loads: the statics of the two bodies with the ground forces at the contact points of
+//     the present pose (on a cambered wheel the contact lies off the wheel centre) and gravity at
+//     the centres of mass. Seven unknowns, the four normal loads, the lateral force of each axle
+//     and the rear axle's longitudinal force; seven equations, the whole tractor's force and
+//     moment and the oscillating axle's hinge (no moment about its axis). The rear wheels (the
+//     braked ones) share the longitudinal force equally, the free front wheels carry none; an
+//     axle's lateral force is shared in proportion to the loads.
+//  2. Pose: each wheel's penetration (tyre deflection plus sinkage) for its load on the soil below
+//     it, from its own load table, and the chassis heave, pitch and roll and the axle's roll that
+//     put every wheel there against the ground below it (Gauss-Newton on the exact geometry; the
+//     in-plane position and heading stay the placement's).
+// Then, at rest, the tread deflections that make each tyre push with its forces of step 1 (the
+// spring pre-loaded with the slope's pull). Moving, the treads start undeflected (rolling
+// freely), as before. A load that comes out negative (beyond the tipping point) is taken as zero:
+// the tractor then tips.
+void Tractor::start_in_static_equilibrium(const Eigen::Vector3d& origin, const Eigen::Matrix3d& r, bool at_rest) {
+  const TractorSpec& s = spec_;
+  const double m = s.mass_kg, m_a = s.front_axle.mass_kg;
+  const double big_l = s.wheelbase_m, tf = s.front.track_m, tr = s.rear.track_m;
+  const Eigen::Vector3d gravity = world_.gravity();
+  const Eigen::Vector3d pivot(big_l, 0.0, s.front_axle.pivot_height_m);  // vehicle frame
+
+  double heave = 0.0, roll = 0.0, pitch = 0.0, axle_roll = 0.0;
+  auto rotation_of = [](const Eigen::Vector3d& w) -> Eigen::Matrix3d {
+    const double angle = w.norm();
+    return angle > 0.0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  };
+  auto chassis_rotation = [&] { return Eigen::Matrix3d(r * rotation_of(Eigen::Vector3d(roll, pitch, 0.0))); };
+  auto axle_rotation = [&] { return Eigen::Matrix3d(chassis_rotation() * rotation_of(Eigen::Vector3d(axle_roll, 0.0, 0.0))); };
+  // World position of a vehicle-frame point of the chassis (axle = false) or of the front axle:
+  // turned by roll and pitch about the origin and raised by the heave along the normal there; the
+  // axle's points also turned by its roll about the hinge.
+  auto to_world = [&](const Eigen::Vector3d& p, bool axle) -> Eigen::Vector3d {
+    const Eigen::Vector3d q = axle ? Eigen::Vector3d(pivot + rotation_of(Eigen::Vector3d(axle_roll, 0.0, 0.0)) * (p - pivot)) : p;
+    return origin + r * (rotation_of(Eigen::Vector3d(roll, pitch, 0.0)) * q + Eigen::Vector3d(0.0, 0.0, heave));
+  };
+  std::array<ContactGeometry, 4> geom;
+  std::array<int, 4> soil{};
+  auto update_geometry = [&] {
+    for (int i = 0; i < 4; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      const bool front = i < 2;
+      const Eigen::Vector3d centre = to_world((front ? axle_cg_vehicle_ : chassis_cg_vehicle_) + wheel_local_[k], front);
+      const Eigen::Vector3d axle_dir = (front ? axle_rotation() : chassis_rotation()).col(1);
+      const sim::GroundPoint ground = terrain_.query(centre.x(), centre.y());
+      geom[k] = contact_geometry(centre, axle_dir, wheels_[k]->params().unloaded_radius_m, ground);
+      soil[k] = ground.soil;
+    }
+  };
+
+  std::array<double, 4> load = static_load_, fx{}, fy{};
+  constexpr double kLoadTolerance = 1e-6;  // N: far below anything a tyre model resolves
+  constexpr double kPenetrationTolerance = 1e-9;  // m: far below any tyre deflection
+  constexpr int kMaxIterations = 20;  // both steps are nearly linear: 3-5 iterations suffice
+  bool converged = false;
+  for (int outer = 0; outer < kMaxIterations && !converged; ++outer) {
+    // 1. Loads at the present contact points. Column j: what a unit of unknown j gives to the
+    // whole tractor's force (rows 0-2) and moment about the origin (3-5), and to the axle's moment
+    // about its hinge (6).
+    update_geometry();
+    const Eigen::Vector3d hinge_axis = chassis_rotation().col(0);
+    const Eigen::Vector3d pivot_world = to_world(pivot, false);
+    Eigen::Matrix<double, 7, 7> a = Eigen::Matrix<double, 7, 7>::Zero();
+    auto add = [&](int column, int wheel, const Eigen::Vector3d& force) {
+      const Eigen::Vector3d& p = geom[static_cast<std::size_t>(wheel)].point_world;
+      a.block<3, 1>(0, column) += force;
+      a.block<3, 1>(3, column) += (p - origin).cross(force);
+      if (wheel < 2) a(6, column) += (p - pivot_world).cross(force).dot(hinge_axis);
+    };
+    for (int i = 0; i < 4; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      const sim::ContactFrame& f = geom[k].frame;
+      const double pair = i < 2 ? load[0] + load[1] : load[2] + load[3];
+      add(i, i, f.z_world);
+      add(i < 2 ? 4 : 5, i, (pair > 0.0 ? load[k] / pair : 0.5) * f.y_world);
+      if (i >= 2) add(6, i, 0.5 * f.x_world);
+    }
+    const Eigen::Vector3d cg_chassis = to_world(chassis_cg_vehicle_, false);
+    const Eigen::Vector3d cg_axle = to_world(axle_cg_vehicle_, true);
+    Eigen::Matrix<double, 7, 1> rhs;
+    rhs.segment<3>(0) = -m * gravity;
+    rhs.segment<3>(3) = -((cg_chassis - origin).cross(mass_chassis_ * gravity) + (cg_axle - origin).cross(m_a * gravity));
+    rhs(6) = -(cg_axle - pivot_world).cross(m_a * gravity).dot(hinge_axis);
+    const Eigen::Matrix<double, 7, 1> q = a.fullPivLu().solve(rhs);
+    double change = 0.0;
+    std::array<double, 4> next{};
+    for (int i = 0; i < 4; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      next[k] = std::max(q(i), 0.0);
+      change = std::max(change, std::abs(next[k] - load[k]));
+    }
+    for (int i = 0; i < 4; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      const double pair = i < 2 ? load[0] + load[1] : load[2] + load[3];
+      fy[k] = q(i < 2 ? 4 : 5) * (pair > 0.0 ? load[k] / pair : 0.5);
+      fx[k] = i < 2 ? 0.0 : 0.5 * q(6);
+    }
+    load = next;
+
+    // 2. Pose for these loads. A chassis point (x, y) rises by heave + roll y - pitch x, an axle
+    // point also by axle_roll y (linear in the small angles; iterated on the exact geometry).
+    for (int inner = 0; inner < kMaxIterations; ++inner) {
+      update_geometry();
+      std::array<double, 4> up{};  // how far each wheel centre must rise along the normal
+      double worst = 0.0;
+      for (int i = 0; i < 4; ++i) {
+        const std::size_t k = static_cast<std::size_t>(i);
+        const double excess = geom[k].penetration_m - wheels_[k]->soil(soil[k]).vertical.deflection_m(load[k]);
+        const double along_normal = geom[k].frame.z_world.dot(r.col(2));
+        up[k] = excess / std::max(along_normal, 0.1);
+        worst = std::max(worst, std::abs(excess));
+      }
+      if (worst < kPenetrationTolerance) break;
+      const double d_heave = 0.5 * (up[2] + up[3]);
+      const double d_roll = (up[2] - up[3]) / tr;
+      heave += d_heave;
+      roll += d_roll;
+      pitch += (d_heave - 0.5 * (up[0] + up[1])) / big_l;
+      axle_roll += (up[0] - up[1]) / tf - d_roll;
+    }
+    converged = change < kLoadTolerance;
+  }
+  // Reported, and the run goes on from the last iterate (it then settles dynamically).
+  if (!converged)
+    events_.record({sim::EventKind::solver_warning, -1, 0.0, static_cast<double>(tyre::SolveStatus::not_converged),
+                    "static start"});
+  set_body_pose(chassis_, to_world(chassis_cg_vehicle_, false), chassis_rotation());
+  set_body_pose(axle_, to_world(axle_cg_vehicle_, true), axle_rotation());
+
+  // The tread springs pre-loaded with the forces of step 1.
+  if (!at_rest) return;
+  for (int i = 0; i < 4; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    // A tyre that cannot give the force (a slope beyond its grip) is reported; the tractor slides.
+    if (load[k] > 0.0 && !wheels_[k]->hold_at_rest(soil[k], load[k], fx[k], fy[k]))
+      events_.record({sim::EventKind::solver_warning, i, 0.0, static_cast<double>(tyre::SolveStatus::not_converged),
+                      "static start tread pre-load"});
+  }
 }
 
 Tractor::~Tractor() {

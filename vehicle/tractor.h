@@ -47,7 +47,9 @@ std::string default_tyre_model();
 
 class Tractor {
  public:
-  // Builds bodies, joint, tyre models (one per axle and soil of the terrain), maps and tables.
+  // Builds bodies, joint, tyre models (one per axle and soil of the terrain), maps and tables,
+  // and places the tractor in static equilibrium on the terrain at the placement (loads,
+  // penetrations, attitude and, at rest, the tread springs' pre-load; see the .cpp).
   // Throws std::invalid_argument for an unknown tyre model or an inconsistent spec.
   Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec, const tyre::TyreSpec& front_tyre,
           const tyre::TyreSpec& rear_tyre, const Placement& placement = {});
@@ -94,6 +96,10 @@ class Tractor {
   static constexpr double kRolloverTiltRad = 1.0471975511965976;
 
  private:
+  // Moves the bodies from the design pose (origin, r: the vehicle frame on the ground at the
+  // placement) into static equilibrium on the terrain and, at rest, pre-loads the tread springs.
+  void start_in_static_equilibrium(const Eigen::Vector3d& origin, const Eigen::Matrix3d& r, bool at_rest);
+
   sim::World& world_;
   const sim::Terrain& terrain_;
   TractorSpec spec_;

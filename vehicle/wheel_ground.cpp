@@ -290,32 +290,22 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
   const double fz = std::max(0.0, ws.vertical.load_N(g.penetration_m) + p.vertical_damping_N_s_per_m * penetration_rate);
 
   const tyre::DeflectionRates rates = transient_.rates(motion_);
-  const double dir = tyre::TransientSlip::direction(motion_);
-  double slip = transient_.model_slip(motion_);
+  double slip = transient_.model_slip(motion_);  // reported; the model is called in model_forces()
   if (slip < -1.0 + kLockedSnap) slip = -1.0;
   const double alpha = transient_.slip_angle_rad();
 
-  double fx_model = 0.0, fy_model = 0.0, mz = 0.0, rr = 0.0, axle = 0.0, sinkage = 0.0;
+  double fx_model = 0.0, fy_model = 0.0, mz = 0.0, rr = 0.0, axle = 0.0, sinkage = 0.0, fx_shear = 0.0;
   if (fz > 0.0) {
-    const tyre::TyreForces f =
-        ws.model->evaluate(tyre::OperatingPoint{slip, alpha, fz, std::abs(motion_.forward_speed_mps)}, &warm_);
-    // The model's net Fx and axle torque as they are (tyre/tyre_model.h): the compaction
-    // resistance is inside Fx and has no moment about the axle. It is a resistance to rolling,
-    // so it fades out below the hold speed, where the wheel stands in its rut and only the tread's
-    // deflection spring holds it (docs/models.md, "Force convention").
-    const double compaction = f.rolling_resistance_N.value_or(0.0);
-    const double rolling = std::min(std::abs(motion_.forward_speed_mps) / p.rolling_resistance_hold_speed_mps, 1.0);
-    fx_model = dir * (f.fx_N.value_or(0.0) + (1.0 - rolling) * compaction);
-    rr = rolling * compaction;  // the part of the compaction resistance in fx_model
-    axle = dir * f.axle_torque_Nm.value_or(0.0);
-    fy_model = f.fy_N.value_or(0.0);
-    // Forces are applied at the point below the wheel centre; a model whose contact centre lies
-    // ahead of it (the spoke models on soft soil) gives Mz about that centre, so the lateral
-    // force's lever arm is added: M = Mz + x_c Fy.
-    mz = dir * (f.mz_Nm.value_or(0.0) + f.contact_offset_m.value_or(0.0) * f.fy_N.value_or(0.0));
-    sinkage = f.sinkage_m ? *f.sinkage_m : ws.vertical.sinkage_m(fz);
-    if (f.status != tyre::SolveStatus::ok)
-      log.record({sim::EventKind::solver_warning, p.index, time_s, static_cast<double>(f.status), "tyre model solve"});
+    const ModelForces m = model_forces(ws, transient_.slip(), alpha, fz, motion_);
+    fx_model = m.fx;
+    fx_shear = m.fx_shear;
+    rr = m.rolling_resistance;
+    axle = m.axle_torque;
+    fy_model = m.fy;
+    mz = m.mz;
+    sinkage = m.sinkage;
+    if (m.status != tyre::SolveStatus::ok)
+      log.record({sim::EventKind::solver_warning, p.index, time_s, static_cast<double>(m.status), "tyre model solve"});
   }
   // Numerical trouble: report where, when and what, and hold the last good forces for this step.
   const double checks[] = {fz, fx_model, fy_model, mz, rr, axle};
@@ -339,7 +329,6 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
   const double kx_lin = std::max(ws.slip_stiffness_N, 1.0) / sigma_x;
   const double ky_lin = std::max(ws.cornering_stiffness_N_per_rad, 1.0) / sigma_y;
   // The deflection spring carries the shear part of Fx (the net force less its compaction part).
-  const double fx_shear = fx_model + dir * rr;
   const double kx = std::abs(u) > 1e-9 * sigma_x ? std::clamp(fx_shear / u, 0.01 * kx_lin, kx_lin) : kx_lin;
   const double ky = std::abs(v_defl) > 1e-9 * sigma_y ? std::clamp(fy_model / v_defl, 0.01 * ky_lin, ky_lin) : ky_lin;
   const double rolling_speed = std::max(std::abs(motion_.tread_speed_mps), std::abs(motion_.forward_speed_mps));
@@ -374,6 +363,99 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
   forces_.sinkage_m = sinkage;
   last_good_ = forces_;
   return forces_;
+}
+
+// The model's forces at one operating point, turned to the world sense of the wheel's motion.
+WheelGround::ModelForces WheelGround::model_forces(const WheelSoil& ws, double world_slip, double alpha, double fz,
+                                                   const tyre::ContactMotion& motion) {
+  const WheelGroundParams& p = params_;
+  // The models are written for forward motion; a wheel running backwards sees them mirrored
+  // (s, Fx, Mz and the axle torque turn sign). A model that is not odd in s (the spoke models:
+  // their shear force is not zero at s = 0, a towed wheel's zero-torque slip is +0.001) then
+  // gives a force that jumps when U + omega R changes sign, and a wheel at rest does that every
+  // few steps: the standstill spring has two rest positions, one per direction, and the tractor
+  // rocks between them for ever (issue 9: +-35 N every output sample on the loam and on
+  // concrete). So while the contact is nearly at rest (its mean speed (U + omega R)/2 and its
+  // sideways speed both below the hold speed) the two readings are blended, weighted by
+  // (1 +- |mean speed| / hold speed)/2: at rest the spring is the model's odd part in s, zero at
+  // zero deflection, and the force is continuous through zero speed. A contact that moves faster
+  // either way gets one evaluation, as before (so does a tyre sliding sideways: it is not at rest).
+  const double dir = tyre::TransientSlip::direction(motion);
+  const double speed = std::abs(motion.forward_speed_mps);
+  const double rolling = std::min(speed / p.rolling_resistance_hold_speed_mps, 1.0);
+  const double sign_u = motion.forward_speed_mps < 0.0 ? -1.0 : 1.0;
+  const double mean_speed = 0.5 * (motion.forward_speed_mps + motion.tread_speed_mps);
+  const double motion_speed = std::max(std::abs(mean_speed), std::abs(motion.lateral_speed_mps));
+  const double w_dir = 0.5 * (1.0 + std::min(motion_speed / p.rolling_resistance_hold_speed_mps, 1.0));
+  ModelForces out;
+  for (int pass = 0; pass < 2; ++pass) {
+    const double d = pass == 0 ? dir : -dir;
+    const double w = pass == 0 ? w_dir : 1.0 - w_dir;
+    if (w == 0.0) break;
+    double slip = d * world_slip;
+    if (slip < -1.0 + kLockedSnap) slip = -1.0;
+    const tyre::TyreForces f =
+        ws.model->evaluate(tyre::OperatingPoint{slip, alpha, fz, speed}, pass == 0 ? &warm_ : &warm_mirror_);
+    // The model's net Fx and axle torque as they are (tyre/tyre_model.h): the compaction
+    // resistance is inside Fx and has no moment about the axle. It is a resistance to rolling,
+    // so it fades out below the hold speed, where the wheel stands in its rut and only the tread's
+    // deflection spring holds it (docs/models.md, "Force convention"). It is not mirrored with
+    // the spring: in both readings it opposes the ground speed U (sign_u), so the blend does not
+    // cancel it and it still stops a tractor rolling slowly in neutral.
+    const double compaction = f.rolling_resistance_N.value_or(0.0);
+    out.fx += w * d * (f.fx_N.value_or(0.0) + (1.0 - d * sign_u * rolling) * compaction);
+    out.fx_shear += w * d * (f.fx_N.value_or(0.0) + compaction);
+    out.rolling_resistance += w * rolling * compaction;  // the part of the compaction resistance in fx
+    out.axle_torque += w * d * f.axle_torque_Nm.value_or(0.0);
+    out.fy += w * f.fy_N.value_or(0.0);
+    // Forces are applied at the point below the wheel centre; a model whose contact centre lies
+    // ahead of it (the spoke models on soft soil) gives Mz about that centre, so the lateral
+    // force's lever arm is added: M = Mz + x_c Fy.
+    out.mz += w * d * (f.mz_Nm.value_or(0.0) + f.contact_offset_m.value_or(0.0) * f.fy_N.value_or(0.0));
+    out.sinkage += w * (f.sinkage_m ? *f.sinkage_m : ws.vertical.sinkage_m(fz));
+    if (f.status != tyre::SolveStatus::ok) out.status = f.status;
+  }
+  return out;
+}
+
+bool WheelGround::hold_at_rest(int soil, double load_N, double fx_N, double fy_N) {
+  assert(soil >= 0 && static_cast<std::size_t>(soil) < soils_.size());
+  const WheelSoil& ws = soils_[static_cast<std::size_t>(soil)];
+  const double alpha_max = transient_.params().slip_angle_max_rad;
+  const tyre::ContactMotion rest{};
+  // At rest the forces are those of evaluate() with U = omega R = 0: the odd part in s of the
+  // model's shear force, and its lateral force. Newton on (s, alpha) from the linear springs'
+  // guess, with a forward-difference Jacobian (1e-6 in s and rad: the map's cells are >= 2.5e-3
+  // wide and the models smooth at this scale). Converged when both forces are within 1e-6 of the load.
+  const double tol = 1e-6 * std::max(load_N, 1.0);
+  double s = std::clamp(fx_N / std::max(ws.slip_stiffness_N, 1.0), -0.5, 0.5);
+  double a = std::clamp(fy_N / std::max(ws.cornering_stiffness_N_per_rad, 1.0), -0.5, 0.5);
+  auto residual = [&](double s_, double a_) -> Eigen::Vector2d {
+    const ModelForces m = model_forces(ws, s_, a_, load_N, rest);
+    return {m.fx_shear - fx_N, m.fy - fy_N};
+  };
+  bool converged = false;
+  constexpr int kMaxIterations = 30;
+  for (int iter = 0; iter < kMaxIterations; ++iter) {
+    const Eigen::Vector2d r = residual(s, a);
+    if (r.cwiseAbs().maxCoeff() <= tol) {
+      converged = true;
+      break;
+    }
+    constexpr double h = 1e-6;
+    Eigen::Matrix2d j;
+    j.col(0) = (residual(s + h, a) - r) / h;
+    j.col(1) = (residual(s, a + h) - r) / h;
+    if (!(std::abs(j.determinant()) > 0.0)) break;
+    const Eigen::Vector2d step = j.partialPivLu().solve(-r);
+    // Damped to stay inside the tyre's range: a force beyond its grip has no solution and is
+    // left at the clamp (the tractor then slides, as it should).
+    s = std::clamp(s + std::clamp(step.x(), -0.1, 0.1), -0.99, 0.99);
+    a = std::clamp(a + std::clamp(step.y(), -0.1, 0.1), -alpha_max, alpha_max);
+  }
+  transient_.reset(s, a);
+  warm_ = warm_mirror_ = tyre::WarmStart{};
+  return converged;
 }
 
 void WheelGround::advance(double omega_new, double dt_s) {

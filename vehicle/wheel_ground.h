@@ -135,6 +135,11 @@ class WheelGround {
 
   // Sets the deflection states (e.g. to the steady state at the start of a run).
   void reset_transient(double slip, double slip_angle_rad) { transient_.reset(slip, slip_angle_rad); }
+  // Sets the deflection states of a wheel standing still on `soil` under `load_N` so that its
+  // tread spring pushes with fx_N and fy_N (tyre frame): the pre-load that holds a parked tractor
+  // on a slope from t = 0. Returns false when the tyre cannot give these forces (the states are
+  // then left at the nearest it reached).
+  bool hold_at_rest(int soil, double load_N, double fx_N, double fy_N);
 
   const WheelForces& forces() const { return forces_; }
   const ContactGeometry& geometry() const { return geometry_; }
@@ -144,10 +149,18 @@ class WheelGround {
   bool in_contact() const { return geometry_.in_contact; }
 
  private:
+  // The model's forces in the world sense of the wheel's motion (evaluate() and hold_at_rest()).
+  struct ModelForces {
+    double fx = 0.0, fx_shear = 0.0, rolling_resistance = 0.0, axle_torque = 0.0, fy = 0.0, mz = 0.0, sinkage = 0.0;
+    tyre::SolveStatus status = tyre::SolveStatus::ok;
+  };
+  ModelForces model_forces(const WheelSoil& ws, double world_slip, double alpha, double fz, const tyre::ContactMotion& motion);
+
   WheelGroundParams params_;
   std::vector<WheelSoil> soils_;
   tyre::TransientSlip transient_;
   tyre::WarmStart warm_;
+  tyre::WarmStart warm_mirror_;  // for the evaluation mirrored to the other direction near rest
   ContactGeometry geometry_;
   tyre::ContactMotion motion_;
   WheelForces forces_;
