@@ -4,6 +4,7 @@
 
 #include "sim/terrain.h"
 #include "sim/world.h"
+#include "tyre/slip_kinematics.h"
 
 namespace offroad::scenarios {
 
@@ -38,7 +39,9 @@ SteadyPull run_steady_pull(const vehicle::TractorSpec& spec, const tyre::TyreSpe
     for (int i = 0; i < 4; ++i) {
       const vehicle::WheelForces& f = tractor.wheel(i).forces();
       SteadyWheel& w = m.wheel[static_cast<std::size_t>(i)];
-      w.slip += f.slip;
+      // The vehicle's slip is against the free-rolling radius; the model's against the unloaded one.
+      w.slip += tyre::slip_at_radius(f.slip, tractor.wheel(i).params().rolling_radius_m,
+                                     tractor.wheel(i).params().unloaded_radius_m);
       w.fx_N += f.force_tyre_frame.x();
       w.fz_N += f.force_tyre_frame.z();
       w.rolling_resistance_N += f.rolling_resistance_N;

@@ -31,7 +31,7 @@ struct SteadyPullCase {
 
 // Means over the averaging window, per wheel (0 front left, 1 front right, 2 rear left, 3 rear right).
 struct SteadyWheel {
-  double slip = 0.0;                  // s the wheel gave its model (forward convention)
+  double slip = 0.0;                  // s the wheel gave its model (forward convention, eq. 4.8 at the unloaded R)
   double fx_N = 0.0;                  // net Fx, tyre frame
   double fz_N = 0.0;                  // vertical load
   double rolling_resistance_N = 0.0;  // the model's compaction resistance (inside Fx)

@@ -20,4 +20,12 @@ KinematicGradient kinematic_gradient(double slip, double slip_angle_rad) {
   return {slip / rolling, t / rolling, false};  // eq. 4.4 / 4.5 with signed skid
 }
 
+double slip_at_radius(double slip, double r_from, double r_to) {
+  if (slip >= 1.0) return 1.0;    // spinning on the spot: U = 0 for any radius
+  if (slip <= -1.0) return -1.0;  // locked: omega = 0 for any radius
+  const double q_from = slip >= 0.0 ? 1.0 / (1.0 - slip) : 1.0 + slip;  // eq. 4.8 / 4.9 inverted
+  const double q_to = q_from * r_to / r_from;
+  return q_to >= 1.0 ? 1.0 - 1.0 / q_to : q_to - 1.0;
+}
+
 }  // namespace offroad::tyre

@@ -21,4 +21,10 @@ struct KinematicGradient {
 
 KinematicGradient kinematic_gradient(double slip, double slip_angle_rad);
 
+// The same wheel motion's slip (eq. 4.8 / 4.9) measured against another radius: `slip` is taken
+// with radius r_from, the result with r_to. Through the speed ratio q = omega r / U of each
+// (driving: s = 1 - 1/q, q >= 1; braking: s = q - 1), with q_to = q_from r_to / r_from; locked
+// (-1) and spinning on the spot (1) stay where they are. Slip in [-1, 1], radii > 0.
+double slip_at_radius(double slip, double r_from, double r_to);
+
 }  // namespace offroad::tyre

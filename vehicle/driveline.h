@@ -86,9 +86,9 @@ double engine_torque(const EngineSpec& e, double throttle, double speed_radps, d
 
 class Driveline {
  public:
-  // rear_over_front_radius: unloaded radius of the rear tyre over the front's, the radii slip is
-  // measured with (sets the front carrier's ratio under front drive, so that the rims run at
-  // front_lead).
+  // rear_over_front_radius: free-rolling radius of the rear tyre over the front's, the radii slip
+  // is measured with (sets the front carrier's ratio under front drive, so that the fronts' rolling
+  // circumference runs at front_lead times the rears', the lead as it is measured on a tractor).
   explicit Driveline(DrivelineSpec spec, double rear_over_front_radius = 1.0);
 
   // Advances the wheel speeds over dt; returns them in omega_out.

@@ -51,7 +51,7 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     : world_(world),
       terrain_(terrain),
       spec_(spec),
-      driveline_(spec.driveline, rear_tyre.unloaded_radius_m / front_tyre.unloaded_radius_m),
+      driveline_(spec.driveline),  // its radius ratio is set once the tyres' free-rolling radii are known
       steering_(spec.steering),
       events_(4096) {
   const double g = world.gravity().norm();
@@ -74,10 +74,13 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   const tyre::TyreSpec* tyres[2] = {&front_tyre, &rear_tyre};
   direct_models_.resize(static_cast<std::size_t>(2 * soil_count_));
   maps_.resize(direct_models_.size());
+  std::array<double, 2> free_rolling_radius{};  // per axle: the reference of the wheels' slip
   for (int a = 0; a < 2; ++a) {
     const std::string name = axles[a]->tyre_model.empty() ? default_tyre_model() : axles[a]->tyre_model;
     const tyre::ModelInfo* info = tyre::find_model(name);
     if (info == nullptr) throw std::invalid_argument("Tractor: unknown tyre model '" + name + "'");
+    free_rolling_radius[static_cast<std::size_t>(a)] = free_rolling_radius_m(*info, *tyres[a], static_load_[a == 0 ? 0 : 2]);
+    if (a == 1) driveline_ = Driveline(spec.driveline, free_rolling_radius[1] / free_rolling_radius[0]);
     const bool map = axles[a]->tyre_map == TyreMapMode::on || (axles[a]->tyre_map == TyreMapMode::automatic && slow_model(name));
     for (int s = 0; s < soil_count_; ++s) {
       const std::size_t k = static_cast<std::size_t>(a * soil_count_ + s);
@@ -111,13 +114,16 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
       ws.soil = &terrain.soils()[static_cast<std::size_t>(s)];
       ws.vertical = VerticalLoadTable(*direct_models_[k], *ws.soil, ts.contact_width_m, ts.contact_length_m,
                                       ax.tyre_vertical_stiffness_N_per_m, 6.0 * w_static);
-      ws.slip_stiffness_N = slip_stiffness_N(*direct_models_[k], w_static);
+      // dFx/ds in the vehicle's slip, at its zero: the model's slope at the free-rolling slip s0,
+      // times ds_model/ds = R_e/R there.
+      const double r_ratio = free_rolling_radius[static_cast<std::size_t>(a)] / ts.unloaded_radius_m;
+      ws.slip_stiffness_N = slip_stiffness_N(*direct_models_[k], w_static, 1.0 - r_ratio) * r_ratio;
       ws.cornering_stiffness_N_per_rad = cornering_stiffness_N_per_rad(*direct_models_[k], w_static);
     }
     WheelGroundParams p;
     p.index = i;
     p.unloaded_radius_m = ts.unloaded_radius_m;
-    p.rolling_radius_m = ts.unloaded_radius_m;
+    p.rolling_radius_m = free_rolling_radius[static_cast<std::size_t>(a)];
     p.static_load_N = w_static;
     // Damping against the vertical spring the wheel stands on at its start (tyre and soil in series).
     const double k_vertical = soils[static_cast<std::size_t>(origin_ground.soil)].vertical.stiffness_N_per_m(w_static);
@@ -130,7 +136,7 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     p.rolling_resistance_hold_speed_mps = spec.low_speed.rolling_resistance_hold_speed_mps;
     ride_height[static_cast<std::size_t>(i)] = ts.unloaded_radius_m - home.vertical.deflection_m(w_static);
     inertia_[static_cast<std::size_t>(i)] = ax.wheel_inertia_kg_m2;
-    omega_[static_cast<std::size_t>(i)] = placement.forward_speed_mps / ts.unloaded_radius_m;
+    omega_[static_cast<std::size_t>(i)] = placement.forward_speed_mps / p.rolling_radius_m;
     wheels_[static_cast<std::size_t>(i)] = std::make_unique<WheelGround>(p, std::move(soils));
   }
 

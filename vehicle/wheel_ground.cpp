@@ -10,6 +10,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "tyre/root_find.h"
+#include "tyre/slip_kinematics.h"
+
 namespace offroad::vehicle {
 
 namespace {
@@ -30,9 +33,28 @@ bool finite(double x) { return std::isfinite(x); }
 
 }  // namespace
 
-double slip_stiffness_N(const tyre::TyreModel& m, double load) {
+double slip_stiffness_N(const tyre::TyreModel& m, double load, double at_slip) {
   constexpr double h = 1e-4;
-  return (forces_at(m, h, 0.0, load).fx_N.value_or(0.0) - forces_at(m, -h, 0.0, load).fx_N.value_or(0.0)) / (2.0 * h);
+  return (forces_at(m, at_slip + h, 0.0, load).fx_N.value_or(0.0) - forces_at(m, at_slip - h, 0.0, load).fx_N.value_or(0.0)) /
+         (2.0 * h);
+}
+
+double free_rolling_radius_m(const tyre::ModelInfo& info, const tyre::TyreSpec& tyre, double load) {
+  // The reference of the travel reduction (ASAE S296): free rolling on a hard surface. Dry
+  // concrete's friction; the result does not depend on it (no force at free rolling).
+  tyre::Soil hard;
+  hard.name = "free-rolling reference";
+  hard.is_hard = true;
+  hard.friction_coefficient = 0.8;
+  hard.shear_deformation_modulus_m = 1e-3;
+  const std::unique_ptr<tyre::TyreModel> m = info.make(tyre, hard);
+  if (!forces_at(*m, 0.0, 0.0, load).axle_torque_Nm) return tyre.unloaded_radius_m;  // lateral-only models
+  auto torque = [&](double s) { return forces_at(*m, s, 0.0, load).axle_torque_Nm.value_or(0.0); };
+  constexpr double kRange = 0.2;  // a carcass deflects far less than 20 % of its radius
+  if (!(torque(-kRange) < 0.0 && torque(kRange) > 0.0)) return tyre.unloaded_radius_m;
+  const tyre::RootResult r = tyre::bisect(torque, -kRange, kRange, 1e-9, 100);
+  // s0 = 1 - R_e / R (eq. 4.8 at zero torque); a rigid strip model gives s0 = 0, R_e = R.
+  return r.converged ? tyre.unloaded_radius_m * (1.0 - r.x) : tyre.unloaded_radius_m;
 }
 
 double cornering_stiffness_N_per_rad(const tyre::TyreModel& m, double load) {
@@ -403,7 +425,8 @@ WheelGround::ModelForces WheelGround::model_forces(const WheelSoil& ws, double w
     const double d = pass == 0 ? dir : -dir;
     const double w = pass == 0 ? w_dir : 1.0 - w_dir;
     if (w == 0.0) break;
-    double slip = d * world_slip;
+    // The vehicle's slip is against the free-rolling radius, the model's against the unloaded one.
+    double slip = tyre::slip_at_radius(d * world_slip, p.rolling_radius_m, p.unloaded_radius_m);
     if (slip < -1.0 + kLockedSnap) slip = -1.0;
     const tyre::TyreForces f =
         ws.model->evaluate(tyre::OperatingPoint{slip, alpha, fz, speed}, pass == 0 ? &warm_ : &warm_mirror_);

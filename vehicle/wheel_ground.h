@@ -84,8 +84,9 @@ struct WheelSoil {
 struct WheelGroundParams {
   int index = 0;                       // wheel number for events
   double unloaded_radius_m = 0.42;     // R of the tyre; > 0
-  // Radius for slip (eq. 4.8 / 4.9) and for the torque of Fx: the unloaded radius, as the seed's
-  // models use R (interpretation: on soil the tyre rolls on its sunk circumference).
+  // Radius for the vehicle's slip (eq. 4.8 / 4.9) and the tread speed: the free-rolling radius on
+  // a hard surface (free_rolling_radius_m). The models take slip against the unloaded radius and
+  // are called with the same motion's slip converted (tyre::slip_at_radius).
   double rolling_radius_m = 0.42;
   double static_load_N = 5.2e3;        // for damping rates; > 0
   double vertical_damping_N_s_per_m = 0.0;
@@ -171,9 +172,16 @@ class WheelGround {
   bool was_in_contact_ = true;
 };
 
-// C_s and C_alpha of a model at a load, by central differences of +-1e-4 (slip, rad): the models'
-// curves are smooth there and the step is far above rounding.
-double slip_stiffness_N(const tyre::TyreModel& m, double load_N);
+// C_s (at the model's slip at_slip) and C_alpha of a model at a load, by central differences of
+// +-1e-4 (slip, rad): the models' curves are smooth there and the step is far above rounding.
+double slip_stiffness_N(const tyre::TyreModel& m, double load_N, double at_slip = 0.0);
 double cornering_stiffness_N_per_rad(const tyre::TyreModel& m, double load_N);
+
+// The radius R_e = R (1 - s0) at which the model's tyre rolls freely (zero axle torque, s0 its
+// slip there) on a hard surface at a load: R - delta/3 for a deflected spoke tyre, R for the
+// rigid strip models and for a model without an axle torque. The vehicle measures slip against
+// it, so that a free-rolling wheel on hard ground has zero slip, the reference of the travel
+// reduction (docs/models.md section 11).
+double free_rolling_radius_m(const tyre::ModelInfo& info, const tyre::TyreSpec& tyre, double load_N);
 
 }  // namespace offroad::vehicle

@@ -61,3 +61,20 @@ TEST(SlipKinematics, SpinningOnTheSpotIsFinite) {
   EXPECT_EQ(g.gx, 1.0);
   EXPECT_EQ(g.gy, 0.0);
 }
+
+// The same motion's slip against another radius: from omega and U directly (eq. 4.8 driving,
+// 4.9 braking), for driving, braking and the free-rolling point of one radius.
+TEST(SlipKinematics, SlipAtAnotherRadiusIsTheSameMotionsSlip) {
+  const double r_e = 0.406, r = 0.42, u = 3.0;
+  for (double omega : {0.0, 5.0, 7.0, u / r_e, 7.5, 9.0, 30.0}) {
+    auto slip = [&](double radius) {  // eq. 4.8 / 4.9 from the motion itself
+      const double v = omega * radius;
+      return v >= u ? 1.0 - u / v : v / u - 1.0;
+    };
+    EXPECT_NEAR(offroad::tyre::slip_at_radius(slip(r_e), r_e, r), slip(r), 1e-14) << "omega " << omega;
+    EXPECT_NEAR(offroad::tyre::slip_at_radius(slip(r), r, r_e), slip(r_e), 1e-14) << "omega " << omega;
+  }
+  EXPECT_NEAR(offroad::tyre::slip_at_radius(0.0, r_e, r), 1.0 - r_e / r, 1e-15);  // free rolling at r_e
+  EXPECT_EQ(offroad::tyre::slip_at_radius(-1.0, r_e, r), -1.0);                     // locked at any radius
+  EXPECT_EQ(offroad::tyre::slip_at_radius(1.0, r_e, r), 1.0);                       // spinning on the spot
+}

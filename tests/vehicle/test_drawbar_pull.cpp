@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "tyre/root_find.h"
+#include "tyre/slip_kinematics.h"
 #include "vehicle_test_support.h"
 
 using namespace offroad;
@@ -65,8 +66,9 @@ void expect_pull_balance(const vehicle::TractorSpec& spec, double pull_N) {
   // Driven rear wheels: their share of the pull plus the front wheels' drag, at the rear model's slip.
   for (int i = 2; i < 4; ++i) {
     const vehicle::WheelForces& f = t.wheel(i).forces();
-    const double omega_r = t.wheel_speed_radps(i) * t.wheel(i).params().rolling_radius_m;
-    const double slip = 1.0 - f.forward_speed_mps / omega_r;  // eq. 4.8
+    // eq. 4.8 at the unloaded radius, the models' (the vehicle's own slip is at the free-rolling one)
+    const double omega_r = t.wheel_speed_radps(i) * t.wheel(i).params().unloaded_radius_m;
+    const double slip = 1.0 - f.forward_speed_mps / omega_r;
     const double share = 0.5 * (pull_N - front_fx_expected);
     const double expected = slip_for_net_fx(t.direct_model(1, 0), f.force_tyre_frame.z(), share);
     EXPECT_NEAR(slip, expected, 0.03 * expected) << "wheel " << i;  // 3 %: the requirement's 2 % plus the map's error
@@ -81,4 +83,26 @@ TEST(DrawbarPull, ExtendedTyresBalancePullAndRollingResistanceAtTheModelsSlip) {
 
 TEST(DrawbarPull, DefaultTyresBalancePullAndRollingResistanceAtTheModelsSlip) {
   expect_pull_balance(default_tractor().tractor, 6.0e3);
+}
+
+// The vehicle's slip is against the tyre's free-rolling radius on a hard surface (the reference of
+// the travel reduction, ASAE S296), so a towed front wheel rolling on concrete reads s = 0. On the
+// loam it reads the spoke model's own zero-torque slip taken to that radius: +0.008, not the small
+// skid measured on real towed wheels (docs/models.md section 11, "Slip and the free-rolling
+// radius"). The expected values are the tyre model's zero-torque slips, evaluated directly.
+TEST(DrawbarPull, ATowedWheelReadsZeroSlipOnConcreteAndItsModelsOnTheLoam) {
+  const vehicle::TractorSpec spec = default_tractor().tractor;
+  for (bool loam : {false, true}) {
+    const tyre::Soil soil = loam ? tyre::Soil{} : hard_soil(0.8);
+    Rig rig(sim::Terrain::flat({soil}), spec, vehicle::Placement{0, 0, 0, 1.0});
+    rig.run(10.0, constant_pull(*rig.tractor, 1.0e3));
+    const vehicle::Tractor& t = *rig.tractor;
+    ASSERT_FALSE(t.stopped());
+    const vehicle::WheelForces& f = t.wheel(0).forces();
+    const double s0 = towed_slip(t.direct_model(0, 0), f.force_tyre_frame.z());  // against R
+    const vehicle::WheelGroundParams& p = t.wheel(0).params();
+    const double expected = tyre::slip_at_radius(s0, p.unloaded_radius_m, p.rolling_radius_m);
+    EXPECT_NEAR(f.slip, expected, 1e-3) << (loam ? "loam" : "concrete");
+    EXPECT_NEAR(f.slip, 0.0, loam ? 0.02 : 1e-3) << (loam ? "loam" : "concrete");
+  }
 }

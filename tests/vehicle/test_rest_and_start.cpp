@@ -82,6 +82,7 @@ void expect_comes_to_rest(const RestCase& c) {
       }
     have_previous = true;
   }
+  std::printf("%s: fastest %.2e m/s from 3 s to 6 s\n", name_of(c).c_str(), worst_speed);
   EXPECT_LT(worst_speed, kSpeedLimit) << "fastest from 3 s to 6 s";
   EXPECT_EQ(flips, 0);
   EXPECT_EQ(rig.tractor->events().total(), 0u);
@@ -103,6 +104,8 @@ double moved_in_first_second_m(const std::string& which, const tyre::Soil& soil,
   double worst = 0.0;
   rig.run(1.0, parked, [&](const vehicle::Tractor& t) { worst = std::max(worst, (t.cg_position() - start).norm()); });
   EXPECT_EQ(rig.tractor->events().total(), 0u);
+  std::printf("parked on 15 deg, %s on %s, heading %.0f deg: moved %.4f mm in the first second\n", which.c_str(),
+              soil.name.c_str(), heading_rad / kDeg, worst * 1e3);
   return worst;
 }
 
