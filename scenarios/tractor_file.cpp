@@ -53,8 +53,6 @@ void read_axle(MapReader r, vehicle::AxleSpec& a) {
   a.tyre_map = read_map_mode(r);
   a.track_m = r.quantity("track", dim::length, a.track_m, Rule::positive());
   a.wheel_inertia_kg_m2 = r.quantity("wheel_inertia", kInertia, a.wheel_inertia_kg_m2, Rule::positive());
-  a.tyre_vertical_stiffness_N_per_m =
-      r.quantity("tyre_vertical_stiffness", dim::force_per_length, a.tyre_vertical_stiffness_N_per_m, Rule::positive());
   a.tyre_vertical_damping_ratio =
       r.quantity("tyre_vertical_damping_ratio", dim::none, a.tyre_vertical_damping_ratio, Rule::between(0.0, 2.0));
   r.finish();

@@ -731,6 +731,37 @@ ClaimOutcome fig_7_3() {
           "Fy rises with load at every slip angle, and the slope rises with slip angle (section 7.2)", ok, {panel}};
 }
 
+// Section 2.1 (Schwanghart 1968, a 5.50 x 16 in a soil bin): the lateral force coefficient
+// Fy/W falls slightly as the load rises from 1 to 4 kN, so that for small load changes a constant
+// figure may be assumed. Checked on the 7.50 x 18 over the same ratio of loads about its own.
+ClaimOutcome lfc_load() {
+  const auto m = spoke_on(loam());
+  const std::vector<double> alphas = {5.0, 10.0, 20.0};
+  const std::vector<double> loads = range(1.3e3, 5.2e3, 1.3e3);
+  PlotPanel panel{"Lateral force coefficient against load, spoke model, loam, s = 0 (section 2.1)", "load W (kN)",
+                  "F_y / W", {}};
+  bool ok = true;
+  std::string measured, violation;
+  for (double a : alphas) {
+    std::vector<double> lfc;
+    for (double w : loads) lfc.push_back(fy_of(*m, 0.0, a * kDeg, w) / w);
+    for (std::size_t i = 1; i < lfc.size(); ++i)
+      if (!(lfc[i] < lfc[i - 1]) && ok) {
+        ok = false;
+        violation = "; not falling at alpha = " + fmt(a) + " deg, W " + fmt(loads[i - 1] / 1e3) + " -> " + fmt(loads[i] / 1e3) + " kN";
+      }
+    const double fall = 1.0 - lfc.back() / lfc.front();
+    if (!(fall <= 0.25) && ok) {
+      ok = false;
+      violation = "; falls by " + fmt(100.0 * fall) + " % at alpha = " + fmt(a) + " deg";
+    }
+    measured += (measured.empty() ? "" : "; ") + fmt(a) + " deg: " + fmt_list(lfc, 3);
+    panel.series.push_back(series("alpha = " + fmt(a) + " deg", loads, lfc, 1e-3, 1.0));
+  }
+  return {"Fy/W at W = 1.3, 2.6, 3.9, 5.2 kN, alpha " + measured + violation,
+          "falls with load, by at most 25 % over the fourfold load (section 2.1)", ok, {panel}};
+}
+
 ClaimOutcome fig_7_4() {
   const auto m = spoke_on(loam());
   const std::vector<double> slips = {0.1, 0.2, 0.3};
@@ -1416,6 +1447,9 @@ const std::vector<Claim> kClaims = {
      &fig_6_37_fy},
     {"fig-7.3", S::tyre_trends, "Fig. 7.3, section 7.2", "spoke model: lateral force rises with load, more steeply at larger slip angles",
      "strict rise at each 1 kN step; strict order of the mean slopes", &fig_7_3},
+    {"lfc-load", S::tyre_trends, "section 2.1 (Schwanghart 1968)",
+     "spoke model: the lateral force coefficient falls slightly as the load rises, 1.3-5.2 kN",
+     "strict fall at each 1.3 kN step, at most 25 % in all", &lfc_load},
     {"fig-7.4", S::tyre_trends, "Fig. 7.4, section 7.2",
      "spoke model: at constant slip the longitudinal force rises about linearly with load over +-20 % of 5.2 kN",
      "strict rise; every point within 5 % of Fx(5.2 kN) of the chord", &fig_7_4},

@@ -49,7 +49,10 @@ struct TyreSpec {
   double longitudinal_stiffness_N_per_m3 = 2950.0e3;  // C'x, Table 4.1 (per unit slip); > 0
   double lateral_stiffness_N_per_m3 = 1115.0e3;       // C'y, Table 4.1 (per rad); > 0
   double tread_stiffness_N_per_m3 = 1115.0e3;         // C', eq. 2.19 (Schwanghart); > 0
-  double deflection_m = 0.04;        // delta, eq. 2.3 (mobility number), loaded deflection on hard ground; >= 0
+  // delta, loaded deflection on hard ground at rated_load_N: the mobility number's (eq. 2.3), the
+  // spoke calibration's target (docs/models.md 10.6), and rated_load / deflection is the carcass's
+  // vertical stiffness for the models without one of their own; > 0
+  double deflection_m = 0.04;
   double rated_load_N = 5.2e3;       // the load at which deflection_m is measured (Table 4.1's W); > 0
   double relaxation_length_m = 0.42;               // l_r, eq. 2.13, lateral: about the rolling radius; > 0
   double longitudinal_relaxation_length_m = 0.21;  // l_r for Fx (estimate: half the lateral); > 0

@@ -102,8 +102,13 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     const int a = i < 2 ? 0 : 1;
     const AxleSpec& ax = *axles[a];
     const tyre::TyreSpec& ts = *tyres[a];
-    if (!(ax.track_m > 0.0 && ax.wheel_inertia_kg_m2 > 0.0 && ax.tyre_vertical_stiffness_N_per_m > 0.0))
-      throw std::invalid_argument("Tractor: axle track, wheel inertia and tyre stiffness must be > 0");
+    if (!(ax.track_m > 0.0 && ax.wheel_inertia_kg_m2 > 0.0))
+      throw std::invalid_argument("Tractor: axle track and wheel inertia must be > 0");
+    if (!(ts.deflection_m > 0.0 && ts.rated_load_N > 0.0))
+      throw std::invalid_argument("Tractor: the tyre's deflection and rated load must be > 0");
+    // The carcass's vertical stiffness for the models that have none of their own (the strip
+    // models; the spoke models' own deflection wins in the table): the tyre file's.
+    const double k_tyre = ts.rated_load_N / ts.deflection_m;
     const double w_static = static_load_[static_cast<std::size_t>(i)];
     const double quarter_mass = w_static / g;
     std::vector<WheelSoil> soils(static_cast<std::size_t>(soil_count_));
@@ -113,7 +118,7 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
       ws.model = maps_[k] ? maps_[k].get() : direct_models_[k].get();
       ws.soil = &terrain.soils()[static_cast<std::size_t>(s)];
       ws.vertical = VerticalLoadTable(*direct_models_[k], *ws.soil, ts.contact_width_m, ts.contact_length_m,
-                                      ax.tyre_vertical_stiffness_N_per_m, 6.0 * w_static);
+                                      k_tyre, 6.0 * w_static);
       // dFx/ds in the vehicle's slip, at its zero: the model's slope at the free-rolling slip s0,
       // times ds_model/ds = R_e/R there.
       const double r_ratio = free_rolling_radius[static_cast<std::size_t>(a)] / ts.unloaded_radius_m;

@@ -26,10 +26,8 @@ struct AxleSpec {
   TyreMapMode tyre_map = TyreMapMode::automatic;
   double track_m = 1.5;        // wheel centre to wheel centre; > 0
   double wheel_inertia_kg_m2 = 3.0;  // spin inertia of one wheel and tyre; > 0
-  // k_t, tyre alone (the soil adds its sinkage), for tyre models without a carcass (the strip
-  // models); the spoke models give their own deflection. Shipped files: the tyre file's
-  // rated_load / deflection (a test checks it). > 0
-  double tyre_vertical_stiffness_N_per_m = 130.0e3;
+  // The tyre's vertical stiffness is not here: the spoke models give their own deflection, and
+  // for the strip models it is the tyre file's rated_load / deflection (TyreSpec), one source.
   double tyre_vertical_damping_ratio = 0.15;  // of critical, for the static load on the wheel; in [0, 2]
 };
 
@@ -70,8 +68,8 @@ struct TractorSpec {
   double pitch_inertia_kg_m2 = 3800.0;  // > 0
   double yaw_inertia_kg_m2 = 3500.0;    // > 0
 
-  AxleSpec front{"7.50x18-table-4.1", "", TyreMapMode::automatic, 1.50, 3.0, 130.0e3, 0.15};
-  AxleSpec rear{"13.6-38-estimate", "", TyreMapMode::automatic, 1.60, 40.0, 240.0e3, 0.15};
+  AxleSpec front{"7.50x18-table-4.1", "", TyreMapMode::automatic, 1.50, 3.0, 0.15};
+  AxleSpec rear{"13.6-38-estimate", "", TyreMapMode::automatic, 1.60, 40.0, 0.15};
   FrontAxleSpec front_axle;
 
   DrivelineSpec driveline;

@@ -21,7 +21,6 @@ front:
   tyre_map: auto                    # tabulate the slow models once, interpolate each step
   track: 1.50 m                     # facts.md: 1.32-2.03 m, adjustable
   wheel_inertia: 3.0 kg*m^2         # estimate: about 45 kg of wheel and tyre, radius of gyration 0.26 m
-  tyre_vertical_stiffness: 130 kN/m # estimate: 5.2 kN at the 0.04 m loaded deflection of the tyre file
   tyre_vertical_damping_ratio: 0.15 # estimate: tractor tyres are lightly damped
 rear:
   tyre: 13.6-38-estimate
@@ -29,7 +28,6 @@ rear:
   tyre_map: auto
   track: 1.60 m                     # facts.md: 1.40-2.10 m, adjustable
   wheel_inertia: 40 kg*m^2          # estimate: about 150 kg of wheel and tyre, radius of gyration 0.52 m
-  tyre_vertical_stiffness: 240 kN/m # estimate: 9.5 kN static load at about 0.04 m deflection
   tyre_vertical_damping_ratio: 0.15 # estimate
 
 front_axle:

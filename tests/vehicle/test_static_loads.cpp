@@ -36,3 +36,25 @@ TEST(StaticLoads, EachFrontTyreCarriesTheTable41Load) {
   const vehicle::TractorSpec& s = default_tractor().tractor;
   EXPECT_NEAR(0.5 * s.mass_kg * 9.81 * s.cg_ahead_of_rear_axle_m / s.wheelbase_m, 5.2e3, 5.0);  // 0.1 %
 }
+
+// One source for the tyre's vertical stiffness (issue 9, item 2): with the default (spoke) tyres
+// each wheel stands at the penetration its own tyre model gives for its load, the carcass's
+// deflection plus the sinkage, evaluated directly (not through the vehicle's load table); and on
+// concrete at its rated load that is the tyre file's deflection (tests/scenarios ShippedFiles.*).
+TEST(StaticLoads, TheDefaultTyresStandAtTheirModelsDeflection) {
+  for (const tyre::Soil& soil : {hard_soil(0.8), tyre::Soil{}}) {
+    Rig rig(sim::Terrain::flat({soil}), default_tractor().tractor);
+    vehicle::TractorControls parked;
+    parked.drive.parking_brake = true;
+    rig.run(4.0, parked);
+    for (int i = 0; i < 4; ++i) {
+      const vehicle::WheelGround& w = rig.tractor->wheel(i);
+      const double load = w.forces().force_tyre_frame.z();
+      const tyre::TyreForces f = rig.tractor->direct_model(i < 2 ? 0 : 1, 0).evaluate({0.0, 0.0, load, 1.0});
+      ASSERT_TRUE(f.tyre_deflection_m.has_value());
+      const double expected = *f.tyre_deflection_m + f.sinkage_m.value_or(0.0);
+      // 2 %: the vehicle's table interpolates the model over 64 loads.
+      EXPECT_NEAR(w.geometry().penetration_m, expected, 0.02 * expected) << soil.name << " wheel " << i;
+    }
+  }
+}

@@ -21,10 +21,12 @@ struct TiltResult {
 };
 
 TiltResult tilt(double mu, double max_deg, double tyre_stiffness_factor = 1.0) {
-  vehicle::TractorSpec spec = spec_with_model("jurkat-brady");
-  spec.front.tyre_vertical_stiffness_N_per_m *= tyre_stiffness_factor;
-  spec.rear.tyre_vertical_stiffness_N_per_m *= tyre_stiffness_factor;
-  Rig rig(sim::Terrain::flat({hard_soil(mu)}), spec);
+  const vehicle::TractorSpec spec = spec_with_model("jurkat-brady");
+  // The carcass's vertical stiffness of a strip model is its tyre file's rated_load / deflection.
+  tyre::TyreSpec front = default_tractor().front_tyre, rear = default_tractor().rear_tyre;
+  front.deflection_m /= tyre_stiffness_factor;
+  rear.deflection_m /= tyre_stiffness_factor;
+  Rig rig(sim::Terrain::flat({hard_soil(mu)}), spec, front, rear);
   vehicle::TractorControls parked;
   parked.drive.parking_brake = true;
   rig.run(2.0, parked);
@@ -61,7 +63,8 @@ double chassis_deg(const vehicle::TractorSpec& s) {
   const double m_a = s.front_axle.mass_kg, m_c = s.mass_kg - m_a;
   // The axle's centre of mass at its wheel-centre height: R minus the static deflection on hard ground.
   const double w_front = 0.5 * s.mass_kg * 9.81 * s.cg_ahead_of_rear_axle_m / s.wheelbase_m;
-  const double z_a = default_tractor().front_tyre.unloaded_radius_m - w_front / s.front.tyre_vertical_stiffness_N_per_m;
+  const tyre::TyreSpec& t = default_tractor().front_tyre;
+  const double z_a = t.unloaded_radius_m - w_front * t.deflection_m / t.rated_load_N;
   return overturning_deg(s, (s.mass_kg * s.cg_ahead_of_rear_axle_m - m_a * s.wheelbase_m) / m_c,
                          (s.mass_kg * s.cg_height_m - m_a * z_a) / m_c);
 }

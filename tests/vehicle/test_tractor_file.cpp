@@ -26,8 +26,6 @@ TEST(TractorFile, ShippedDefaultAgreesWithTheSpecDefaults) {
   EXPECT_TRUE(near(f.yaw_inertia_kg_m2, d.yaw_inertia_kg_m2));
   EXPECT_TRUE(near(f.front.track_m, d.front.track_m));
   EXPECT_TRUE(near(f.rear.track_m, d.rear.track_m));
-  EXPECT_TRUE(near(f.rear.tyre_vertical_stiffness_N_per_m, d.rear.tyre_vertical_stiffness_N_per_m));
-  EXPECT_TRUE(near(f.front.tyre_vertical_stiffness_N_per_m, d.front.tyre_vertical_stiffness_N_per_m));
   EXPECT_TRUE(near(f.rear.wheel_inertia_kg_m2, d.rear.wheel_inertia_kg_m2));
   EXPECT_TRUE(near(f.front_axle.pivot_height_m, d.front_axle.pivot_height_m));
   EXPECT_TRUE(near(f.front_axle.oscillation_stop_rad, d.front_axle.oscillation_stop_rad));
