@@ -22,6 +22,14 @@ using namespace offroad::test;
 namespace {
 
 constexpr double kSlope = 15.0 * kDeg;
+
+// A measured figure for the test report (--gtest_output=xml); tests print nothing.
+template <class... Args>
+void record(const std::string& key, const char* format, Args... values) {
+  char text[160];
+  std::snprintf(text, sizeof text, format, values...);
+  ::testing::Test::RecordProperty(key, text);
+}
 constexpr double kSample = 0.05;  // s between output samples (a time-series row)
 
 const tyre::Soil& loam() {
@@ -82,7 +90,7 @@ void expect_comes_to_rest(const RestCase& c) {
       }
     have_previous = true;
   }
-  std::printf("%s: fastest %.2e m/s from 3 s to 6 s\n", name_of(c).c_str(), worst_speed);
+  record(name_of(c), "fastest %.2e m/s from 3 s to 6 s", worst_speed);
   EXPECT_LT(worst_speed, kSpeedLimit) << "fastest from 3 s to 6 s";
   EXPECT_EQ(flips, 0);
   EXPECT_EQ(rig.tractor->events().total(), 0u);
@@ -104,8 +112,8 @@ double moved_in_first_second_m(const std::string& which, const tyre::Soil& soil,
   double worst = 0.0;
   rig.run(1.0, parked, [&](const vehicle::Tractor& t) { worst = std::max(worst, (t.cg_position() - start).norm()); });
   EXPECT_EQ(rig.tractor->events().total(), 0u);
-  std::printf("parked on 15 deg, %s on %s, heading %.0f deg: moved %.4f mm in the first second\n", which.c_str(),
-              soil.name.c_str(), heading_rad / kDeg, worst * 1e3);
+  record("parked on 15 deg, " + which + " on " + soil.name + ", heading " + std::to_string(std::lround(heading_rad / kDeg)) +
+             " deg", "moved %.4f mm in the first second", worst * 1e3);
   return worst;
 }
 
@@ -195,8 +203,8 @@ void expect_across_split(const std::string& which, const tyre::Soil& soil) {
   EXPECT_GT(roll_moment, rigid);
   EXPECT_LT(roll_moment, 1.25 * rigid);  // the lean's share, 7-20 % here
   expect_equilibrium(st);
-  std::printf("across 15 deg, %s on %s: roll moment of the loads %.0f N m, rigid closed form %.0f N m (%+.1f %%)\n",
-              which.c_str(), soil.name.c_str(), roll_moment, rigid, 100.0 * (roll_moment / rigid - 1.0));
+  record("across 15 deg, " + which + " on " + soil.name, "roll moment of the loads %.0f N m, rigid closed form %.0f N m (%+.1f %%)",
+         roll_moment, rigid, 100.0 * (roll_moment / rigid - 1.0));
 }
 
 }  // namespace
