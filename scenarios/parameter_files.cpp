@@ -137,8 +137,10 @@ tyre::TyreSpec read_tyre(MapReader& r) {
   t.longitudinal_stiffness_N_per_m3 = r.required_quantity("longitudinal_stiffness", dim::stress_per_length, Rule::positive());
   t.lateral_stiffness_N_per_m3 = r.required_quantity("lateral_stiffness", dim::stress_per_length, Rule::positive());
   t.tread_stiffness_N_per_m3 = r.quantity("tread_stiffness", dim::stress_per_length, t.lateral_stiffness_N_per_m3, Rule::positive());
-  t.deflection_m = r.quantity("deflection", dim::length, t.deflection_m, Rule::positive());
-  t.rated_load_N = r.quantity("rated_load", dim::force, t.rated_load_N, Rule::positive());
+  // Required: together they are the carcass's vertical stiffness for the strip models and the
+  // spoke calibration's target (docs/models.md 10.6); no other tyre's figures may stand in.
+  t.deflection_m = r.required_quantity("deflection", dim::length, Rule::positive());
+  t.rated_load_N = r.required_quantity("rated_load", dim::force, Rule::positive());
   t.relaxation_length_m = r.quantity("relaxation_length", dim::length, t.unloaded_radius_m, Rule::positive());
   t.longitudinal_relaxation_length_m =
       r.quantity("longitudinal_relaxation_length", dim::length, 0.5 * t.relaxation_length_m, Rule::positive());

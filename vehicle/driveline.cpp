@@ -75,7 +75,7 @@ void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling,
     g(3, 1) = -1.0;
   }
   // rho: front carrier speed over rear, so that the front rim (omega R_front) runs front_lead times
-  // faster than the rear (omega R_rear), R the unloaded radii that slip is measured with:
+  // faster than the rear (omega R_rear), R the free-rolling radii that slip is measured with:
   // omega_f R_f = rho q_0 R_f = front_lead (R_r / R_f) q_0 R_f = front_lead q_0 R_r.
   const double rho = front_driven ? spec_.front_lead * rear_over_front_radius_ : 0.0;
   if (front_driven) {

@@ -119,6 +119,11 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
       ws.soil = &terrain.soils()[static_cast<std::size_t>(s)];
       ws.vertical = VerticalLoadTable(*direct_models_[k], *ws.soil, ts.contact_width_m, ts.contact_length_m,
                                       k_tyre, 6.0 * w_static);
+      // A soil that cannot carry the loads the wheel may see (4 x static, the tyre map's range):
+      // beyond the table's end the last segment continues. Reported with the load it stops at.
+      if (ws.vertical.carried_load_N() < 4.0 * w_static)
+        events_.record({sim::EventKind::solver_warning, i, 0.0, ws.vertical.carried_load_N(),
+                        "tyre model carries less than 4 x the static load on this soil"});
       // dFx/ds in the vehicle's slip, at its zero: the model's slope at the free-rolling slip s0,
       // times ds_model/ds = R_e/R there.
       const double r_ratio = free_rolling_radius[static_cast<std::size_t>(a)] / ts.unloaded_radius_m;

@@ -53,8 +53,11 @@ double free_rolling_radius_m(const tyre::ModelInfo& info, const tyre::TyreSpec& 
   constexpr double kRange = 0.2;  // a carcass deflects far less than 20 % of its radius
   if (!(torque(-kRange) < 0.0 && torque(kRange) > 0.0)) return tyre.unloaded_radius_m;
   const tyre::RootResult r = tyre::bisect(torque, -kRange, kRange, 1e-9, 100);
-  // s0 = 1 - R_e / R (eq. 4.8 at zero torque); a rigid strip model gives s0 = 0, R_e = R.
-  return r.converged ? tyre.unloaded_radius_m * (1.0 - r.x) : tyre.unloaded_radius_m;
+  // R_e is the radius at which that motion has zero slip: s0 = 1 - R_e / R driving (eq. 4.8),
+  // s0 = R / R_e - 1 braking (eq. 4.9), the inverse of tyre::slip_at_radius; a rigid strip model
+  // gives s0 = 0, R_e = R.
+  if (!r.converged) return tyre.unloaded_radius_m;
+  return r.x >= 0.0 ? tyre.unloaded_radius_m * (1.0 - r.x) : tyre.unloaded_radius_m / (1.0 + r.x);
 }
 
 double cornering_stiffness_N_per_rad(const tyre::TyreModel& m, double load) {
@@ -217,7 +220,7 @@ VerticalLoadTable::VerticalLoadTable(const tyre::TyreModel& model, const tyre::S
     const double z = f.sinkage_m ? *f.sinkage_m : tyre::bekker_sinkage(soil, b, w / (b * l));
     if (!std::isfinite(z) || z < 0.0) throw std::runtime_error("VerticalLoadTable: model gives a bad sinkage");
     // The tyre's own deflection where the model has a carcass (the spoke models): one source of
-    // truth for the tyre's vertical stiffness. Else the tractor file's k_t.
+    // truth for the tyre's vertical stiffness. Else the tyre file's k_t = rated_load / deflection.
     const double tyre_part = f.tyre_deflection_m ? *f.tyre_deflection_m : w / k_t;
     if (!std::isfinite(tyre_part) || tyre_part < 0.0)
       throw std::runtime_error("VerticalLoadTable: model gives a bad tyre deflection");
@@ -404,7 +407,7 @@ WheelGround::ModelForces WheelGround::model_forces(const WheelSoil& ws, double w
   const WheelGroundParams& p = params_;
   // The models are written for forward motion; a wheel running backwards sees them mirrored
   // (s, Fx, Mz and the axle torque turn sign). A model that is not odd in s (the spoke models:
-  // their shear force is not zero at s = 0, a towed wheel's zero-torque slip is +0.001) then
+  // their shear force is not zero at s = 0) then
   // gives a force that jumps when U + omega R changes sign, and a wheel at rest does that every
   // few steps: the standstill spring has two rest positions, one per direction, and the tractor
   // rocks between them for ever (issue 9: +-35 N every output sample on the loam and on
@@ -429,7 +432,7 @@ WheelGround::ModelForces WheelGround::model_forces(const WheelSoil& ws, double w
     double slip = tyre::slip_at_radius(d * world_slip, p.rolling_radius_m, p.unloaded_radius_m);
     if (slip < -1.0 + kLockedSnap) slip = -1.0;
     const tyre::TyreForces f =
-        ws.model->evaluate(tyre::OperatingPoint{slip, alpha, fz, speed}, pass == 0 ? &warm_ : &warm_mirror_);
+        ws.model->evaluate(tyre::OperatingPoint{slip, alpha, fz, speed}, d > 0.0 ? &warm_ : &warm_mirror_);
     // The model's net Fx and axle torque as they are (tyre/tyre_model.h): the compaction
     // resistance is inside Fx and has no moment about the axle. It is a resistance to rolling,
     // so it fades out below the hold speed, where the wheel stands in its rut and only the tread's

@@ -56,8 +56,9 @@ void clear_tyre_map_cache();  // drops the store's maps and zeroes the counts
 // Vertical load against total deflection d (tyre deflection plus soil sinkage):
 // d(W) = delta_t(W) + z(W), both from the tyre model at free rolling: z its sinkage (or Bekker's
 // plate sinkage under W/(b l) if it gives none), delta_t its carcass deflection where it has a
-// carcass (the spoke models), else W / k_t with the tractor file's k_t; tabulated over
-// [0, load_max] and inverted.
+// carcass (the spoke models), else W / k_t with k_t the tyre file's rated_load / deflection;
+// tabulated over [0, load_max] and inverted. A load the model cannot carry ends the table early
+// (carried_load_N() tells how far it got; the tractor reports a short table as an event).
 class VerticalLoadTable {
  public:
   VerticalLoadTable() = default;
@@ -67,6 +68,7 @@ class VerticalLoadTable {
   double deflection_m(double load_N) const;       // the inverse
   double stiffness_N_per_m(double load_N) const;  // dW/dd there (tyre and soil in series)
   double sinkage_m(double load_N) const;          // z(W)
+  double carried_load_N() const { return load_.empty() ? 0.0 : load_.back(); }  // the last node
 
  private:
   std::vector<double> load_, deflection_, sinkage_;
@@ -163,8 +165,10 @@ class WheelGround {
   WheelGroundParams params_;
   std::vector<WheelSoil> soils_;
   tyre::TransientSlip transient_;
+  // Warm starts by the direction the model is read in: forward (d = +1) and mirrored (d = -1), so
+  // that a direction change inside the at-rest blend keeps each start with its own solution.
   tyre::WarmStart warm_;
-  tyre::WarmStart warm_mirror_;  // for the evaluation mirrored to the other direction near rest
+  tyre::WarmStart warm_mirror_;
   ContactGeometry geometry_;
   tyre::ContactMotion motion_;
   WheelForces forces_;

@@ -92,6 +92,10 @@ TEST(ShippedFiles, EverySpokeTyreIsCalibratedOnHardGround) {
     const double c_alpha = (*m->evaluate({0.0, da, w, 1.0}).fy_N - *m->evaluate({0.0, -da, w, 1.0}).fy_N) / (2.0 * da);
     const double expected = t.lateral_stiffness_N_per_m3 * t.contact_width_m * t.contact_length_m * t.contact_length_m / 2.0;
     EXPECT_NEAR(c_alpha, expected, 0.25 * expected) << f;
+    // The shipped numbers are the calibration rule's (K1 for the deflection, K5 for C'y b l^2/2),
+    // rounded to three figures: 1 % catches a set that drifted from its rule.
+    EXPECT_NEAR(*free.tyre_deflection_m, t.deflection_m, 0.01 * t.deflection_m) << f;
+    EXPECT_NEAR(c_alpha, expected, 0.01 * expected) << f;
   }
 }
 

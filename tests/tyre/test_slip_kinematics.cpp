@@ -66,7 +66,8 @@ TEST(SlipKinematics, SpinningOnTheSpotIsFinite) {
 // 4.9 braking), for driving, braking and the free-rolling point of one radius.
 TEST(SlipKinematics, SlipAtAnotherRadiusIsTheSameMotionsSlip) {
   const double r_e = 0.406, r = 0.42, u = 3.0;
-  for (double omega : {0.0, 5.0, 7.0, u / r_e, 7.5, 9.0, 30.0}) {
+  // 7.25: driving at r, braking at r_e (between U/r = 7.14 and U/r_e = 7.39 rad/s).
+  for (double omega : {0.0, 5.0, 7.0, 7.25, u / r_e, 7.5, 9.0, 30.0}) {
     auto slip = [&](double radius) {  // eq. 4.8 / 4.9 from the motion itself
       const double v = omega * radius;
       return v >= u ? 1.0 - u / v : v / u - 1.0;

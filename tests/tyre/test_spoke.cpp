@@ -410,7 +410,7 @@ TEST(SpokeContactOffset, RecoveredFromEverySampleAndAheadOnSoftSoil) {
       ASSERT_TRUE(f.sinkage_m.has_value());
       const double z = *f.sinkage_m, h = R - dr_below_hub - z;
       const double x_front = std::sqrt(R * R - h * h), x_rear = -std::sqrt(R * R - (h + z) * (h + z));
-      // 10 %: the spokes are 1 deg apart (7 mm of tread) and the tips move by eta_x.
+      // 10 %: the spokes are 1.5 deg apart (11 mm of tread) and the tips move by eta_x.
       EXPECT_NEAR(xc, 0.5 * (x_front + x_rear), 0.1 * 0.5 * (x_front + x_rear)) << "s " << s << " a " << a;
       EXPECT_GT(xc, 0.0) << "s " << s << " a " << a;
       // evaluate() reports the same offset as the profile (both stop on the same load tolerance).

@@ -119,6 +119,25 @@ TEST(Allocation, StepLoopAllocatesNothingOnceWarm) {
   EXPECT_TRUE(g_hooks);
 }
 
+// Near rest the wheel reads its model twice (forward and mirrored, blended: docs/models.md section
+// 11, "Rest and static start"): parked, and nudged to 0.03 m/s and left in neutral, with the
+// default tyres (spoke, mapped) and the spoke model called directly.
+TEST(Allocation, TheAtRestBlendAllocatesNothingOnceWarm) {
+  for (vehicle::TyreMapMode map : {vehicle::TyreMapMode::automatic, vehicle::TyreMapMode::off}) {
+    for (double nudge : {0.0, 0.03}) {
+      Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model("spoke", map), vehicle::Placement{0, 0, 0.0, nudge});
+      vehicle::TractorControls neutral;
+      neutral.drive.parking_brake = nudge == 0.0;
+      for (int i = 0; i < 200; ++i) rig.tractor->step(neutral);
+      const long news = g_news.load(), ode = g_ode_allocs.load();
+      for (int i = 200; i < 2200; ++i) rig.tractor->step(neutral);
+      const char* what = map == vehicle::TyreMapMode::off ? "spoke direct" : "spoke mapped";
+      EXPECT_EQ(g_news.load() - news, 0) << what << ", nudge " << nudge << ": operator new calls in 2000 steps";
+      EXPECT_EQ(g_ode_allocs.load() - ode, 0) << what << ", nudge " << nudge << ": ODE allocations in 2000 steps";
+    }
+  }
+}
+
 // The front drive engaged part way (a tractor with front_drive_available): the same two properties.
 TEST(Allocation, FrontDriveEngagedMidRunAllocatesNothingAndRepeatsBitForBit) {
   vehicle::TractorSpec spec = spec_with_model("extended", vehicle::TyreMapMode::automatic);
