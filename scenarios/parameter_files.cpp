@@ -16,7 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kQuarterTurn = std::numbers::pi / 2.0;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 tyre::ShearLaw read_shear_law(MapReader& r) {
   return r.choice("shear_law", {"exponential", "bilinear"}, "exponential") == "bilinear" ? tyre::ShearLaw::bilinear
@@ -165,7 +164,8 @@ tyre::TyreSpec read_tyre(MapReader& r) {
   t.spoke.lateral_softening = s.quantity("lateral_softening", dim::none, t.spoke.lateral_softening, Rule::non_negative());
   t.spoke.lateral_softening_exponent =
       s.quantity("lateral_softening_exponent", dim::none, t.spoke.lateral_softening_exponent, Rule::positive());
-  t.spoke.spacing_rad = s.quantity("spacing", dim::angle, t.spoke.spacing_rad, Rule::between(0.0, 10.0 * kDeg, false, true));
+  t.spoke.spacing_rad = s.quantity("spacing", dim::angle, t.spoke.spacing_rad, 
+                                   Rule::between(tyre::SpokeStiffness::min_spacing_rad, tyre::SpokeStiffness::max_spacing_rad));
   s.finish();
 
   MapReader models = r.section("models");

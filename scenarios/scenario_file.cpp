@@ -7,6 +7,7 @@
 #include "scenarios/course.h"
 #include "scenarios/parameter_files.h"
 #include "scenarios/tractor_file.h"
+#include "sim/terrain.h"
 
 namespace offroad::scenarios {
 
@@ -57,9 +58,15 @@ void read_terrain(MapReader r, TerrainSpec& t, const std::string& folder) {
   t.slope_rad = r.quantity("slope", dim::angle, 0.0, Rule::between(0.0, 60.0 * kDeg));
   t.uphill_azimuth_rad = r.quantity("uphill_azimuth", dim::angle, t.uphill_azimuth_rad, Rule::any());
   if (t.shape == TerrainSpec::Shape::heightfield) {
-    t.heightfield_file = r.required_text("file");
+    const std::string file = r.required_text("file");
+    t.heightfield_file = file;
     if (!t.heightfield_file.empty() && t.heightfield_file.front() != '/')
       t.heightfield_file = (std::filesystem::path(folder) / t.heightfield_file).string();
+    try {
+      sim::check_heightfield_file(t.heightfield_file);  // its size, from the PNG header, before any decoding
+    } catch (const std::runtime_error& e) {
+      r.fail("file", file, e.what());
+    }
     t.heightfield_spacing_m = r.quantity("spacing", dim::length, 1.0, Rule::positive());
     t.heightfield_z_min_m = r.quantity("z_min", dim::length, 0.0, Rule::any());
     t.heightfield_z_max_m = r.quantity("z_max", dim::length, 1.0, Rule::any());

@@ -26,9 +26,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A grid of more cases than this is a typing mistake rather than a study (and would overflow
-// nothing, but would run for years).
-constexpr std::size_t kMaxCases = 1000000;
+// A grid of more cases than this is a typing mistake rather than a study: `check` loads every case
+// before anything runs. Computed from the list lengths before any case is expanded.
+constexpr std::size_t kMaxCases = 100000;
 
 std::string position(const std::string& file, const YAML::Node& node) {
   const YAML::Mark m = node.Mark();
@@ -44,7 +44,7 @@ std::string show(const YAML::Node& node) {
 }
 
 [[noreturn]] void fail_at(const std::string& where, const std::string& key, const std::string& value, const std::string& rule) {
-  throw InputError(where + ": error: " + key + " = '" + value + "': " + rule);
+  throw InputError(where + ": error: " + echo(key) + " = '" + echo(value) + "': " + rule);
 }
 
 std::string joined(const std::vector<std::string>& items, const std::string& separator = ", ") {
@@ -102,7 +102,9 @@ std::string csv_line(const std::vector<std::string>& fields) {
 
 struct CsvRecord {
   std::vector<std::string> fields;
-  int line = 0;  // where the record starts, 1-based
+  std::vector<int> columns;  // where each field starts in its line, 1-based
+  int line = 0;              // where the record starts, 1-based
+  bool ended = true;         // a line end follows the record (the writer ends every row with one)
 };
 
 std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& path) {
@@ -112,8 +114,11 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& pat
   bool quoted = false, field_started = false;
   int line = 1;
   rec.line = 1;
+  int column = 1;  // of the field being read
+  std::size_t line_start = 0;
   auto end_field = [&] {
     rec.fields.push_back(std::move(field));
+    rec.columns.push_back(column);
     field.clear();
     field_started = false;
   };
@@ -137,12 +142,15 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& pat
       quoted = field_started = true;
     } else if (c == ',') {
       end_field();
+      column = static_cast<int>(i - line_start) + 2;
     } else if (c == '\n' || c == '\r') {
       if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
       end_field();
       records.push_back(std::move(rec));
       rec = CsvRecord{};
       rec.line = ++line;
+      column = 1;
+      line_start = i + 1;
     } else {
       field += c;
       field_started = true;
@@ -151,6 +159,7 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& pat
   if (quoted) throw InputError(path + ":" + std::to_string(line) + ": error: a quoted field is not closed");
   if (field_started || !rec.fields.empty()) {
     end_field();
+    rec.ended = false;
     records.push_back(std::move(rec));
   }
   return records;
@@ -298,10 +307,11 @@ Study load_study(const std::string& path) {
       fail_at(position(path, kv.first), name, show(list), "given twice (in grid, or in grid and set)");
     StudyParameter p;
     p.key = key;
+    std::set<std::string> seen;  // a set, not a scan of the values: lists may hold kMaxListItems
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string where = position(path, list[i]);
       const std::string value = scalar_of(list[i], where, name + "[" + std::to_string(i) + "]");
-      if (std::find(p.values.begin(), p.values.end(), value) != p.values.end())
+      if (!seen.insert(value).second)
         fail_at(where, name + "[" + std::to_string(i) + "]", value, "given twice in this list");
       p.values.push_back(value);
       p.where.push_back(where);
@@ -312,7 +322,7 @@ Study load_study(const std::string& path) {
   std::size_t cases = 1;
   for (const StudyParameter& p : st.grid) {
     cases *= p.values.size();
-    if (cases > kMaxCases) r.fail("grid", std::to_string(st.grid.size()) + " keys", "more than 1000000 cases");
+    if (cases > kMaxCases) r.fail("grid", std::to_string(st.grid.size()) + " keys", "more than " + std::to_string(kMaxCases) + " cases");
   }
 
   if (r.has("metrics")) {
@@ -512,6 +522,35 @@ std::string results_csv(const Study& st, const std::vector<ResultRow>& rows) {
   return text;
 }
 
+namespace {
+
+// Every cell past the grid values of a shard's row: the stop reason is one a run gives, each metric
+// is empty or a number as results_csv writes it, and the row ends with a line end (a shard cut
+// inside its last number would otherwise pass as a shorter number).
+void check_result_cells(const Study& st, const std::string& path, const CsvRecord& rec) {
+  const std::size_t keys = st.grid.size();
+  auto at = [&](std::size_t i) { return path + ":" + std::to_string(rec.line) + ":" + std::to_string(rec.columns[i]); };
+  static const std::vector<std::string> reasons = {"end of time", "stall",    "rollover",         "off course",
+                                                   "cone hit",    "interrupted", "numerical trouble"};
+  if (!rec.ended)
+    fail_at(at(rec.fields.size() - 1), st.metrics.empty() ? "stop_reason" : st.metrics.back(),
+            rec.fields.back(), "the file ends inside its last row (no line end): the shard is cut; run it again");
+  const std::string& reason = rec.fields[1 + keys];
+  if (std::find(reasons.begin(), reasons.end(), reason) == reasons.end())
+    fail_at(at(1 + keys), "stop_reason", reason, "must be a stop reason of a run (" + joined(reasons) + ")");
+  for (std::size_t m = 0; m < st.metrics.size(); ++m) {
+    const std::size_t i = 2 + keys + m;
+    const std::string& cell = rec.fields[i];
+    if (cell.empty()) continue;
+    double v = 0.0;
+    const auto parsed = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+    if (parsed.ec != std::errc() || parsed.ptr != cell.data() + cell.size() || number_text(v) != cell)
+      fail_at(at(i), st.metrics[m], cell, "must be empty or a number as offroad sweep writes it");
+  }
+}
+
+}  // namespace
+
 std::vector<ReadRow> read_results_csv(const Study& st, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": error: cannot open file");
@@ -555,6 +594,7 @@ std::vector<ReadRow> read_results_csv(const Study& st, const std::string& path) 
                     "' (" + st.grid[k].key + " = '" + expected[k] + "'); were the cases run from another study file?");
     read.row.stop_reason = rec.fields[1 + keys];
     read.row.metrics.assign(rec.fields.begin() + 2 + static_cast<std::ptrdiff_t>(keys), rec.fields.end());
+    check_result_cells(st, path, rec);
     rows.push_back(std::move(read));
   }
   return rows;

@@ -25,7 +25,7 @@ void check_each(const std::string& option, const std::string& text, const std::v
                 const Dimension& d) {
   for (double v : values)
     if (!rule.holds(v))
-      throw InputError("offroad: error: " + option + " = '" + text + "': " + format_for_humans(v, d) + " " +
+      throw InputError("offroad: error: " + option + " = '" + echo(text) + "': " + format_for_humans(v, d) + " " +
                        rule.text(d) + (d == dim::angle ? " (a bare number is in radians; write 'deg' for degrees)" : ""));
 }
 
@@ -70,6 +70,12 @@ int run_tyre_command(const TyreCommandOptions& o) {
                      std::to_string(loads.size()) + ", " + std::to_string(slips.size()) + ", " +
                      std::to_string(alphas.size()) + ")");
 
+  // s = -1 is a locked wheel (eq. 4.9): the soil displacement j along the patch grows without bound
+  // there, so a profile has no finite j to write. The table's forces stay defined and keep it.
+  if (o.profile && !o.static_tyre && slips.front() <= -1.0)
+    throw InputError("offroad: error: --slip = '" + echo(o.slips) +
+                     "': with --profile must be in (-1, 1]; at s = -1 (a locked wheel, eq. 4.9) the soil displacement "
+                     "j along the patch is unbounded");
   const auto model = info->make(spec, soil);
   if (o.profile) {
     const tyre::OperatingPoint op{slips.front(), alphas.front(), loads.front(), speeds.front()};

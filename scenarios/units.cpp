@@ -34,6 +34,7 @@ constexpr std::array kUnits = {
     UnitSymbol{"lb", 0.45359237, dim::mass},
     UnitSymbol{"s", 1.0, dim::time},
     UnitSymbol{"ms", 1e-3, dim::time},
+    UnitSymbol{"us", 1e-6, dim::time},  // microseconds, ASCII for µs
     UnitSymbol{"min", 60.0, dim::time},
     UnitSymbol{"h", 3600.0, dim::time},
     UnitSymbol{"N", 1.0, dim::force},
@@ -104,8 +105,8 @@ Quantity parse_unit(std::string_view text, std::string_view whole) {
     for (const UnitSymbol& u : kUnits)
       if (u.symbol == symbol) unit = &u;
     if (unit == nullptr) {
-      throw UnitError(symbol.empty() ? "malformed unit in '" + std::string(whole) + "'"
-                                     : "unknown unit '" + std::string(symbol) + "'");
+      throw UnitError(symbol.empty() ? "malformed unit in '" + echo(whole) + "'"
+                                     : "unknown unit '" + echo(symbol) + "'");
     }
     double exponent = 1.0;
     if (i < text.size() && text[i] == '^') {
@@ -114,10 +115,10 @@ Quantity parse_unit(std::string_view text, std::string_view whole) {
       if (paren) ++i;
       std::size_t used = 0;
       if (!parse_double(text.substr(i), exponent, used))
-        throw UnitError("malformed exponent in '" + std::string(whole) + "'");
+        throw UnitError("malformed exponent in '" + echo(whole) + "'");
       i += used;
       if (paren) {
-        if (i >= text.size() || text[i] != ')') throw UnitError("missing ')' in '" + std::string(whole) + "'");
+        if (i >= text.size() || text[i] != ')') throw UnitError("missing ')' in '" + echo(whole) + "'");
         ++i;
       }
     }
@@ -127,7 +128,7 @@ Quantity parse_unit(std::string_view text, std::string_view whole) {
     if (i == text.size()) break;
     if (text[i] == '*') sign = 1.0;
     else if (text[i] == '/') sign = -1.0;
-    else throw UnitError("malformed unit in '" + std::string(whole) + "'");
+    else throw UnitError("malformed unit in '" + echo(whole) + "'");
     ++i;
     while (i < text.size() && text[i] == ' ') ++i;
   }
@@ -135,6 +136,14 @@ Quantity parse_unit(std::string_view text, std::string_view whole) {
 }
 
 }  // namespace
+
+std::string echo(std::string_view value) {
+  if (value.size() <= kMaxEchoChars) return std::string(value);
+  std::size_t cut = kMaxEchoChars - 3;
+  // Never cut inside a UTF-8 sequence: back up to the start of the character.
+  while (cut > 0 && (static_cast<unsigned char>(value[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(value.substr(0, cut)) + "...";
+}
 
 Quantity parse_quantity(std::string_view text) {
   const std::string_view s = trim(text);
@@ -149,8 +158,14 @@ Quantity parse_quantity(std::string_view text) {
   const std::string unit_text = rest.front() == '/' ? "1" + std::string(rest) : std::string(rest);
   Quantity unit = parse_unit(unit_text, s);
   unit.unit_factor = unit.value;
-  unit.value *= number;
+  unit.value = to_si(number, unit.unit_factor);
   return unit;
+}
+
+double to_si(double number, double unit_factor) {
+  const double si = number * unit_factor;
+  if (!std::isfinite(si)) throw UnitError("out of range: beyond the largest number (1.8e308) in SI units");
+  return si;
 }
 
 double parse_si(std::string_view text, const Dimension& expected) {

@@ -47,6 +47,11 @@ struct Quantity {
   double unit_factor = 1.0;  // SI value of one of the unit written (1 when bare)
 };
 
+// A value as an error message shows it: at most kMaxEchoChars bytes, a longer one cut (never inside
+// a UTF-8 character) and ended with "...". Every message that quotes input goes through it.
+inline constexpr std::size_t kMaxEchoChars = 80;
+std::string echo(std::string_view value);
+
 class UnitError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -54,6 +59,10 @@ class UnitError : public std::runtime_error {
 
 // Parses a number with an optional unit. Throws UnitError ("not a number", "unknown unit 'kNN'").
 Quantity parse_quantity(std::string_view text);
+
+// `number` of a unit whose SI value is `unit_factor`, in SI. The one check that a value stays a
+// finite number after conversion ("1e308 MPa" does not): throws UnitError.
+double to_si(double number, double unit_factor);
 
 // The SI value of `text`, which must be bare or of dimension `expected`. Throws UnitError
 // ("unit 'm' is a length, expected a pressure (Pa)").

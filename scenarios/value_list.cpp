@@ -9,7 +9,7 @@ namespace offroad::scenarios {
 
 namespace {
 // Ranges longer than this are almost certainly a mistake in the step (e.g. a step in the wrong unit).
-constexpr double kMaxRangeValues = 100000;
+constexpr double kMaxRangeValues = static_cast<double>(kMaxListItems);
 
 std::vector<std::string_view> split(std::string_view text, char sep) {
   std::vector<std::string_view> parts;
@@ -25,11 +25,12 @@ std::vector<std::string_view> split(std::string_view text, char sep) {
 
 std::vector<double> parse_value_list(std::string_view option, std::string_view text, const Dimension& d) {
   auto fail = [&](const std::string& rule) -> std::vector<double> {
-    throw InputError("offroad: error: " + std::string(option) + " = '" + std::string(text) + "': " + rule);
+    throw InputError("offroad: error: " + std::string(option) + " = '" + echo(text) + "': " + rule);
   };
   const bool is_range = text.find(':') != std::string_view::npos;
   const std::vector<std::string_view> parts = split(text, is_range ? ':' : ',');
   if (is_range && parts.size() != 3) return fail("a range is start:stop:step");
+  if (parts.size() > kMaxListItems) return fail("more than " + std::to_string(kMaxListItems) + " values");
 
   std::vector<Quantity> q;
   double unit_factor = 1.0;  // SI value of one of the unit written somewhere in the list
@@ -47,7 +48,11 @@ std::vector<double> parse_value_list(std::string_view option, std::string_view t
     }
   }
   std::vector<double> values;
-  for (const Quantity& v : q) values.push_back(v.bare && have_unit ? v.value * unit_factor : v.value);
+  try {
+    for (const Quantity& v : q) values.push_back(v.bare && have_unit ? to_si(v.value, unit_factor) : v.value);
+  } catch (const UnitError& e) {
+    return fail(std::string(e.what()) + " (values with an optional unit of " + describe(d) + ")");
+  }
   if (!is_range) return values;
 
   const double start = values[0], stop = values[1], step = values[2];
@@ -55,7 +60,7 @@ std::vector<double> parse_value_list(std::string_view option, std::string_view t
   if (stop < start) return fail("stop must not be below start");
   // Count with a tolerance of 1e-9 steps so that 0:45:5 includes 45 despite rounding.
   const double count = std::floor((stop - start) / step + 1e-9) + 1.0;
-  if (count > kMaxRangeValues) return fail("more than 100000 values");
+  if (count > kMaxRangeValues) return fail("more than " + std::to_string(kMaxListItems) + " values");
   std::vector<double> out;
   for (int i = 0; i < static_cast<int>(count); ++i) out.push_back(start + i * step);
   return out;

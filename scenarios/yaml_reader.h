@@ -23,7 +23,16 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads and parses a YAML file. Throws InputError for a missing file or a syntax error.
+// Bounds on input, checked before anything of that size is allocated (docs/scenarios.md, "Limits").
+inline constexpr std::size_t kMaxInputFileBytes = 16u << 20;  // 16 MiB: the shipped files are below 10 kB
+inline constexpr std::size_t kMaxListItems = 100000;          // items of one YAML list or mapping
+inline constexpr std::size_t kMaxFileValues = 1000000;        // values (scalars, lists, mappings) of one file
+// The text of an input file: at most kMaxInputFileBytes, valid UTF-8. Throws InputError naming the
+// file (and for bad UTF-8 the line and column of the first bad byte).
+std::string read_input_file(const std::string& path);
+
+// Reads and parses a YAML file: one document, no key twice in a mapping, lists and the whole file
+// within the bounds above. Throws InputError for a missing file, a syntax error or any of these.
 YAML::Node load_yaml_file(const std::string& path);
 
 // A "--set PREFIX.KEY.SUBKEY=VALUE" override, split.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -26,10 +27,33 @@ void check_field(const Heightfield& f, const std::string& what) {
   for (double h : f.heights_m)
     if (!std::isfinite(h)) throw std::runtime_error(what + ": a height is not a finite number");
 }
+bool is_png_path(const std::string& path) { return path.size() > 4 && path.substr(path.size() - 4) == ".png"; }
 }  // namespace
+
+void check_heightfield_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error("no such file '" + path + "'");
+  if (is_png_path(path)) {
+    int w = 0, h = 0, channels = 0;
+    if (stbi_info(path.c_str(), &w, &h, &channels) == 0)
+      throw std::runtime_error(std::string("cannot read PNG: ") + stbi_failure_reason());
+    if (w > kMaxHeightfieldSide || h > kMaxHeightfieldSide)
+      throw std::runtime_error("a PNG of " + std::to_string(w) + " x " + std::to_string(h) + " pixels: at most " +
+                               std::to_string(kMaxHeightfieldSide) + " x " + std::to_string(kMaxHeightfieldSide));
+    return;
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec || bytes > kMaxHeightfieldCsvBytes)
+    throw std::runtime_error("a CSV file of more than " + std::to_string(kMaxHeightfieldCsvBytes >> 20) + " MiB");
+}
 
 Heightfield heightfield_from_png(const std::string& path, double spacing_m, double z_min_m, double z_max_m,
                                  Eigen::Vector2d origin_m) {
+  try {
+    check_heightfield_file(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
   int w = 0, h = 0, channels = 0;
   Heightfield f;
   f.spacing_m = spacing_m;
@@ -54,6 +78,11 @@ Heightfield heightfield_from_png(const std::string& path, double spacing_m, doub
 }
 
 Heightfield heightfield_from_csv(const std::string& path, double spacing_m, Eigen::Vector2d origin_m) {
+  try {
+    check_heightfield_file(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   Heightfield f;
@@ -77,6 +106,9 @@ Heightfield heightfield_from_csv(const std::string& path, double spacing_m, Eige
       }
       if (used == 0 || cell.find_first_not_of(" \t\r", used) != std::string::npos)
         throw std::runtime_error(path + ":" + std::to_string(line_no) + ": error: '" + cell + "' is not a height in metres");
+      if (count >= kMaxHeightfieldSide || f.rows >= kMaxHeightfieldSide)
+        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": error: more than " +
+                                 std::to_string(kMaxHeightfieldSide) + " heights in a row or rows in the grid");
       f.heights_m.push_back(v);
       ++count;
     }

@@ -4,6 +4,7 @@
 // held here and named by index; sim/soil_zones.h says which one lies where.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,15 @@ struct Heightfield {
 
   double at(int column, int row) const { return heights_m[static_cast<std::size_t>(row) * columns + column]; }
 };
+
+// Bounds of a heightfield file (docs/scenarios.md, "Limits"), checked before it is decoded.
+inline constexpr int kMaxHeightfieldSide = 4096;                  // points along x or y
+inline constexpr std::uintmax_t kMaxHeightfieldCsvBytes = 256u << 20;  // 256 MiB of CSV text
+
+// Checks a heightfield file without decoding it: a PNG's header gives its size, a CSV file's size
+// bounds its text. Throws std::runtime_error with the rule broken (no file name: the caller has the
+// file's place).
+void check_heightfield_file(const std::string& path);
 
 // A grayscale PNG (8 or 16 bit): black is z_min, white z_max. Throws std::runtime_error naming the file.
 Heightfield heightfield_from_png(const std::string& path, double spacing_m, double z_min_m, double z_max_m,

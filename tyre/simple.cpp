@@ -32,8 +32,9 @@ SimpleParams SimpleModel::params_from(const TyreSpec& spec, const Soil&) {
 SimpleModel::SimpleModel(Params params, Soil soil) : params_(params), soil_(std::move(soil)) {
   require(params_.radius_m > 0.0, "radius_m", params_.radius_m, "> 0");
   require(params_.contact_width_m > 0.0, "contact_width_m", params_.contact_width_m, "> 0");
-  require(params_.spacing_rad >= M_PI / 1000.0 && params_.spacing_rad <= 10.0 * kOneDegree, "spacing_rad",
-          params_.spacing_rad, "in [0.18 deg, 10 deg]");
+  require(params_.spacing_rad >= SpokeStiffness::min_spacing_rad &&
+              params_.spacing_rad <= SpokeStiffness::max_spacing_rad,
+          "spacing_rad", params_.spacing_rad, "in [0.18 deg, 10 deg]");
   require(params_.radial_stiffness_N_per_m > 0.0, "radial_stiffness_N_per_m", params_.radial_stiffness_N_per_m, "> 0");
   require(params_.circumferential_stiffness_N_per_m > 0.0, "circumferential_stiffness_N_per_m",
           params_.circumferential_stiffness_N_per_m, "> 0");

@@ -703,8 +703,8 @@ SpokeModel::SpokeModel(Params params, Soil soil) : params_(params), soil_(std::m
   require(k.lateral_N_per_m_per_rad > 0.0, "K5 lateral_N_per_m_per_rad", k.lateral_N_per_m_per_rad, "> 0");
   require(k.lateral_softening >= 0.0, "K6 lateral_softening", k.lateral_softening, ">= 0");
   require(k.lateral_softening_exponent > 0.0, "K7 lateral_softening_exponent", k.lateral_softening_exponent, "> 0");
-  require(k.spacing_rad >= M_PI / 1000.0 && k.spacing_rad <= 10.0 * M_PI / 180.0, "spacing_rad", k.spacing_rad,
-          "in [0.18 deg, 10 deg]");
+  require(k.spacing_rad >= SpokeStiffness::min_spacing_rad && k.spacing_rad <= SpokeStiffness::max_spacing_rad,
+          "spacing_rad", k.spacing_rad, "in [0.18 deg, 10 deg]");
   if (soil_.is_hard)
     require(soil_.friction_coefficient > 0.0, "soil friction_coefficient", soil_.friction_coefficient, "> 0 (hard)");
   tyre_.radius_m = params_.radius_m;

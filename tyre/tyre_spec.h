@@ -34,8 +34,13 @@ struct SpokeStiffness {
   double lateral_softening = 100.0;                     // K6, eq. 5.10 (with DR in metres); >= 0
   double lateral_softening_exponent = 1.95;             // K7, eq. 5.10; > 0
   // d theta between spokes: 1.5 deg, a numerical choice (the magnitudes are per radian), forces
-  // within 0.3 % of a 0.25 deg spacing (docs/models.md 10.6); in (0, 10 deg].
+  // within 0.3 % of a 0.25 deg spacing (docs/models.md 10.6); in [min_spacing_rad, max_spacing_rad].
   double spacing_rad = 0.026179938779914945;
+  // The one rule for the spacing, which the spoke models check and the tyre file's loader uses:
+  // 0.18 deg (pi/1000) keeps the spokes in contact below spoke_hard.h's kMaxSpokesInContact loop
+  // guard; above 10 deg a spoke stands for too much arc for the patch to be resolved.
+  static constexpr double min_spacing_rad = 3.141592653589793 / 1000.0;
+  static constexpr double max_spacing_rad = 10.0 * 3.141592653589793 / 180.0;
 };
 
 struct TyreSpec {

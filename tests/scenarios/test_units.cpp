@@ -70,3 +70,25 @@ TEST(Units, NotANumber) {
   EXPECT_THROW(parse_quantity(""), UnitError);
   EXPECT_THROW(parse_quantity("kN"), UnitError);
 }
+
+// The time step's range is written in microseconds and milliseconds (docs/scenarios.md).
+TEST(Units, MicrosecondsAndMilliseconds) {
+  EXPECT_NEAR(parse_si("10 us", dim::time), 1e-5, 1e-5 * kRel);
+  EXPECT_NEAR(parse_si("10 ms", dim::time), 1e-2, 1e-2 * kRel);
+}
+
+// One rule, in to_si: a value must stay finite after conversion, whether parse_quantity or a
+// value list applies the unit.
+TEST(Units, OverflowAfterConversionIsAnError) {
+  EXPECT_THROW(parse_si("1e308 MPa", dim::pressure), UnitError);
+  EXPECT_THROW(to_si(1e308, 1e3), UnitError);
+  EXPECT_DOUBLE_EQ(parse_si("1e300 MPa", dim::pressure), 1e306);
+}
+
+TEST(Units, EchoIsBounded) {
+  EXPECT_EQ(echo("short"), "short");
+  const std::string cut = echo(std::string(200, 'x'));
+  EXPECT_EQ(cut, std::string(77, 'x') + "...");
+  // Never inside a UTF-8 character: 76 ASCII bytes, then a two-byte character across byte 77.
+  EXPECT_EQ(echo(std::string(76, 'a') + "\xc3\xa9" + std::string(100, 'b')), std::string(76, 'a') + "...");
+}

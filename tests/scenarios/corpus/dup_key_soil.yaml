@@ -1,0 +1,5 @@
+kind: soil
+name: dup-key-soil
+surface: hard
+friction_coefficient: 0.8
+friction_coefficient: 0.9

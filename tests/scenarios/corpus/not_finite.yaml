@@ -1,0 +1,5 @@
+kind: scenario
+name: not_finite
+terrain:
+  soil: concrete-dry
+duration: .inf

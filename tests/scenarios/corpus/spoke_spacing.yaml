@@ -1,0 +1,11 @@
+kind: tyre
+name: spoke-spacing
+unloaded_radius: 0.42 m
+section_width: 0.19 m
+section_height: 0.19 m
+contact_width: 0.19 m
+contact_length: 0.36 m
+longitudinal_stiffness: 3.2 MN/m^3
+lateral_stiffness: 1.4 MN/m^3
+spoke:
+  spacing: 0.1 deg

@@ -1,0 +1,168 @@
+// The corpus of malformed inputs (tests/scenarios/corpus/): every file and option there is a bad
+// input, and `offroad check` and `offroad run` (or the command it belongs to) must answer it with
+// exit status 2, exactly one line, and nothing written. Inputs too large to commit (a 16 MiB file,
+// a list of 100 001 items, a mapping of 100 001 keys) are written here, into a scratch folder.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "command.h"
+
+namespace fs = std::filesystem;
+using offroad::testing::run_offroad;
+using offroad::testing::scratch_dir;
+using offroad::testing::write_text;
+
+namespace {
+
+const std::string kCorpus = std::string(OFFROAD_SOURCE_DIR) + "/tests/scenarios/corpus/";
+
+struct Case {
+  std::string args;     // after the binary; FILE is replaced by the corpus file's path, OUT by the out folder
+  std::string file;     // the corpus file (or "" for options alone)
+  std::string message;  // the one line; FILE is the corpus file's path
+};
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  return text;
+}
+
+// Runs one case and checks status, message and that the out folder was not made.
+void expect_bad_input(const Case& c, const fs::path& dir) {
+  const fs::path out = dir / "out";
+  const std::string file = c.file.empty() ? "" : kCorpus + c.file;
+  const std::string args = replaced(replaced(c.args, "FILE", "'" + file + "'"), "OUT", "'" + out.string() + "'");
+  const auto r = run_offroad(args, dir);
+  EXPECT_EQ(r.exit_code, 2) << args;
+  EXPECT_EQ(r.err, replaced(c.message, "FILE", file) + "\n") << args;
+  EXPECT_EQ(r.out, "") << args;
+  EXPECT_FALSE(fs::exists(out)) << args;
+}
+
+// A file the scenario commands read: `check` and `run` give the same line.
+void expect_check_and_run(const std::string& file, const std::string& message, const fs::path& dir) {
+  expect_bad_input({"check FILE", file, message}, dir);
+  expect_bad_input({"run FILE --out OUT --quiet --no-plots", file, message}, dir);
+}
+
+}  // namespace
+
+TEST(Corpus, DuplicateKeysInEveryKindOfFile) {
+  const fs::path dir = scratch_dir("corpus-dup");
+  const std::string twice = "given twice in one mapping (first at line ";
+  expect_check_and_run("dup_key_scenario.yaml", "FILE:6:1: error: duration = '3 s': " + twice + "5)", dir);
+  expect_check_and_run("dup_key_zone.yaml",
+                       "FILE:6:38: error: terrain.zones[0].soil = 'grenville-loam-24': " + twice + "6)", dir);
+  expect_bad_input({"check FILE", "dup_key_soil.yaml", "FILE:5:1: error: friction_coefficient = '0.9': " + twice + "4)"}, dir);
+  expect_bad_input({"check FILE", "dup_key_tyre.yaml", "FILE:12:3: error: spoke.spacing = '2 deg': " + twice + "11)"}, dir);
+  expect_bad_input({"check FILE", "dup_key_tractor.yaml", "FILE:4:1: error: mass = '3500 kg': " + twice + "3)"}, dir);
+  expect_bad_input({"check FILE", "dup_key_study.yaml", "FILE:3:1: error: name = 'dup_key_study_again': " + twice + "2)"}, dir);
+  expect_bad_input({"sweep FILE --out OUT --quiet", "dup_key_study.yaml",
+                    "FILE:3:1: error: name = 'dup_key_study_again': " + twice + "2)"}, dir);
+  expect_bad_input({"check FILE", "dup_key_grid.yaml", "FILE:6:3: error: grid.duration = '(a list)': " + twice + "5)"}, dir);
+  // A parameter file named by a scenario is read by the same reader, by run as by check.
+  expect_bad_input({"run " + std::string(OFFROAD_SOURCE_DIR) + "/scenarios/step_steer.yaml --set terrain.soil=FILE --out OUT --quiet --no-plots",
+                    "dup_key_soil.yaml", "FILE:5:1: error: friction_coefficient = '0.9': " + twice + "4)"}, dir);
+  expect_bad_input({"tyre --tyre FILE --out OUT", "dup_key_tyre.yaml",
+                    "FILE:12:3: error: spoke.spacing = '2 deg': " + twice + "11)"}, dir);
+}
+
+TEST(Corpus, OneDocumentOfUtf8Text) {
+  const fs::path dir = scratch_dir("corpus-doc");
+  expect_check_and_run("two_documents.yaml", "FILE:6:1: error: a second YAML document: an input file holds one document", dir);
+  expect_check_and_run("invalid_utf8.yaml", "FILE:3:19: error: invalid UTF-8 (byte 0xDF): input files must be UTF-8 text", dir);
+}
+
+TEST(Corpus, ValuesThatAreNotFiniteInSi) {
+  const fs::path dir = scratch_dir("corpus-finite");
+  const std::string beyond = "out of range: beyond the largest number (1.8e308) in SI units";
+  expect_bad_input({"check FILE", "overflow_soil.yaml",
+                    "FILE:3:11: error: cohesion = '1e308 MPa': " + beyond + " (a number with an optional unit of a pressure (Pa))"}, dir);
+  expect_check_and_run("overflow_scenario.yaml",
+                       "FILE:7:17: error: inputs.drawbar_pull = '1e308 MN': " + beyond +
+                           " (a number with an optional unit of a force (N))", dir);
+  expect_check_and_run("not_finite.yaml",
+                       "FILE:5:11: error: duration = '.inf': not a number (a number with an optional unit of a time (s))", dir);
+  expect_bad_input({"tyre --load 1e308kN --out OUT", "",
+                    "offroad: error: --load = '1e308kN': " + beyond + " (values with an optional unit of a force (N))"}, dir);
+  expect_bad_input({"tyre --load 1e308,1kN --out OUT", "",
+                    "offroad: error: --load = '1e308,1kN': " + beyond + " (values with an optional unit of a force (N))"}, dir);
+}
+
+TEST(Corpus, TheLoaderHoldsTheModelsRules) {
+  const fs::path dir = scratch_dir("corpus-rules");
+  expect_bad_input({"check FILE", "spoke_spacing.yaml", "FILE:11:12: error: spoke.spacing = '0.1 deg': must be in [0.18 deg, 10 deg]"}, dir);
+  expect_bad_input({"tyre --model spoke --set \"tyre.spoke.spacing=0.1 deg\" --out OUT", "",
+                    "--set tyre.spoke.spacing: error: spoke.spacing = '0.1 deg': must be in [0.18 deg, 10 deg]"}, dir);
+  // us is a unit now: 5 us is read, and refused by the time step's rule, not as an unknown unit.
+  expect_check_and_run("time_step_us.yaml", "FILE:6:12: error: time_step = '5 us': must be in [1e-05 s, 0.01 s]", dir);
+  expect_bad_input({"run " + std::string(OFFROAD_SOURCE_DIR) + "/scenarios/step_steer.yaml --fps 0 --out OUT --quiet --no-plots", "",
+                    "offroad: error: --fps = '0': must be in [1, 240]"}, dir);
+  expect_bad_input({"tyre --model spoke --profile --load 5kN --slip=-1 --alpha 0 --out OUT", "",
+                    "offroad: error: --slip = '-1': with --profile must be in (-1, 1]; at s = -1 (a locked wheel, eq. 4.9) "
+                    "the soil displacement j along the patch is unbounded"}, dir);
+}
+
+TEST(Corpus, BoundsAreCheckedBeforeAllocation) {
+  const fs::path dir = scratch_dir("corpus-bounds");
+  expect_check_and_run("heightfield_huge.yaml",
+                       "FILE:5:9: error: terrain.file = 'huge.png': a PNG of 20000 x 20000 pixels: at most 4096 x 4096", dir);
+  expect_bad_input({"check FILE", "study_too_big.yaml", "FILE:5:3: error: grid = '6 keys': more than 100000 cases"}, dir);
+  expect_check_and_run("long_value.yaml",
+                       "FILE:5:11: error: duration = '2 " + std::string(75, 's') + "...': unknown unit '" +
+                           std::string(77, 's') + "...' (a number with an optional unit of a time (s))", dir);
+
+  // Too large to commit: written here, next to a scenario head.
+  const fs::path generated = dir / "generated";
+  fs::create_directories(generated);
+  const std::string head = "kind: scenario\nname: big\nterrain:\n  soil: concrete-dry\nduration: 2 s\n";
+  const fs::path big = generated / "big.yaml";
+  write_text(big, head + "description: \"" + std::string(16u << 20, 'x') + "\"\n");
+  const fs::path long_list = generated / "long_list.yaml";
+  std::string items;
+  for (int i = 0; i <= 100000; ++i) items += i ? ", [0, 0]" : "[0, 0]";
+  write_text(long_list, head + "drivers:\n  path:\n    waypoints: [" + items + "]\n");
+  const fs::path long_map = generated / "long_map.yaml";
+  std::string keys;
+  for (int i = 0; i <= 100000; ++i) keys += (i ? ", k" : "k") + std::to_string(i) + ": 0";
+  write_text(long_map, head + "tractor_set: {" + keys + "}\n");
+  struct Generated { fs::path file; std::string message; };
+  const Generated cases[] = {
+      {big, "FILE: error: more than 16777216 bytes (16 MiB, the limit of an input file)"},
+      {long_list, "FILE:8:800017: error: drivers.path.waypoints = '(a list)': more than 100000 items (the limit of one list or mapping)"},
+      {long_map, "FILE:6:1088905: error: tractor_set = '(a mapping)': more than 100000 keys (the limit of one list or mapping)"},
+  };
+  for (const Generated& g : cases) {
+    const std::string message = replaced(g.message, "FILE", g.file.string());
+    for (const std::string command : {"check '" + g.file.string() + "'",
+                                      "run '" + g.file.string() + "' --out '" + (dir / "out").string() + "' --quiet"}) {
+      const auto r = run_offroad(command, dir);
+      EXPECT_EQ(r.exit_code, 2) << command;
+      EXPECT_EQ(r.err, message + "\n") << command;
+      EXPECT_FALSE(fs::exists(dir / "out")) << command;
+    }
+  }
+}
+
+TEST(Corpus, MergeChecksEveryCell) {
+  const fs::path dir = scratch_dir("corpus-merge");
+  const std::string study = kCorpus + "small_study.yaml";
+  struct MergeCase { std::string shard, message; };
+  const MergeCase cases[] = {
+      {"shard_cut.csv", "FILE:3:21: error: distance_m = '11.1': the file ends inside its last row (no line end): the shard is cut; run it again"},
+      {"shard_bad_cell.csv", "FILE:2:21: error: distance_m = 'abc': must be empty or a number as offroad sweep writes it"},
+      {"shard_bad_reason.csv",
+       "FILE:2:7: error: stop_reason = 'finished': must be a stop reason of a run (end of time, stall, rollover, off course, "
+       "cone hit, interrupted, numerical trouble)"},
+  };
+  for (const MergeCase& c : cases) {
+    const std::string shard = kCorpus + c.shard;
+    const auto r = run_offroad("merge '" + study + "' '" + shard + "' --out '" + (dir / "out").string() + "' --quiet", dir);
+    EXPECT_EQ(r.exit_code, 2) << c.shard;
+    EXPECT_EQ(r.err, replaced(c.message, "FILE", shard) + "\n") << c.shard;
+    EXPECT_FALSE(fs::exists(dir / "out")) << c.shard;
+  }
+}
