@@ -2,46 +2,30 @@
 
 #include "render/edge_filter.h"
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <stdexcept>
 
 namespace offroad::render {
 
-namespace {
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-}  // namespace
-
 void require_ffmpeg() {
-  if (std::system("ffmpeg -hide_banner -version > /dev/null 2>&1") != 0)
+  if (!program_runs({"ffmpeg", "-hide_banner", "-version"}))
     throw std::runtime_error("ffmpeg is not installed (Debian package ffmpeg)");
 }
 
 VideoSink::VideoSink(VideoSettings settings) : settings_(std::move(settings)) {
-  temporary_ = settings_.path + ".tmp-" + std::to_string(::getpid()) + ".mp4";
+  file_ = std::make_unique<TemporaryFile>(settings_.path, ".mp4");
+  file_->close_for_child();
   // Raw RGB frames in, H.264 out; yuv420p plays everywhere. "-movflags +faststart" would rewrite
   // the file at the end, which an interrupted run cannot wait for, so it is not used. ffmpeg
-  // ignores SIGINT here: a Ctrl-C goes to the whole process group, and the run itself closes the
-  // pipe so that ffmpeg finalises the frames so far.
-  const std::string cmd = "exec ffmpeg -hide_banner -loglevel error -nostdin -y -f rawvideo -pix_fmt rgb24 -s " +
-                          std::to_string(settings_.size.width) + "x" + std::to_string(settings_.size.height) +
-                          " -r " + std::to_string(settings_.fps) + " -i - -an -c:v libx264 -preset ultrafast -crf " +
-                          std::to_string(settings_.crf) + " -pix_fmt yuv420p " + shell_quote(temporary_);
-  // Block SIGINT in the child only: popen forks a shell that execs ffmpeg.
-  sigset_t block, old;
-  sigemptyset(&block);
-  sigaddset(&block, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &block, &old);
-  pipe_ = ::popen(cmd.c_str(), "w");
-  pthread_sigmask(SIG_SETMASK, &old, nullptr);
-  if (pipe_ == nullptr) throw std::runtime_error("cannot start ffmpeg");
+  // starts with SIGINT and SIGTERM blocked: a Ctrl-C goes to the whole process group, and the run
+  // itself closes the pipe so that ffmpeg finalises the frames so far.
+  ffmpeg_ = std::make_unique<ChildProcess>(
+      std::vector<std::string>{"ffmpeg", "-hide_banner", "-loglevel", "error", "-nostdin", "-y", "-f", "rawvideo",
+                               "-pix_fmt", "rgb24", "-s",
+                               std::to_string(settings_.size.width) + "x" + std::to_string(settings_.size.height), "-r",
+                               std::to_string(settings_.fps), "-i", "-", "-an", "-c:v", "libx264", "-preset", "ultrafast",
+                               "-crf", std::to_string(settings_.crf), "-pix_fmt", "yuv420p",
+                               "file:" + file_->path()},  // "file:": no protocol or option is read from the path
+      ChildOptions{"", true});
   thread_ = std::thread([this] { feed(); });
 }
 
@@ -59,7 +43,7 @@ void VideoSink::feed() {
       smooth_edges(encoding_.rgb, encoding_.width, encoding_.height, luma_, filtered_);
       out = &filtered_;
     }
-    const bool ok = std::fwrite(out->rgb.data(), 1, out->rgb.size(), pipe_) == out->rgb.size();
+    const bool ok = ffmpeg_->write_input(out->rgb.data(), out->rgb.size());
     lock.lock();
     if (!ok) {
       failed_ = true;
@@ -69,18 +53,24 @@ void VideoSink::feed() {
   }
 }
 
-VideoSink::~VideoSink() {
-  if (pipe_ != nullptr) {
-    try {
-      finish();
-    } catch (const std::exception&) {
-      // A destructor cannot report; finish() is the place to learn of a failure.
-    }
+void VideoSink::stop_feeding() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
   }
+  changed_.notify_all();
+  thread_.join();  // the waiting frame is written first
+}
+
+VideoSink::~VideoSink() {
+  // Not finished: the run failed. ffmpeg ends with its input; the temporary goes with file_.
+  stop_feeding();
+  ffmpeg_.reset();
 }
 
 void VideoSink::write(const Frame& frame) {
-  if (pipe_ == nullptr) throw std::runtime_error("video already finished");
+  if (!ffmpeg_) throw std::runtime_error("video already finished");
   if (frame.width != settings_.size.width || frame.height != settings_.size.height)
     throw std::runtime_error("frame size differs from the video's");
   std::unique_lock<std::mutex> lock(mutex_);
@@ -95,21 +85,16 @@ void VideoSink::write(const Frame& frame) {
 }
 
 void VideoSink::finish() {
-  if (pipe_ == nullptr) return;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    closing_ = true;
-  }
-  changed_.notify_all();
-  thread_.join();  // the waiting frame is written first
-  const int status = ::pclose(pipe_);
-  pipe_ = nullptr;
-  if (status != 0) {
-    std::remove(temporary_.c_str());
+  if (!ffmpeg_) return;
+  stop_feeding();
+  const bool ok = ffmpeg_->finish() && !failed_;
+  ffmpeg_.reset();
+  if (!ok) {
+    file_.reset();  // removes the temporary
     throw std::runtime_error("ffmpeg failed writing " + settings_.path);
   }
-  if (std::rename(temporary_.c_str(), settings_.path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + temporary_ + " to " + settings_.path);
+  file_->commit();
+  file_.reset();
 }
 
 }  // namespace offroad::render

@@ -1,16 +1,20 @@
-// MP4 video (H.264, yuv420p) made by piping raw frames into ffmpeg (Debian package ffmpeg). The file
-// is written under a temporary name and renamed when the video is finished; an interrupted run
-// still leaves a playable MP4 of the frames so far (ffmpeg finalises the file when its input ends).
+// MP4 video (H.264, yuv420p) made by piping raw frames into ffmpeg (Debian package ffmpeg), run with
+// an argument vector (render/child_process.h). The file is written under a temporary name and
+// renamed when the video is finished; an interrupted run still leaves a playable MP4 of the frames
+// so far (ffmpeg finalises the file when its input ends). A sink destroyed without finish() (the
+// run failed) removes its temporary: a video is whole or absent.
 #pragma once
 
 #include <condition_variable>
-#include <cstdio>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "render/child_process.h"
 #include "render/gl_context.h"
+#include "render/output_file.h"
 
 namespace offroad::render {
 
@@ -29,7 +33,7 @@ class VideoSink {
  public:
   // Starts ffmpeg. Throws std::runtime_error.
   explicit VideoSink(VideoSettings settings);
-  ~VideoSink();  // finishes the video if finish() was not called
+  ~VideoSink();  // without finish(): stops ffmpeg and removes the temporary
   VideoSink(const VideoSink&) = delete;
   VideoSink& operator=(const VideoSink&) = delete;
 
@@ -37,17 +41,19 @@ class VideoSink {
   // own thread, which filters it (when asked) and feeds ffmpeg while the caller draws the next one;
   // frames keep their order. Throws std::runtime_error if ffmpeg died.
   void write(const Frame& frame);
-  // Ends the stream, waits for ffmpeg and renames the file into place. Throws if ffmpeg failed.
+  // Ends the stream, waits for ffmpeg and renames the file into place. Throws std::runtime_error
+  // if ffmpeg failed (the temporary is then removed).
   void finish();
 
   int frames_written() const { return frames_; }
 
  private:
-  void feed();  // the sink's thread
+  void feed();          // the sink's thread
+  void stop_feeding();  // lets the sink's thread write what waits, and ends it
 
   VideoSettings settings_;
-  std::string temporary_;
-  FILE* pipe_ = nullptr;
+  std::unique_ptr<TemporaryFile> file_;
+  std::unique_ptr<ChildProcess> ffmpeg_;
   int frames_ = 0;
   // Hand-over between write() and feed(): one frame waiting, one being encoded.
   std::mutex mutex_;

@@ -6,6 +6,7 @@ add_library(offroad_scenarios STATIC
   tractor_file.cpp
   value_list.cpp
   output_file.cpp
+  interrupt.cpp
   gnuplot.cpp
   tyre_table.cpp
   tyre_plots.cpp

@@ -8,12 +8,17 @@ namespace offroad::scenarios {
 // Throws InputError when gnuplot cannot be run, so that a command can refuse before it works.
 void require_gnuplot(const std::string& option);
 
-// Runs `script`, in which the output file is written as the token @OUTPUT@, producing `png_path`
-// atomically. Throws std::runtime_error when gnuplot fails.
+// Runs gnuplot (an argument vector, no shell) on `script`, in which the output file is written as
+// the token @OUTPUT@, producing `png_path` whole or not at all. Throws std::runtime_error when
+// gnuplot fails or the PNG is incomplete (a full disk).
 void run_gnuplot(const std::string& script, const std::string& png_path);
 
 // A string quoted for a gnuplot script.
 std::string gnuplot_quote(const std::string& text);
+
+// A file name for a script, quoted and made absolute: gnuplot runs a name that starts with '<'
+// (plot) or '|' (set output) as a shell command, and an absolute name starts with '/'.
+std::string gnuplot_path(const std::string& path);
 
 // Free text (names, titles) quoted so that the enhanced-text terminals print it as written: an
 // underscore would otherwise start a subscript.

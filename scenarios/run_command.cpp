@@ -2,25 +2,16 @@
 
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
 #include "render/camera.h"
+#include "scenarios/interrupt.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_file.h"
 #include "scenarios/yaml_reader.h"
 
 namespace offroad::scenarios {
-
-namespace {
-
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
-
-}  // namespace
 
 int run_command(const RunCommandOptions& o) {
   std::vector<Override> overrides;
@@ -50,20 +41,14 @@ int run_command(const RunCommandOptions& o) {
       throw InputError("offroad: error: --camera = '" + o.camera + "': must be one of chase, side, top, fixed");
     ro.camera = o.camera;
   }
-  g_interrupted.store(false);
-  ro.interrupt = &g_interrupted;
-  struct sigaction action {};
-  action.sa_handler = on_interrupt;
-  sigemptyset(&action.sa_mask);
-  struct sigaction previous {};
-  sigaction(SIGINT, &action, &previous);
+  const InterruptGuard interrupt;
+  ro.interrupt = interrupt.flag();
   const RunSummary summary = run_scenario(scenario, ro);
-  sigaction(SIGINT, &previous, nullptr);
   if (!o.quiet) {
     std::printf("%s: %s at %.3f s; outputs in %s%s%s\n", scenario.name.c_str(), summary.stop_reason.c_str(),
                 summary.end_time_s, ro.out_dir.c_str(), o.video.empty() ? "" : ", video ", o.video.c_str());
   }
-  return summary.interrupted ? 130 : 0;
+  return summary.interrupted ? interrupt.exit_status() : 0;
 }
 
 }  // namespace offroad::scenarios

@@ -16,7 +16,7 @@ std::string header(const std::string& csv, const std::string& title, int width, 
   std::ostringstream s;
   s << "set terminal pngcairo size " << width << "," << height << " enhanced font 'Sans,10'\n"
     << "set output @OUTPUT@\nset datafile separator ','\nset grid\nset key top left box opaque\n"
-    << "file = " << gnuplot_quote(csv) << "\n"
+    << "file = " << gnuplot_path(csv) << "\n"
     << "set title " << gnuplot_text(title) << "\n";
   return s.str();
 }
@@ -38,6 +38,12 @@ std::string wheel_panel(const std::string& quantity, const std::string& label, d
 
 }  // namespace
 
+const std::vector<std::string>& run_plot_files() {
+  static const std::vector<std::string> files = {"trajectory.png", "time_histories.png", "wheel_slip.png",
+                                                 "wheel_forces.png"};
+  return files;
+}
+
 void draw_run_plots(const Scenario& sc, const std::string& csv, const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -56,7 +62,7 @@ void draw_run_plots(const Scenario& sc, const std::string& csv, const std::strin
     if (!sc.course.cones.empty())
       s << ", $CONES using 1:2 with points pt 9 ps 1.2 lc rgb 'orange' title 'cones'";
     s << "\n";
-    run_gnuplot(s.str(), (fs::path(dir) / "trajectory.png").string());
+    run_gnuplot(s.str(), (fs::path(dir) / run_plot_files()[0]).string());
   }
   {  // Time histories.
     std::ostringstream s;
@@ -75,7 +81,7 @@ void draw_run_plots(const Scenario& sc, const std::string& csv, const std::strin
       << "plot file using 'time_s':(-column('drawbar_N')/1000) with lines lw 2 title 'drawbar pull (kN)', "
          "file using 'time_s':'path_deviation_m' with lines lw 2 title 'path deviation (m)'\n"
       << "unset multiplot\n";
-    run_gnuplot(s.str(), (fs::path(dir) / "time_histories.png").string());
+    run_gnuplot(s.str(), (fs::path(dir) / run_plot_files()[1]).string());
   }
   {  // Per-wheel slip.
     std::ostringstream s;
@@ -83,7 +89,7 @@ void draw_run_plots(const Scenario& sc, const std::string& csv, const std::strin
       << "set xlabel 'time (s)'\nset title 'slip s (eq. 4.8 / 4.9)'\n"
       << wheel_panel("slip", "slip (-)", 1.0) << "set title 'slip angle'\n"
       << wheel_panel("slip_angle_rad", "slip angle (deg)", 57.29577951308232) << "unset multiplot\n";
-    run_gnuplot(s.str(), (fs::path(dir) / "wheel_slip.png").string());
+    run_gnuplot(s.str(), (fs::path(dir) / run_plot_files()[2]).string());
   }
   {  // Per-wheel forces.
     std::ostringstream s;
@@ -92,7 +98,7 @@ void draw_run_plots(const Scenario& sc, const std::string& csv, const std::strin
       << "set title 'longitudinal F_x'\n" << wheel_panel("Fx_N", "kN", 1e-3)
       << "set title 'lateral F_y'\n" << wheel_panel("Fy_N", "kN", 1e-3)
       << "set title 'vertical F_z'\n" << wheel_panel("Fz_N", "kN", 1e-3) << "unset multiplot\n";
-    run_gnuplot(s.str(), (fs::path(dir) / "wheel_forces.png").string());
+    run_gnuplot(s.str(), (fs::path(dir) / run_plot_files()[3]).string());
   }
 }
 

@@ -3,10 +3,14 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "scenarios/scenario.h"
 
 namespace offroad::scenarios {
+
+// The files draw_run_plots writes, in order.
+const std::vector<std::string>& run_plot_files();
 
 // Writes trajectory.png, time_histories.png, wheel_slip.png and wheel_forces.png into `plots_dir`.
 // Throws std::runtime_error when gnuplot fails.

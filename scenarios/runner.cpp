@@ -14,6 +14,7 @@
 
 #include "render/camera.h"
 #include "render/image_io.h"
+#include "render/output_file.h"
 #include "render/renderer.h"
 #include "render/video_sink.h"
 #include "scenarios/course.h"
@@ -117,10 +118,16 @@ struct Accumulator {
   int half_samples = 0;
 };
 
-void put(FILE* f, double v) {
+// Time-series cells, as "%.9g": the first of a row, and the others with their comma.
+void put_first(std::string& row, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  row += buf;
+}
+void put(std::string& row, double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, ",%.9g", v);
-  std::fputs(buf, f);
+  row += buf;
 }
 
 }  // namespace
@@ -140,11 +147,19 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
     throw InputError("offroad: error: inputs.front_drive: the tractor '" + t.tractor.name +
                      "' has no front drive (driveline.front_drive_available: false)");
   const bool write = !o.out_dir.empty();
+  const std::string csv_path = write ? (fs::path(o.out_dir) / "timeseries.csv").string() : "";
+  const std::string plots_dir = write ? (fs::path(o.out_dir) / "plots").string() : "";
+  // Every output path is checked before anything is created: a bad --video or --frames leaves
+  // no output folder behind.
   if (write) {
-    std::error_code ec;
-    fs::create_directories(o.out_dir, ec);
-    check_writable("--out", (fs::path(o.out_dir) / "timeseries.csv").string());
-    if (o.plots) require_gnuplot("plots");
+    check_output_folder("--out", o.out_dir);
+    check_replaceable("--out", csv_path);
+    check_replaceable("--out", (fs::path(o.out_dir) / "summary.yaml").string());
+    if (o.plots) {
+      check_output_folder("--out", plots_dir);
+      for (const std::string& name : run_plot_files()) check_replaceable("--out", (fs::path(plots_dir) / name).string());
+      require_gnuplot("plots");
+    }
   }
   render::VideoSettings video;
   video.fps = o.fps > 0 ? o.fps : s.video.fps;
@@ -161,10 +176,15 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
     }
   }
   if (!o.frames_dir.empty()) {
+    check_output_folder("--frames", o.frames_dir);
     std::error_code ec;
-    fs::create_directories(o.frames_dir, ec);
-    check_writable("--frames", (fs::path(o.frames_dir) / "frame.png").string());
+    for (const fs::directory_entry& e : fs::directory_iterator(o.frames_dir, ec))
+      if (e.path().filename().string().rfind("frame_", 0) == 0) check_replaceable("--frames", e.path().string());
   }
+  // Folders this run makes go again if it fails before its outputs are whole (when still empty).
+  std::optional<OutputFolder> out_folder, frames_folder;
+  if (write) out_folder.emplace(o.out_dir);
+  if (!o.frames_dir.empty()) frames_folder.emplace(o.frames_dir);
 
   sim::WorldParams wp;
   wp.step_s = s.time_step_s;
@@ -191,17 +211,16 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
   RunSummary summary;
   summary.scenario = s.name;
 
-  // Outputs stream to temporary names, renamed when the run ends (also when it is cut short).
-  FILE* csv = nullptr;
-  std::string csv_tmp, csv_path;
+  // Outputs stream to temporary names, renamed when the run ends (also when it is cut short); a
+  // failure on the way removes them.
+  std::optional<render::TemporaryFile> csv;
+  std::string row;  // one time-series line, its capacity reused
   if (write) {
-    csv_path = (fs::path(o.out_dir) / "timeseries.csv").string();
-    csv_tmp = temporary_beside(csv_path);
-    csv = std::fopen(csv_tmp.c_str(), "w");
-    if (csv == nullptr) throw std::runtime_error("cannot write " + csv_path);
-    std::fputs(timeseries_header().c_str(), csv);
-    std::fputc('\n', csv);
+    csv.emplace(csv_path);
+    csv->write(timeseries_header());
+    csv->write("\n");
   }
+  long rows = 0;
 
   std::unique_ptr<render::Renderer> renderer;
   std::unique_ptr<render::VideoSink> sink;
@@ -488,22 +507,25 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
       acc.peak_lateral_acceleration = std::max(acc.peak_lateral_acceleration, std::abs(lateral_acceleration));
       last_row_t = now;
       last_row_velocity = v;
-      if (csv != nullptr) {
+      ++rows;
+      if (csv) {
         const Eigen::Vector3d p = tractor.position();
-        std::fprintf(csv, "%.9g", now);
+        row.clear();
+        put_first(row, now);
         for (double q : {p.x(), p.y(), p.z(), heading(), forward, lateral, yaw_rate, lateral_acceleration, roll, pitch,
                          tractor.steer_angle_rad(), tractor.driveline().state().engine_speed_radps, controls.drive.throttle,
                          static_cast<double>(controls.drive.gear), tractor.drawbar_force_N(), deviation})
-          put(csv, q);
+          put(row, q);
         for (int i = 0; i < 4; ++i) {
           const vehicle::WheelForces& f = tractor.wheel(i).forces();
           const bool contact = tractor.wheel(i).in_contact();
           for (double q : {f.slip, f.slip_angle_rad, contact ? f.force_tyre_frame.x() : 0.0,
                            contact ? f.force_tyre_frame.y() : 0.0, contact ? f.force_tyre_frame.z() : 0.0,
                            contact ? f.mz_Nm : 0.0, f.sinkage_m})
-            put(csv, q);
+            put(row, q);
         }
-        std::fputc('\n', csv);
+        row += '\n';
+        csv->write(row);
       }
     }
 
@@ -558,12 +580,17 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
             {"stalled", stalled ? 1.0 : 0.0}});
 
   if (sink) sink->finish();
-  if (csv != nullptr) {
-    std::fclose(csv);
-    commit_file(csv_tmp, csv_path);
+  if (csv) {
+    csv->commit();
     write_file_atomically((fs::path(o.out_dir) / "summary.yaml").string(), summary_yaml(summary));
-    if (o.plots) draw_run_plots(s, csv_path, (fs::path(o.out_dir) / "plots").string());
+    if (o.plots && rows < 2)
+      std::fprintf(stderr, "offroad: note: plots skipped: the run has %ld time-series row%s, a plot needs at least 2\n",
+                   rows, rows == 1 ? "" : "s");
+    else if (o.plots)
+      draw_run_plots(s, csv_path, plots_dir);
   }
+  if (out_folder) out_folder->keep();
+  if (frames_folder) frames_folder->keep();
   return summary;
 }
 

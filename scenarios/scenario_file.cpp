@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "scenarios/course.h"
+#include "scenarios/output_file.h"
 #include "scenarios/parameter_files.h"
 #include "scenarios/tractor_file.h"
 
@@ -182,6 +183,7 @@ bool parse_frame_size(std::string_view text, int& width, int& height) {
 Scenario read_scenario(MapReader& r, const std::string& folder) {
   Scenario s;
   s.name = r.required_text("name");
+  if (!is_file_name(s.name)) r.fail("name", s.name, std::string(kFileNameRule) + " (it names the output folder)");
   s.description = r.text("description", "");
   s.tractor = r.text("tractor", s.tractor);
   r.section("tractor_set");  // its keys go to the tractor file (load_scenario), checked there

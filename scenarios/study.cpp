@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "scenarios/gnuplot.h"
+#include "scenarios/output_file.h"
 #include "scenarios/parameter_files.h"
 #include "scenarios/scenario_file.h"
 #include "scenarios/tractor_file.h"
@@ -262,10 +263,7 @@ Study load_study(const std::string& path) {
   Study st;
   st.file = path;
   st.name = r.required_text("name");
-  if (st.name.empty() || st.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
-                             std::string::npos ||
-      st.name.front() == '.')
-    r.fail("name", st.name, "must be letters, digits, '.', '_' or '-', not starting with '.' (it names the plot file)");
+  if (!is_file_name(st.name)) r.fail("name", st.name, std::string(kFileNameRule) + " (it names the plot file)");
   st.description = r.text("description", "");
   const std::string scenario = r.required_text("scenario");
   const fs::path folder = fs::path(path).parent_path();

@@ -3,8 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -12,6 +10,7 @@
 #include <thread>
 
 #include "scenarios/gnuplot.h"
+#include "scenarios/interrupt.h"
 #include "scenarios/output_file.h"
 #include "scenarios/parameter_files.h"
 #include "scenarios/study.h"
@@ -22,10 +21,6 @@ namespace offroad::scenarios {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void on_study_interrupt(int) { g_interrupted.store(true); }
 
 std::string out_dir_of(const std::string& given, const Study& st) {
   return given.empty() ? (fs::path("out") / st.name).string() : given;
@@ -49,11 +44,11 @@ std::string stop_reason_counts(const std::vector<ResultRow>& rows) {
   return text;
 }
 
-// Creates the output folder and checks that the files can be written there, before any work.
+// Checks that the output folder can be made and the files written there, then makes it: before any work.
 void prepare_outputs(const std::string& dir, const std::vector<std::string>& files) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  for (const std::string& f : files) check_writable("--out", f);
+  check_output_folder("--out", dir);
+  for (const std::string& f : files) check_replaceable("--out", f);
+  OutputFolder(dir).keep();
 }
 
 }  // namespace
@@ -83,7 +78,6 @@ int sweep_command(const SweepCommandOptions& o) {
   std::mutex progress_mutex;
   RunCasesOptions ro;
   ro.jobs = jobs;
-  ro.interrupt = &g_interrupted;
   if (o.runs) ro.runs_dir = (fs::path(dir) / "runs").string();
   if (progress) {
     ro.on_done = [&](std::size_t done) {
@@ -92,25 +86,21 @@ int sweep_command(const SweepCommandOptions& o) {
       std::fflush(stderr);
     };
   }
-  g_interrupted.store(false);
-  struct sigaction action {};
-  action.sa_handler = on_study_interrupt;
-  sigemptyset(&action.sa_mask);
-  struct sigaction previous {};
-  sigaction(SIGINT, &action, &previous);
   std::vector<RunSummary> summaries;
-  try {
-    summaries = run_cases(scenarios, numbers, ro);
-  } catch (...) {
-    sigaction(SIGINT, &previous, nullptr);
+  {
+    const InterruptGuard interrupt;
+    ro.interrupt = interrupt.flag();
+    try {
+      summaries = run_cases(scenarios, numbers, ro);
+    } catch (...) {
+      if (progress) std::fputc('\n', stderr);
+      throw;
+    }
     if (progress) std::fputc('\n', stderr);
-    throw;
-  }
-  sigaction(SIGINT, &previous, nullptr);
-  if (progress) std::fputc('\n', stderr);
-  if (g_interrupted.load()) {
-    std::fprintf(stderr, "%s: interrupted; no results written\n", st.name.c_str());
-    return 130;
+    if (interrupt.interrupted()) {
+      std::fprintf(stderr, "%s: interrupted; no results written\n", st.name.c_str());
+      return interrupt.exit_status();
+    }
   }
 
   std::vector<ResultRow> rows;

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "scenarios/gnuplot.h"
 #include "scenarios/output_file.h"
@@ -27,6 +28,17 @@ void check_each(const std::string& option, const std::string& text, const std::v
     if (!rule.holds(v))
       throw InputError("offroad: error: " + option + " = '" + text + "': " + format_for_humans(v, d) + " " +
                        rule.text(d) + (d == dim::angle ? " (a bare number is in radians; write 'deg' for degrees)" : ""));
+}
+
+// The table to `out`, whole or not at all, or to standard output when `out` is empty; either
+// write is checked.
+void write_table(const std::string& out, const std::string& csv) {
+  if (!out.empty()) {
+    write_file_atomically(out, csv);
+    return;
+  }
+  std::cout << csv << std::flush;
+  if (!std::cout) throw std::runtime_error("cannot write the table to standard output");
 }
 
 }  // namespace
@@ -78,8 +90,7 @@ int run_tyre_command(const TyreCommandOptions& o) {
       throw InputError("offroad: error: --profile: model '" + o.model + "' has no per-spoke profile (spoke, simple do)");
     std::ostringstream csv;
     write_profile_csv(csv, profile->spokes);
-    if (o.out.empty()) std::cout << csv.str();
-    else write_file_atomically(o.out, csv.str());
+    write_table(o.out, csv.str());
     char condition[160];
     if (o.static_tyre) std::snprintf(condition, sizeof condition, "static tyre, W = %.4g kN", op.load_N / 1e3);
     else std::snprintf(condition, sizeof condition, "s = %.4g %%, alpha = %.4g deg, W = %.4g kN", op.slip * 100.0,
@@ -107,8 +118,7 @@ int run_tyre_command(const TyreCommandOptions& o) {
 
   std::ostringstream csv;
   write_tyre_csv(csv, info->name, rows);
-  if (o.out.empty()) std::cout << csv.str();
-  else write_file_atomically(o.out, csv.str());
+  write_table(o.out, csv.str());
   if (!o.plot.empty()) run_gnuplot(tyre_characteristics_script(rows, {std::string(info->name), spec.name, soil.name}), o.plot);
 
   if (failures > 0) {

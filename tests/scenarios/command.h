@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -42,6 +43,30 @@ inline CommandResult run_offroad(const std::string& args, const std::filesystem:
   r.out = read_text(out);
   r.err = read_text(err);
   return r;
+}
+
+// `text` as one word for the shell that run_offroad and run_shell use.
+inline std::string shell_word(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs `command` with bash; the exit status (-1 when killed by a signal).
+inline int run_shell(const std::string& command) {
+  const int status = std::system(("bash -c " + shell_word(command)).c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Every entry under `dir` (relative paths; symlinks not followed), except run_offroad's own
+// stdout.txt and stderr.txt: what a command left behind.
+inline std::set<std::string> entries_under(const std::filesystem::path& dir) {
+  std::set<std::string> found;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    const std::string rel = std::filesystem::relative(e.path(), dir).string();
+    if (rel != "stdout.txt" && rel != "stderr.txt") found.insert(rel);
+  }
+  return found;
 }
 
 inline void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }

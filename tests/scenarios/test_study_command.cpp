@@ -22,7 +22,7 @@ namespace {
 
 const std::string kScenario = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/stall_in_turn.yaml";
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const fs::path& p) { return offroad::testing::shell_word(p.string()); }
 
 // A study of six short cases on two soils: no pull (no stall), a pull that stalls the tractor
 // within seconds on the Table 4.1 loam but not on Lete sand, and one that stalls it on both.

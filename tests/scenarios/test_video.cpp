@@ -93,3 +93,20 @@ TEST(Video, AnInterruptedRunLeavesAPlayableVideo) {
   const std::string summary = read_text(dir / "o" / "summary.yaml");
   EXPECT_NE(summary.find("frames: " + std::to_string(frames) + "\n"), std::string::npos) << summary;
 }
+
+TEST(Video, AnFfmpegThatDiesIsAnErrorAndLeavesNothing) {
+  const fs::path dir = scratch_dir("video-ffmpeg-dies");
+  // An ffmpeg that answers -version, then reads 1000 bytes of the frames and exits 1.
+  fs::create_directories(dir / "bin");
+  write_text(dir / "bin" / "ffmpeg",
+             "#!/bin/sh\ncase \"$*\" in *-version*) exit 0;; esac\nhead -c 1000 > /dev/null\nexit 1\n");
+  fs::permissions(dir / "bin" / "ffmpeg", fs::perms::owner_all);
+  const fs::path video = dir / "v.mp4";
+  const std::string cmd = "PATH=" + offroad::testing::shell_word((dir / "bin").string()) + ":$PATH " + OFFROAD_BINARY +
+                          " run '" + shipped("step_steer") + "' --set duration=2s --video '" + video.string() +
+                          "' --size 64x64 --no-plots --quiet --out '" + (dir / "o").string() + "' 2> '" +
+                          (dir / "err.txt").string() + "'";
+  EXPECT_EQ(offroad::testing::run_shell(cmd), 1);  // not 141 (SIGPIPE)
+  EXPECT_EQ(read_text(dir / "err.txt"), "offroad: error: ffmpeg stopped taking frames for " + video.string() + "\n");
+  EXPECT_EQ(offroad::testing::entries_under(dir), (std::set<std::string>{"bin", "bin/ffmpeg", "err.txt"}));
+}
