@@ -20,19 +20,15 @@ constexpr const char* kImageFolder = "validation";  // beside validation.md
 
 int validate_command(const ValidateCommandOptions& o) {
   const std::string& dir = o.out_dir;
-  std::error_code ec;
   if (dir.empty()) throw InputError("offroad: error: --out = '': must name a folder");
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw InputError("offroad: error: --out = '" + dir + "': exists and is not a folder");
-  require_gnuplot("validate");
   const fs::path images = fs::path(dir) / kImageFolder;
-  fs::create_directories(images, ec);
-  if (ec || !fs::is_directory(images))
-    throw InputError("offroad: error: --out = '" + dir + "': cannot create folder '" + images.string() + "'" +
-                     (ec ? ": " + ec.message() : ""));
   const std::string report = (fs::path(dir) / "validation.md").string();
-  check_writable("--out", report);
-  check_writable("--out", (images / "x.png").string());
+  // Every path checked before a folder is made.
+  check_output_folder("--out", dir);
+  check_output_folder("--out", images.string());
+  check_replaceable("--out", report);
+  require_gnuplot("validate");
+  OutputFolder folder(images.string());
 
   const std::vector<ClaimResult> results = run_validation_claims();
   int passed = 0;
@@ -42,6 +38,7 @@ int validate_command(const ValidateCommandOptions& o) {
       run_gnuplot(claim_plot_script(r), (images / (std::string(r.claim->id) + ".png")).string());
   }
   write_file_atomically(report, validation_markdown(results, kImageFolder));
+  folder.keep();
   std::printf("offroad validate: %zu claims, %d pass, %zu fail; report %s\n", results.size(), passed,
               results.size() - static_cast<std::size_t>(passed), report.c_str());
   return 0;

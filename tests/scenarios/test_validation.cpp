@@ -215,7 +215,7 @@ TEST(ValidateCommand, OutThatIsAFileIsBadInput) {
   offroad::testing::write_text(file, "not a folder\n");
   const auto r = run_offroad("validate --out '" + file.string() + "'", dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "offroad: error: --out = '" + file.string() + "': exists and is not a folder\n");
+  EXPECT_EQ(r.err, "offroad: error: --out = '" + file.string() + "': exists and is not a folder (a file)\n");
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(read_text(file), "not a folder\n");
 }
@@ -228,6 +228,7 @@ TEST(ValidateCommand, OutBelowAFileIsBadInputAndNothingIsWritten) {
   const auto r = run_offroad("validate --out '" + out.string() + "'", dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("offroad: error: --out = '" + out.string() + "': cannot create folder", 0), 0u) << r.err;
+  EXPECT_EQ(r.err, "offroad: error: --out = '" + out.string() + "': '" + file.string() + "' is not a folder\n");
   EXPECT_EQ(r.out, "");
+  EXPECT_EQ(offroad::testing::entries_under(dir), std::set<std::string>{"a-file"});
 }
