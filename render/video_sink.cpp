@@ -84,17 +84,22 @@ void VideoSink::write(const Frame& frame) {
   ++frames_;
 }
 
-void VideoSink::finish() {
-  if (!ffmpeg_) return;
+bool VideoSink::finish() {
+  if (!ffmpeg_) return false;
   stop_feeding();
   const bool ok = ffmpeg_->finish() && !failed_;
   ffmpeg_.reset();
-  if (!ok) {
+  if (frames_ == 0) {
     file_.reset();  // removes the temporary
+    return false;
+  }
+  if (!ok) {
+    file_.reset();
     throw std::runtime_error("ffmpeg failed writing " + settings_.path);
   }
   file_->commit();
   file_.reset();
+  return true;
 }
 
 }  // namespace offroad::render

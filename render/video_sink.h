@@ -41,9 +41,10 @@ class VideoSink {
   // own thread, which filters it (when asked) and feeds ffmpeg while the caller draws the next one;
   // frames keep their order. Throws std::runtime_error if ffmpeg died.
   void write(const Frame& frame);
-  // Ends the stream, waits for ffmpeg and renames the file into place. Throws std::runtime_error
-  // if ffmpeg failed (the temporary is then removed).
-  void finish();
+  // Ends the stream, waits for ffmpeg and renames the file into place; returns true. With no frame
+  // written there is no video (an MP4 without a stream plays nowhere): the temporary is removed and
+  // it returns false. Throws std::runtime_error if ffmpeg failed (the temporary is then removed).
+  bool finish();
 
   int frames_written() const { return frames_; }
 

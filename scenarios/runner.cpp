@@ -579,7 +579,8 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
             {"second_half_rear_slip", acc.half_sum_rear_slip * half},
             {"stalled", stalled ? 1.0 : 0.0}});
 
-  if (sink) sink->finish();
+  if (sink && !sink->finish())
+    std::fprintf(stderr, "offroad: note: no video: the run ended before its first frame\n");
   if (csv) {
     csv->commit();
     write_file_atomically((fs::path(o.out_dir) / "summary.yaml").string(), summary_yaml(summary));
