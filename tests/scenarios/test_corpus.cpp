@@ -34,7 +34,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 void expect_bad_input(const Case& c, const fs::path& dir) {
   const fs::path out = dir / "out";
   const std::string file = c.file.empty() ? "" : kCorpus + c.file;
-  const std::string args = replaced(replaced(c.args, "FILE", "'" + file + "'"), "OUT", "'" + out.string() + "'");
+  const std::string args =
+      replaced(replaced(c.args, "FILE", offroad::testing::shell_word(file)), "OUT", offroad::testing::shell_word(out.string()));
   const auto r = run_offroad(args, dir);
   EXPECT_EQ(r.exit_code, 2) << args;
   EXPECT_EQ(r.err, replaced(c.message, "FILE", file) + "\n") << args;
@@ -140,7 +141,7 @@ TEST(Corpus, BoundsAreCheckedBeforeAllocation) {
   };
   for (const Generated& g : cases) {
     const std::string message = replaced(g.message, "FILE", g.file.string());
-    for (const std::string command : {"check '" + g.file.string() + "'",
+    for (const std::string& command : {"check '" + g.file.string() + "'",
                                       "run '" + g.file.string() + "' --out '" + (dir / "out").string() + "' --quiet"}) {
       const auto r = run_offroad(command, dir);
       EXPECT_EQ(r.exit_code, 2) << command;
