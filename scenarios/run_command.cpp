@@ -29,9 +29,9 @@ int run_command(const RunCommandOptions& o) {
   ro.progress = !o.quiet && ::isatty(STDERR_FILENO);
   ro.video_path = o.video;
   ro.frames_dir = o.frames;
-  if (o.fps != 0) {
-    if (o.fps < 1 || o.fps > 240) throw InputError("offroad: error: --fps = '" + std::to_string(o.fps) + "': must be in [1, 240]");
-    ro.fps = o.fps;
+  if (o.fps) {
+    if (*o.fps < 1 || *o.fps > 240) throw InputError("offroad: error: --fps = '" + std::to_string(*o.fps) + "': must be in [1, 240]");
+    ro.fps = *o.fps;
   }
   if (!o.size.empty() && !parse_frame_size(o.size, ro.width, ro.height))
     throw InputError("offroad: error: --size = '" + o.size + "': must be WIDTHxHEIGHT, even, from 16x16 to 7680x4320");

@@ -1,6 +1,7 @@
 // `offroad run FILE`: one scenario, with its outputs (and video) in a folder.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ struct RunCommandOptions {
   bool no_plots = false;
   std::string video;               // .mp4
   std::string frames;              // folder of PNG frames
-  int fps = 0;
+  std::optional<int> fps;  // empty: the scenario's
   std::string size;                // WIDTHxHEIGHT
   std::string camera;
 };

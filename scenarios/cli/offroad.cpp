@@ -108,9 +108,6 @@ int main(int argc, char** argv) {
   }
 
   try {
-    // run_command takes fps 0 for "not given"; a 0 that was given is refused here, by its rule.
-    if (*run && run->count("--fps") > 0 && run_options.fps == 0)
-      throw offroad::scenarios::InputError("offroad: error: --fps = '0': must be in [1, 240]");
     if (*tyre) return offroad::scenarios::run_tyre_command(tyre_options);
     if (*run) return offroad::scenarios::run_command(run_options);
     if (*sweep) return offroad::scenarios::sweep_command(sweep_options);
