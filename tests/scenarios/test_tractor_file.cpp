@@ -43,26 +43,19 @@ TEST(TractorFile, ShippedDefaultAgreesWithTheSpecDefaults) {
 
 TEST(TractorFile, UnknownKeysAndBadValuesAreOneLineErrors) {
   const std::string path = ::testing::TempDir() + "bad-tractor.yaml";
-  {
-    std::ofstream out(path);
-    out << "kind: tractor\nname: x\nmass: -3 t\n";
-  }
-  try {
-    scenarios::load_tractor(path);
-    FAIL() << "no error";
-  } catch (const scenarios::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ":3:7: error: mass = '-3 t': must be > 0 kg");
-  }
-  {
-    std::ofstream out(path);
-    out << "kind: tractor\nname: x\nfront:\n  trak: 1.5 m\n";
-  }
-  try {
-    scenarios::load_tractor(path);
-    FAIL() << "no error";
-  } catch (const scenarios::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("trak"), std::string::npos) << e.what();
-  }
+  // The loader's message for a tractor file of that text ("" when it loads).
+  auto error_of = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      scenarios::load_tractor(path);
+    } catch (const scenarios::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of("kind: tractor\nname: x\nmass: -3 t\n"), path + ":3:7: error: mass = '-3 t': must be > 0 kg");
+  const std::string unknown_key = error_of("kind: tractor\nname: x\nfront:\n  trak: 1.5 m\n");
+  EXPECT_NE(unknown_key.find("trak"), std::string::npos) << unknown_key;
   std::remove(path.c_str());
 }
 
