@@ -2,10 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test program per layer; each test file mirrors a source file (tests/tyre/test_soil.cpp
-# tests tyre/soil.cpp, ...).
+# tests tyre/soil.cpp, ...). Tests may depend on any layer: fixtures come from the shipped
+# parameter files through the scenarios loader (tests/support/shipped.h), so every test program
+# that uses them links offroad_scenarios, whatever layer it tests.
 file(GLOB TYRE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tyre/test_*.cpp)
 add_executable(test_tyre ${TYRE_TESTS})
-target_link_libraries(test_tyre PRIVATE offroad_tyre GTest::gtest_main)
+target_link_libraries(test_tyre PRIVATE offroad_tyre offroad_scenarios GTest::gtest_main)
 gtest_discover_tests(test_tyre DISCOVERY_TIMEOUT 60)
 
 file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/test_*.cpp)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "tests/support/shipped.h"
 #include "tyre/model_registry.h"
 
 using namespace offroad::tyre;
@@ -47,10 +48,7 @@ TEST(Compaction, StripModelsReportBekkersResistanceInsideTheirNetForce) {
 }
 
 TEST(Compaction, NoCompactionResistanceOnAHardSurface) {
-  Soil hard;
-  hard.is_hard = true;
-  hard.friction_coefficient = 0.8;
-  hard.shear_deformation_modulus_m = 0.001;
+  const Soil& hard = offroad::test::shipped_soil("concrete-dry");
   for (const char* name : kStripModels) {
     const TyreForces f = find_model(name)->make(TyreSpec{}, hard)->evaluate({0.0, 0.0, 5.2e3, 1.0});
     EXPECT_EQ(*f.rolling_resistance_N, 0.0) << name;

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "tyre/slip_kinematics.h"
+#include "tests/support/shipped.h"
 
 using namespace offroad::tyre;
 using offroad::test::shear_fx;
@@ -43,13 +44,8 @@ std::pair<double, double> dugoff(double mu, const OperatingPoint& op, double cx 
   return {cs * g.gx * f, ca * g.gy * f};
 }
 
-Soil hard(double mu) {
-  Soil s;
-  s.is_hard = true;
-  s.friction_coefficient = mu;
-  s.shear_deformation_modulus_m = 0.001;
-  return s;
-}
+// The shipped dry concrete: a hard surface of mu = 0.8, K = 1 mm.
+const Soil& concrete() { return offroad::test::shipped_soil("concrete-dry"); }
 
 // A soil so strong that only rubber friction (mu sigma, eq. 2.47 via eq. 2.17) limits the stress.
 Soil very_strong_soil(double mu) {
@@ -63,7 +59,7 @@ Soil very_strong_soil(double mu) {
 }  // namespace
 
 TEST(JurkatBrady, OnAHardRoadItIsTheRoadModelOfEq250To253) {
-  const JurkatBradyModel m(JurkatBradyParams{}, hard(0.8));
+  const JurkatBradyModel m(JurkatBradyParams{}, concrete());
   for (double s : {-0.8, -0.3, -0.05, 0.0, 0.02, 0.1, 0.4, 0.95}) {
     for (double a : {0.0, 1.0, 4.0, 12.0, 30.0}) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
@@ -80,7 +76,7 @@ TEST(JurkatBrady, WithEqualStiffnessesOnAHardRoadItIsDugoffsClosedForm) {
   // model is Dugoff, Fancher and Segel's closed form exactly.
   JurkatBradyParams p;
   p.lateral_stiffness_N_per_m3 = p.longitudinal_stiffness_N_per_m3;
-  const JurkatBradyModel m(p, hard(0.8));
+  const JurkatBradyModel m(p, concrete());
   for (double s : {-0.8, -0.3, 0.0, 0.02, 0.1, 0.4, 0.95}) {
     for (double a : {0.0, 1.0, 4.0, 12.0, 30.0}) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
@@ -94,7 +90,7 @@ TEST(JurkatBrady, WithEqualStiffnessesOnAHardRoadItIsDugoffsClosedForm) {
 
 TEST(JurkatBrady, PureSlipOnAHardRoadIsDugoffsClosedForm) {
   // Along either axis the directions coincide whatever the stiffnesses.
-  const JurkatBradyModel m(JurkatBradyParams{}, hard(0.8));
+  const JurkatBradyModel m(JurkatBradyParams{}, concrete());
   for (double x : {0.01, 0.05, 0.2, 0.7}) {
     const OperatingPoint drive{x, 0.0, 5200.0, 1.0}, turn{0.0, std::atan(x), 5200.0, 1.0};
     EXPECT_NEAR(shear_fx(m.evaluate(drive)), dugoff(0.8, drive).first, 1e-9 * 5200.0);
@@ -133,7 +129,7 @@ TEST(JurkatBrady, SoilShearIsAnExtraFailureModeThatOnlyLowersTheForce) {
 }
 
 TEST(JurkatBrady, LockedWheelSlidesAtTheLimit) {
-  const JurkatBradyModel m(JurkatBradyParams{}, hard(0.8));
+  const JurkatBradyModel m(JurkatBradyParams{}, concrete());
   const TyreForces f = m.evaluate({-1.0, 10.0 * kDeg, 5200.0, 1.0});
   EXPECT_NEAR(std::hypot(shear_fx(f), *f.fy_N), 0.8 * 5200.0, 1e-9);
   EXPECT_NEAR(std::atan2(*f.fy_N, -shear_fx(f)), 10.0 * kDeg, 1e-12);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tyre/model_registry.h"
+#include "tests/support/shipped.h"
 
 using namespace offroad::tyre;
 using offroad::test::shear_fx;
@@ -25,17 +26,7 @@ std::unique_ptr<TyreModel> make(const std::string& name, const Soil& soil = Soil
 const std::vector<std::string> kCombinedModels = {"grecenko", "extended", "jurkat-brady"};
 const std::vector<std::string> kAllModels = {"empirical", "grecenko", "schwanghart", "jurkat-brady", "extended"};
 
-Soil dry_sand() {  // Wong's dry sand (LLL), K = 2.5 cm
-  Soil s;
-  s.sinkage_exponent = 1.1;
-  s.cohesive_modulus = 0.99e3;
-  s.frictional_modulus = 1528.43e3;
-  s.cohesion_Pa = 1.04e3;
-  s.adhesion_Pa = 1.04e3;
-  s.friction_angle_rad = s.rubber_friction_angle_rad = 28.0 * kDeg;
-  s.shear_deformation_modulus_m = 0.025;
-  return s;
-}
+const Soil& dry_sand() { return offroad::test::shipped_soil("dry-sand-lll"); }  // Wong's dry sand (LLL), K = 2.5 cm
 }  // namespace
 
 TEST(ModelTrends, ZeroSlipAndZeroSlipAngleGiveNoHorizontalForce) {
@@ -121,10 +112,7 @@ TEST(ModelTrends, LateralForceGrowsWithSlipAngleWithoutPeakOnSoftSoil) {
 }
 
 TEST(ModelTrends, FiniteOverTheWholeOperatingRange) {
-  Soil concrete;
-  concrete.is_hard = true;
-  concrete.friction_coefficient = 0.8;
-  concrete.shear_deformation_modulus_m = 0.001;
+  const Soil& concrete = offroad::test::shipped_soil("concrete-dry");
   for (const std::string& name : kAllModels) {
     for (const Soil& soil : {Soil{}, dry_sand(), concrete}) {
       const auto m = make(name, soil);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/shipped.h"
 #include "tyre/model_registry.h"
 #include "tyre/spoke.h"
 #include "tyre/tyre_map.h"
@@ -91,14 +92,6 @@ long allocations_in(Evaluate&& evaluate, int warm_up, int n) {
   return allocations.load();
 }
 
-Soil hard_surface() {
-  Soil s;
-  s.name = "hard";
-  s.is_hard = true;
-  s.friction_coefficient = 0.8;
-  return s;
-}
-
 // The counter itself works: a vector's growth is counted while counting, and only then.
 TEST(NoAllocation, CounterSeesAnAllocationOnlyWhileCounting) {
   const long counted = allocations_in(
@@ -114,7 +107,7 @@ TEST(NoAllocation, CounterSeesAnAllocationOnlyWhileCounting) {
 // no allocation in 200 evaluations after 5 warm-up evaluations.
 TEST(NoAllocation, EveryRegisteredModelEvaluatesWithoutAllocating) {
   const TyreSpec spec;
-  for (const Soil& soil : {Soil{}, hard_surface()}) {
+  for (const Soil& soil : {Soil{}, offroad::test::shipped_soil("concrete-dry")}) {
     for (const ModelInfo& info : registered_models()) {
       const auto model = info.make(spec, soil);
       const long cold = allocations_in([&](int i) { return model->evaluate(step_point(i)).fx_N.value_or(0.0); }, 5, 200);

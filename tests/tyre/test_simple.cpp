@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "tests/support/shipped.h"
+
 namespace offroad::tyre {
 namespace {
 
@@ -139,10 +141,7 @@ TEST(SimpleRolling, LongitudinalForceRisesWithSlipPlanar) {
 // On a hard surface the simple model runs the Sharp and El-Nashar spoke model: no sinkage, and
 // the resultant force never exceeds mu times the load.
 TEST(SimpleHard, HardSurfaceNoSinkageFrictionBound) {
-  Soil hard;
-  hard.is_hard = true;
-  hard.friction_coefficient = 0.8;
-  const SimpleModel m = model(hard);
+  const SimpleModel m = model(test::shipped_soil("concrete-dry"));
   for (double s : {-1.0, -0.3, 0.0, 0.2, 0.95}) {
     const TyreForces f = m.evaluate(rolling(s));
     ASSERT_EQ(f.status, SolveStatus::ok);
@@ -168,11 +167,8 @@ TEST(SimpleContactOffset, RecoveredFromEverySampleAndZeroForStaticTyreOnHardSurf
     }
     EXPECT_GT(*f.contact_offset_m, 0.02) << "slip " << slip;  // the soft patch reaches forward
   }
-  Soil hard;
-  hard.is_hard = true;
-  hard.friction_coefficient = 0.8;
   std::vector<SpokeSample> p;
-  const TyreForces f = model(hard).evaluate_static_profile(5.2e3, p);
+  const TyreForces f = model(test::shipped_soil("concrete-dry")).evaluate_static_profile(5.2e3, p);
   ASSERT_EQ(f.status, SolveStatus::ok);
   EXPECT_NEAR(*f.contact_offset_m, 0.0, 1e-15);  // mirror spokes: 0 to the rounding of the tips
 }

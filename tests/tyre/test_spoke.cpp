@@ -4,6 +4,8 @@
 #include "tyre/spoke.h"
 #include "tyre/tyre_map.h"
 
+#include "tests/support/shipped.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,47 +16,6 @@ namespace offroad::tyre {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-Soil dry_sand() {  // Wong's table (LLL dry sand); K = 25 mm, loose sand
-  Soil s;
-  s.name = "dry-sand";
-  s.sinkage_exponent = 1.1;
-  s.cohesive_modulus = 0.99e3;
-  s.frictional_modulus = 1528.43e3;
-  s.cohesion_Pa = 1.04e3;
-  s.friction_angle_rad = 28.0 * kDeg;
-  s.shear_deformation_modulus_m = 0.025;
-  return s;
-}
-Soil heavy_clay() {  // Wong's table (WES heavy clay 25 %); K = 6 mm, clay
-  Soil s;
-  s.name = "heavy-clay";
-  s.sinkage_exponent = 0.13;
-  s.cohesive_modulus = 12.70e3;
-  s.frictional_modulus = 1555.95e3;
-  s.cohesion_Pa = 68.95e3;
-  s.friction_angle_rad = 34.0 * kDeg;
-  s.shear_deformation_modulus_m = 0.006;
-  return s;
-}
-Soil snow() {  // Wong's table (US snow); K = 30 mm
-  Soil s;
-  s.name = "snow";
-  s.sinkage_exponent = 1.6;
-  s.cohesive_modulus = 4.37e3;
-  s.frictional_modulus = 196.72e3;
-  s.cohesion_Pa = 1.03e3;
-  s.friction_angle_rad = 19.7 * kDeg;
-  s.shear_deformation_modulus_m = 0.03;
-  return s;
-}
-Soil hard_surface(double mu) {
-  Soil s;
-  s.name = "hard";
-  s.is_hard = true;
-  s.friction_coefficient = mu;
-  return s;
-}
 
 SpokeModel model(const Soil& soil = Soil{}) { return SpokeModel(SpokeModel::params_from(TyreSpec{}, soil), soil); }
 
@@ -276,7 +237,7 @@ TEST(SpokeHardLimit, StiffSoilApproachesHardSurfaceModelWithin2Percent) {
   spec.spoke.spacing_rad = 1.0 * kDeg;
   for (const auto& c : cases) {
     const SpokeModel soft(SpokeModel::params_from(spec, c.soil), c.soil);
-    const SpokeModel hard(SpokeModel::params_from(spec, hard_surface(c.mu)), hard_surface(c.mu));
+    const SpokeModel hard(SpokeModel::params_from(spec, test::hard_soil(c.mu)), test::hard_soil(c.mu));
     for (double s : {-0.3, 0.05, 0.2}) {
       for (double a : {2.0, 10.0}) {
         const TyreForces fs = soft.evaluate(point(s, a)), fh = hard.evaluate(point(s, a));
@@ -300,8 +261,11 @@ TEST(SpokeGrid, FiniteForcesLoadMetStatusOkOnFiveSurfaces) {
     Soil soil;
     double max_load_N;
   };
-  const Case cases[] = {{Soil{}, 15e3}, {dry_sand(), 15e3}, {heavy_clay(), 15e3}, {snow(), 2e3},
-                        {hard_surface(0.8), 15e3}};
+  const Case cases[] = {{Soil{}, 15e3},
+                        {test::shipped_soil("dry-sand-lll"), 15e3},
+                        {test::shipped_soil("heavy-clay-25-wes"), 15e3},
+                        {test::shipped_soil("snow-us"), 2e3},
+                        {test::shipped_soil("concrete-dry"), 15e3}};
   for (const Case& c : cases) {
     const SpokeModel m = model(c.soil);
     for (double s : {-0.9, -0.5, -0.1, 0.0, 0.1, 0.5, 0.95}) {
@@ -318,7 +282,7 @@ TEST(SpokeGrid, FiniteForcesLoadMetStatusOkOnFiveSurfaces) {
       }
     }
   }
-  const SpokeModel m = model(snow());
+  const SpokeModel m = model(test::shipped_soil("snow-us"));
   for (double w : {3e3, 15e3}) {
     const TyreForces f = m.evaluate(point(0.1, 10.0, w));
     EXPECT_EQ(f.status, SolveStatus::no_bracket);
@@ -368,7 +332,6 @@ TEST(SpokeTable, TabulatedWithinOnePercentOfPeakForce) {
   EXPECT_LE(worst_fy, 0.01);
   RecordProperty("worst_fx_fraction_of_peak", std::to_string(worst_fx));
   RecordProperty("worst_fy_fraction_of_peak", std::to_string(worst_fy));
-  std::printf("tabulated: worst |dFx| %.4f and |dFy| %.4f of the peak force\n", worst_fx, worst_fy);
 }
 
 // Interpretation 6 (docs): Mz and SpokeSample::x_m refer to the contact centre, the middle of the
@@ -417,7 +380,7 @@ TEST(SpokeContactOffset, RecoveredFromEverySampleAndAheadOnSoftSoil) {
       EXPECT_NEAR(*m.evaluate(point(s, a)).contact_offset_m, xc, 1e-4);
     }
   }
-  const SpokeModel hard = model(hard_surface(0.8));
+  const SpokeModel hard = model(test::shipped_soil("concrete-dry"));
   for (double load : {2e3, 5.2e3, 12e3}) {
     std::vector<SpokeSample> p;
     const TyreForces f = hard.evaluate_static_profile(load, p);
@@ -431,7 +394,7 @@ TEST(SpokeContactOffset, RecoveredFromEverySampleAndAheadOnSoftSoil) {
 // 1.5 deg gives the forces of a 0.25 deg spacing within 0.5 % of the peak force, on soil and on a
 // hard surface, driving, braking and cornering.
 TEST(SpokeSpacing, ForcesConvergeAsTheSpacingShrinks) {
-  for (const Soil& soil : {Soil{}, hard_surface(0.8)}) {
+  for (const Soil& soil : {Soil{}, test::shipped_soil("concrete-dry")}) {
     TyreSpec fine_spec;
     fine_spec.spoke.spacing_rad = 0.25 * kDeg;
     const SpokeModel shipped = model(soil), fine(SpokeModel::params_from(fine_spec, soil), soil);
@@ -459,7 +422,7 @@ TEST(SpokeAxleTorque, IsTheMomentOfTheTipForcesAboutTheHub) {
   // r x f over the profile's spokes: the tip lies (R - DR) cos(theta) below the hub and x_m +
   // offset ahead of it; only the tangential K4 eta_x has a moment (the radial forces pass through
   // the hub). Checked on soft soil and on a hard surface, driving and braking.
-  for (const Soil& soil : {Soil{}, hard_surface(0.8)}) {
+  for (const Soil& soil : {Soil{}, test::shipped_soil("concrete-dry")}) {
     const SpokeModel m = model(soil);
     for (double s : {-0.2, 0.0, 0.15}) {
       std::vector<SpokeSample> p;
@@ -487,7 +450,7 @@ TEST(SpokeAxleTorque, TowedOnHardGroundRollsAtTheRadiusOfADeflectedTyre) {
   // A deflected pneumatic tyre rolls freely at about R_e = R - delta/3 (the tread is nearly
   // inextensible, so it travels 2 pi R_e a turn, between the loaded and unloaded radii): eq. 4.8
   // with R then gives s = 1 - R_e/R = delta/(3R) for a towed wheel, not zero.
-  const SpokeModel m = model(hard_surface(0.8));
+  const SpokeModel m = model(test::shipped_soil("concrete-dry"));
   const double R = m.params().radius_m;
   for (double load : {2.6e3, 5.2e3, 10.4e3}) {
     const double s0 = towed_slip(m, load);

@@ -12,7 +12,6 @@
 //                        resistance is inside the net Fx; the vehicle adds no force of its own).
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <utility>
 
 #include <array>
@@ -194,10 +193,9 @@ void expect_front_drive_lowers_rear_slip(const vehicle::TractorSpec& two_wd) {
   EXPECT_GT(a.rear_slip(), 0.0);
   EXPECT_LT(b.rear_slip(), a.rear_slip());
   for (const auto& [key, m] : {std::pair<const char*, const SteadyPull&>{"2WD", a}, {"MFWD", b}}) {
-    char text[160];  // for the test report: the table of docs/models.md, "Driveline and front-wheel drive"
-    std::snprintf(text, sizeof text, "rear slip %.4f, front slip %.4f, front Fx %.0f N, rear Fx %.0f N, speed %.3f m/s",
-                  m.rear_slip(), m.front_slip(), m.front_fx(), m.rear_fx(), m.speed_mps);
-    ::testing::Test::RecordProperty(key, text);
+    // For the test report: the table of docs/models.md, "Driveline and front-wheel drive".
+    record(key, "rear slip %.4f, front slip %.4f, front Fx %.0f N, rear Fx %.0f N, speed %.3f m/s", m.rear_slip(),
+           m.front_slip(), m.front_fx(), m.rear_fx(), m.speed_mps);
   }
   // The front axle now pulls: its Fx goes from the small towed value to a share of the pull.
   EXPECT_GT(b.front_fx(), a.front_fx() + 0.1 * kPull);

@@ -34,7 +34,6 @@
 //                     of the wheel power (docs/models.md, section 11, "Power balance").
 #include <gtest/gtest.h>
 
-#include <cstdio>
 
 #include <cmath>
 #include <vector>
@@ -151,10 +150,8 @@ const scenarios::TractorWithTyres& mfwd_tractor() {
 
 void expect_balance(const Balance& b, const char* what) {
   // The terms go to the test report (--gtest_output=xml), not to the console.
-  char text[256];
-  std::snprintf(text, sizeof text, "wheels %.0f W = drawbar %.0f + slip %.0f + compaction %.0f + load offset %.0f W, residual %.2f W (%.3f %%)",
-                b.wheels_W, b.drawbar_W, b.slip_W, b.compaction_W, b.load_offset_W, b.residual(), 100.0 * b.residual() / b.wheels_W);
-  ::testing::Test::RecordProperty(what, text);
+  record(what, "wheels %.0f W = drawbar %.0f + slip %.0f + compaction %.0f + load offset %.0f W, residual %.2f W (%.3f %%)",
+         b.wheels_W, b.drawbar_W, b.slip_W, b.compaction_W, b.load_offset_W, b.residual(), 100.0 * b.residual() / b.wheels_W);
   EXPECT_GT(b.slip_W, 0.0) << what;
   EXPECT_GT(b.compaction_W, 0.0) << what;
   EXPECT_NEAR(b.residual(), 0.0, kTolerance * b.wheels_W)

@@ -10,10 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
-#include "scenarios/parameter_files.h"
 #include "vehicle_test_support.h"
 
 using namespace offroad;
@@ -23,23 +21,10 @@ namespace {
 
 constexpr double kSlope = 15.0 * kDeg;
 
-// A measured figure for the test report (--gtest_output=xml); tests print nothing.
-template <class... Args>
-void record(const std::string& key, const char* format, Args... values) {
-  char text[160];
-  std::snprintf(text, sizeof text, format, values...);
-  ::testing::Test::RecordProperty(key, text);
-}
 constexpr double kSample = 0.05;  // s between output samples (a time-series row)
 
-const tyre::Soil& loam() {
-  static const tyre::Soil s = scenarios::load_soil("sandy-loam-table-4.1");
-  return s;
-}
-const tyre::Soil& concrete() {
-  static const tyre::Soil s = scenarios::load_soil("concrete-dry");
-  return s;
-}
+const tyre::Soil& loam() { return shipped_soil("sandy-loam-table-4.1"); }
+const tyre::Soil& concrete() { return shipped_soil("concrete-dry"); }
 
 vehicle::TractorSpec tyres(const std::string& which) {
   return which == "default" ? default_tractor().tractor : spec_with_model(which);

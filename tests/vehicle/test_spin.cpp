@@ -2,6 +2,8 @@
 // reaches s -> 1 at the rear wheels without NaN or blow-up.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "vehicle_test_support.h"
 
 using namespace offroad;
@@ -26,7 +28,7 @@ TEST(Spin, StalledTractorWithTheThrottleOpenSpinsItsRearWheels) {
   EXPECT_LT(max_speed, 0.02);  // stalled: the load holds it (m/s, a tenth of walking pace)
   for (int i = 2; i < 4; ++i) {
     const double s = t.wheel(i).forces().slip;
-    std::printf("spin: wheel %d slip %.5f, omega %.3f rad/s\n", i, s, t.wheel_speed_radps(i));
+    record("spin, wheel " + std::to_string(i), "slip %.5f, omega %.3f rad/s", s, t.wheel_speed_radps(i));
     EXPECT_GT(s, 0.98);
     EXPECT_LE(s, 1.0);
     EXPECT_GT(t.wheel_speed_radps(i), 1.0);  // spinning, rad/s

@@ -40,8 +40,8 @@ TEST(SteadyCircle, YawRateGainMatchesTheLinearBicycleModel) {
   const double delta = rig.tractor->steer_angle_rad();
   const double gain_bicycle = (u / l) / (1.0 + k_us * u * u / (g * l));
   const double gain = r / delta;
-  std::printf("circle: U %.3f m/s, r %.4f rad/s, gain %.4f 1/s, bicycle %.4f 1/s (K_us %.4f rad)\n", u, r, gain,
-              gain_bicycle, k_us);
+  record("circle", "U %.3f m/s, r %.4f rad/s, gain %.4f 1/s, bicycle %.4f 1/s (K_us %.4f rad)", u, r, gain, gain_bicycle,
+         k_us);
   EXPECT_GT(k_us, 0.0);  // the tractor understeers
   EXPECT_NEAR(gain, gain_bicycle, 0.03 * gain_bicycle);  // 3 %, the requirement
 }

@@ -83,8 +83,8 @@ TEST(TiltTable, UphillRearWheelLiftsAtTheOscillatingAxleOverturningAngle) {
   EXPECT_NEAR(r.lift_off_deg, expected, 2.0);
   EXPECT_TRUE(r.slide_deg < 0.0 || r.slide_deg > r.lift_off_deg) << "slid at " << r.slide_deg << " deg";
   EXPECT_EQ(r.trouble, 0u);
-  std::printf("tilt table: lift-off at %.2f deg; closed form %.2f deg (chassis CG), %.2f deg (whole tractor CG)\n",
-              r.lift_off_deg, expected, whole_tractor_deg(s));
+  record("tilt table", "lift-off at %.2f deg; closed form %.2f deg (chassis CG), %.2f deg (whole tractor CG)", r.lift_off_deg,
+         expected, whole_tractor_deg(s));
 }
 
 TEST(TiltTable, WithTenTimesStifferTyresTheDeflectionShareVanishes) {
@@ -93,7 +93,7 @@ TEST(TiltTable, WithTenTimesStifferTyresTheDeflectionShareVanishes) {
   ASSERT_GT(stiff.lift_off_deg, 0.0);
   const double expected = chassis_deg(default_tractor().tractor);
   EXPECT_NEAR(stiff.lift_off_deg, expected, 0.5);  // deg: what is left is the ramp's lag and the stiff tyres' 0.2 deg
-  std::printf("tilt table, tyres x10 stiffer: lift-off at %.2f deg\n", stiff.lift_off_deg);
+  record("tilt table, tyres x10 stiffer", "lift-off at %.2f deg", stiff.lift_off_deg);
 }
 
 TEST(TiltTable, WithLowFrictionItSlidesBeforeItTips) {
@@ -104,7 +104,7 @@ TEST(TiltTable, WithLowFrictionItSlidesBeforeItTips) {
   // (the 0.1 m slide criterion and the bristle deflections come first).
   EXPECT_NEAR(r.slide_deg, std::atan(0.4) / kDeg, 2.0);
   EXPECT_EQ(r.trouble, 0u);
-  std::printf("tilt table, mu 0.4: slides at %.2f deg\n", r.slide_deg);
+  record("tilt table, mu 0.4", "slides at %.2f deg", r.slide_deg);
 }
 
 TEST(TiltTable, TippingFurtherEndsInARolloverEventWithoutNaN) {

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
+#include "tests/support/record.h"
 #include "tyre/model_registry.h"
 
 using namespace offroad;
@@ -62,7 +64,7 @@ TEST(TyreMap, FollowsTheDirectModelWithinOnePercentOfTheLoad) {
     // 1 % of the load: about 2 % of the peak force coefficient (0.27 % is seen for extended).
     // Fz is the load itself for every model, so only Fx and Fy can differ.
     EXPECT_LT(worst, 0.01) << name;
-    std::printf("map of %s: worst error %.4f of the load\n", name, worst);
+    test::record(std::string("map of ") + name, "worst error %.4f of the load", worst);
   }
 }
 

@@ -1,5 +1,5 @@
-// Shared set-up of the vehicle tests: the shipped default tractor with its tyres, soils, and a
-// way to run a tractor for a while.
+// Shared set-up of the vehicle tests: the shipped default tractor with its tyres, soils (the shipped
+// ones, tests/support/shipped.h), and a way to run a tractor for a while.
 #pragma once
 
 #include <cmath>
@@ -11,6 +11,8 @@
 #include "scenarios/tractor_file.h"
 #include "sim/terrain.h"
 #include "sim/world.h"
+#include "tests/support/record.h"
+#include "tests/support/shipped.h"
 #include "vehicle/tractor.h"
 
 namespace offroad::test {
@@ -20,22 +22,6 @@ inline constexpr double kDeg = std::numbers::pi / 180.0;
 inline const scenarios::TractorWithTyres& default_tractor() {
   static const scenarios::TractorWithTyres t = scenarios::load_tractor_with_tyres("default-2wd");
   return t;
-}
-
-// A hard surface of friction coefficient mu, with the 1 mm build-up distance of the shipped ones.
-inline tyre::Soil hard_soil(double mu) {
-  tyre::Soil s;
-  s.name = "hard";
-  s.is_hard = true;
-  s.friction_coefficient = mu;
-  s.shear_deformation_modulus_m = 0.001;
-  s.cohesion_Pa = 0.0;
-  s.friction_angle_rad = std::atan(mu);
-  s.adhesion_Pa = 0.0;
-  s.rubber_friction_angle_rad = s.friction_angle_rad;
-  s.cohesive_modulus = 0.0;
-  s.frictional_modulus = 0.0;
-  return s;
 }
 
 // The default tractor with one tyre model on both axles.
