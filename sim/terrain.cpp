@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -160,6 +161,12 @@ double Terrain::height_and_gradient(double x, double y, double& dzdx, double& dz
     case Shape::heightfield: break;
   }
   const Heightfield& f = field_;
+  // A point whose position has gone non-finite has no height: NaN, for the caller's numerical
+  // checks to report (and no float-to-int conversion of a NaN below, which is undefined).
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    dzdx = dzdy = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   // Grid coordinates: u along columns (x), v along rows counted from the southern edge (y).
   const double u = std::clamp((x - f.origin_m.x()) / f.spacing_m, 0.0, f.columns - 1.0);
   const double v = std::clamp((y - f.origin_m.y()) / f.spacing_m, 0.0, f.rows - 1.0);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace offroad::tyre {
@@ -54,6 +55,15 @@ TyreMap::TyreMap(const TyreModel& model, const TyreMapGrid& grid)
 }
 
 TyreForces TyreMap::evaluate(const OperatingPoint& op, WarmStart*) const {
+  // A non-finite operating point gives non-finite forces, for the caller's numerical checks to
+  // report where and when (and no float-to-int conversion of a NaN below, which is undefined).
+  if (!std::isfinite(op.slip) || !std::isfinite(op.slip_angle_rad) || !std::isfinite(op.load_N)) {
+    TyreForces bad;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    bad.fx_N = bad.fy_N = bad.fz_N = bad.mz_Nm = nan;
+    bad.status = SolveStatus::not_converged;
+    return bad;
+  }
   assert(op.load_N >= 0.0);
   const double s = std::clamp(op.slip, -1.0, 1.0);
   const double t = (s < 0.0 ? -1.0 : 1.0) * std::sqrt(std::abs(s));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <numbers>
 
 #pragma GCC diagnostic push
@@ -49,6 +50,21 @@ TEST(Terrain, CsvHeightfieldInterpolatesBilinearlyWithRowZeroNorth) {
   const Eigen::Vector3d n = t.query(1.0, 1.0).normal_world;
   EXPECT_NEAR(-n.x() / n.z(), 0.25, kTight);
   EXPECT_NEAR(-n.y() / n.z(), 0.75, kTight);
+  std::remove(path.c_str());
+}
+
+// A position gone non-finite has no height (NaN, for the run's numerical checks to report), and
+// the query converts no NaN to a grid index.
+TEST(Terrain, AHeightfieldAtANonFinitePointHasNoHeight) {
+  const std::string path = ::testing::TempDir() + "nan-field.csv";
+  {
+    std::ofstream out(path);
+    out << "1, 2\n0, 0\n";
+  }
+  const Terrain t = Terrain::heightfield(kSoils, offroad::sim::heightfield_from_csv(path, 2.0));
+  EXPECT_TRUE(std::isnan(t.query(std::nan(""), 1.0).height_m));
+  EXPECT_TRUE(std::isnan(t.query(1.0, std::numeric_limits<double>::infinity()).height_m));
+  EXPECT_NEAR(t.query(1.0, 1.0).height_m, 0.75, kTight);  // a finite point as before
   std::remove(path.c_str());
 }
 

@@ -1,4 +1,5 @@
 #include "tyre/empirical.h"
+#include "tyre/tyre_map.h"
 
 #include <gtest/gtest.h>
 
@@ -104,3 +105,21 @@ TEST(Empirical, MobilityFitIsAppliedAtTheOperatingLoad) {
   const double emob = mobility_number(300e3, 0.19, 0.84, 4000.0, 0.04, 0.19);
   EXPECT_NEAR(m.constants_at(4000.0).lateral_force_coefficient_max, 0.69 / emob + 0.61, kRel);
 }
+
+// The tyre map (tyre/tyre_map.h) at a non-finite operating point: non-finite forces and a failed
+// status, for the vehicle's numerical checks to report, and no NaN converted to a grid index.
+TEST(TyreMapGuard, ANonFiniteOperatingPointGivesNonFiniteForces) {
+  const EmpiricalModel m = make();
+  TyreMapGrid grid;
+  grid.load_max_N = 20e3;
+  const TyreMap map(m, grid);
+  const double nan = std::nan("");
+  for (const OperatingPoint& op : {OperatingPoint{nan, 0.1, 5.2e3, 1.0}, OperatingPoint{0.1, nan, 5.2e3, 1.0},
+                                   OperatingPoint{0.1, 0.1, nan, 1.0}}) {
+    const TyreForces f = map.evaluate(op);
+    EXPECT_TRUE(std::isnan(*f.fx_N) && std::isnan(*f.fy_N));
+    EXPECT_NE(f.status, SolveStatus::ok);
+  }
+  EXPECT_TRUE(std::isfinite(*map.evaluate({0.1, 0.1, 5.2e3, 1.0}).fx_N));
+}
+
