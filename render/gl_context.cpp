@@ -91,41 +91,46 @@ OffscreenContext::OffscreenContext(FrameSize size, Antialiasing aa, int samples)
     OSMesaDestroyContext(ctx);
     throw std::runtime_error("OSMesa: cannot bind the off-screen buffer");
   }
-  auto fail = [&](const char* what) {
+  // Whatever fails from here (a framebuffer, the resolve shader, a GL error) destroys the context
+  // with the objects made in it: the destructor does not run for a constructor that throws.
+  try {
+    if (aa_ == Antialiasing::multisample) {
+      GLint max_samples = 0;
+      glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+      samples_ = std::max(2, std::min(samples_, static_cast<int>(max_samples)));
+    }
+    if (aa_ == Antialiasing::multisample) {
+      const GLenum target = GL_TEXTURE_2D_MULTISAMPLE;
+      glGenTextures(1, &scene_colour_);
+      glBindTexture(target, scene_colour_);
+      glTexImage2DMultisample(target, samples_, GL_RGBA8, size.width, size.height, GL_TRUE);
+      glBindTexture(target, 0);
+      glGenFramebuffers(1, &scene_fbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, target, scene_colour_, 0);
+      glGenRenderbuffers(1, &scene_depth_);
+      glBindRenderbuffer(GL_RENDERBUFFER, scene_depth_);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, size.width, size.height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, scene_depth_);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("OSMesa: the scene framebuffer is incomplete");
+      glGenFramebuffers(1, &resolve_fbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+      glGenRenderbuffers(1, &resolve_colour_);
+      glBindRenderbuffer(GL_RENDERBUFFER, resolve_colour_);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.width, size.height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour_);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("OSMesa: the resolve framebuffer is incomplete");
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      resolve_program_ = make_program(kMultisampleResolve);
+    }
+    check_gl("creating the off-screen context");
+  } catch (...) {
     OSMesaDestroyContext(ctx);
     context_ = nullptr;
-    throw std::runtime_error(what);
-  };
-  if (aa_ == Antialiasing::multisample) {
-    GLint max_samples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    samples_ = std::max(2, std::min(samples_, static_cast<int>(max_samples)));
+    throw;
   }
-  if (aa_ == Antialiasing::multisample) {
-    const GLenum target = GL_TEXTURE_2D_MULTISAMPLE;
-    glGenTextures(1, &scene_colour_);
-    glBindTexture(target, scene_colour_);
-    glTexImage2DMultisample(target, samples_, GL_RGBA8, size.width, size.height, GL_TRUE);
-    glBindTexture(target, 0);
-    glGenFramebuffers(1, &scene_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, target, scene_colour_, 0);
-    glGenRenderbuffers(1, &scene_depth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, scene_depth_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, size.width, size.height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, scene_depth_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("OSMesa: the scene framebuffer is incomplete");
-    glGenFramebuffers(1, &resolve_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-    glGenRenderbuffers(1, &resolve_colour_);
-    glBindRenderbuffer(GL_RENDERBUFFER, resolve_colour_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.width, size.height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("OSMesa: the resolve framebuffer is incomplete");
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    resolve_program_ = make_program(kMultisampleResolve);
-  }
-  check_gl("creating the off-screen context");
   rgba_.resize(backing_.size());
 }
 
