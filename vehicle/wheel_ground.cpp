@@ -407,9 +407,8 @@ WheelGround::ModelForces WheelGround::model_forces(const WheelSoil& ws, double w
   const WheelGroundParams& p = params_;
   // The models are written for forward motion; a wheel running backwards sees them mirrored
   // (s, Fx, Mz and the axle torque turn sign). A model that is not odd in s (the spoke models:
-  // their shear force is not zero at s = 0) then
-  // gives a force that jumps when U + omega R changes sign, and a wheel at rest does that every
-  // few steps: the standstill spring has two rest positions, one per direction, and the tractor
+  // their shear force is not zero at s = 0) then gives a force that jumps when U + omega R
+  // changes sign, and a wheel at rest does that every few steps: the standstill spring has two rest positions, one per direction, and the tractor
   // rocks between them for ever (issue 9: +-35 N every output sample on the loam and on
   // concrete). So while the contact is nearly at rest (its mean speed (U + omega R)/2 and its
   // sideways speed both below the hold speed) the two readings are blended, weighted by

@@ -58,33 +58,48 @@ namespace {
 struct FrontPeak {
   double slip_angle_rad = 0.0, fy_N = 0.0, fz_N = 0.0;
 };
+// A run's timeseries.csv: the column names and the rows as numbers.
+struct TimeSeries {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name) const {
+    const auto at = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(at, names.end()) << name;
+    return static_cast<std::size_t>(at - names.begin());
+  }
+};
+TimeSeries read_time_series(const fs::path& csv_path) {
+  std::istringstream csv(read_text(csv_path));
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> v;
+    std::istringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(cell);
+    return v;
+  };
+  TimeSeries t;
+  std::string line;
+  std::getline(csv, line);
+  t.names = cells(line);
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    for (const std::string& cell : cells(line)) row.push_back(std::strtod(cell.c_str(), nullptr));
+    EXPECT_EQ(row.size(), t.names.size());
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 FrontPeak front_peak_of_run(const std::string& name) {
   const fs::path dir = scratch_dir("front-peak-" + name);
   RunOptions options;
   options.out_dir = dir.string();
   options.plots = false;
   run_scenario(load_scenario(shipped(name)), options);
-  std::istringstream csv(read_text(dir / "timeseries.csv"));
-  std::string line;
-  std::getline(csv, line);
-  std::vector<std::string> header;
-  {
-    std::istringstream h(line);
-    for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
-  }
-  auto column = [&](const std::string& key) {
-    const auto it = std::find(header.begin(), header.end(), key);
-    EXPECT_NE(it, header.end()) << key;
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t alpha = column("fl_slip_angle_rad"), fy = column("fl_Fy_N"), fz = column("fl_Fz_N");
+  const TimeSeries t = read_time_series(dir / "timeseries.csv");
+  const std::size_t alpha = t.column("fl_slip_angle_rad"), fy = t.column("fl_Fy_N"), fz = t.column("fl_Fz_N");
   FrontPeak peak;
-  while (std::getline(csv, line)) {
-    std::vector<double> v;
-    std::istringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
+  for (const std::vector<double>& v : t.rows)
     if (std::abs(v[alpha]) > peak.slip_angle_rad) peak = {std::abs(v[alpha]), std::abs(v[fy]), v[fz]};
-  }
   return peak;
 }
 
@@ -234,23 +249,9 @@ TEST(RunCommand, FrontDriveNeedsATractorThatHasOne) {
                                  "' --set tractor=default-mfwd --set duration=1.9s --no-plots --quiet",
                              dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::istringstream csv(read_text(out / "timeseries.csv"));
-  std::string header, line, last;
-  std::getline(csv, header);
-  while (std::getline(csv, line)) last = line;
-  auto cells = [](const std::string& text) {
-    std::vector<std::string> v;
-    std::stringstream ss(text);
-    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(cell);
-    return v;
-  };
-  const auto names = cells(header), values = cells(last);
-  ASSERT_EQ(values.size(), names.size());
-  auto value = [&](const std::string& name) {
-    const auto at = std::find(names.begin(), names.end(), name);
-    EXPECT_NE(at, names.end()) << name;
-    return at == names.end() ? 0.0 : std::stod(values[static_cast<std::size_t>(at - names.begin())]);
-  };
+  const TimeSeries t = read_time_series(out / "timeseries.csv");
+  ASSERT_FALSE(t.rows.empty());
+  auto value = [&](const std::string& name) { return t.rows.back()[t.column(name)]; };
   // Nothing pulls, and the rims are tied at the lead: the front tyres push and brake the rear ones
   // (power circulates through the ground and back through the transfer).
   EXPECT_GT(value("fl_Fx_N"), 0.0);

@@ -5,6 +5,7 @@
 #include "tyre/tyre_map.h"
 
 #include "tests/support/shipped.h"
+#include "tests/support/towed.h"
 
 #include <gtest/gtest.h>
 
@@ -438,13 +439,7 @@ TEST(SpokeAxleTorque, IsTheMomentOfTheTipForcesAboutTheHub) {
   }
 }
 
-// The slip (eq. 4.8, against the unloaded radius R) at which the axle torque vanishes: a towed wheel.
-double towed_slip(const SpokeModel& m, double load) {
-  auto torque = [&](double s) { return *m.evaluate(point(s, 0.0, load)).axle_torque_Nm; };
-  const RootResult r = bisect(torque, -0.3, 0.3, 1e-10, 200);
-  EXPECT_TRUE(r.converged);
-  return r.x;
-}
+using offroad::test::towed_slip;
 
 TEST(SpokeAxleTorque, TowedOnHardGroundRollsAtTheRadiusOfADeflectedTyre) {
   // A deflected pneumatic tyre rolls freely at about R_e = R - delta/3 (the tread is nearly

@@ -8,6 +8,7 @@
 
 #include "tyre/root_find.h"
 #include "tyre/slip_kinematics.h"
+#include "tests/support/towed.h"
 #include "vehicle_test_support.h"
 
 using namespace offroad;
@@ -19,14 +20,6 @@ namespace {
 double slip_for_net_fx(const tyre::TyreModel& m, double fz, double fx) {
   auto residual = [&](double s) { return m.evaluate({s, 0.0, fz, 1.0}).fx_N.value() - fx; };
   const tyre::RootResult root = tyre::bisect(residual, -0.5, 0.95, 1e-10, 200);
-  EXPECT_TRUE(root.converged);
-  return root.x;
-}
-
-// The towed wheel: the slip at which the model's axle torque vanishes.
-double towed_slip(const tyre::TyreModel& m, double fz) {
-  auto torque = [&](double s) { return m.evaluate({s, 0.0, fz, 1.0}).axle_torque_Nm.value(); };
-  const tyre::RootResult root = tyre::bisect(torque, -0.5, 0.5, 1e-10, 200);
   EXPECT_TRUE(root.converged);
   return root.x;
 }
