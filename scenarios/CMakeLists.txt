@@ -1,34 +1,57 @@
-# scenarios/: the top layer. Loading with units, parameter files, the command line, plots.
-add_library(offroad_scenarios STATIC
-  units.cpp
-  yaml_reader.cpp
-  parameter_files.cpp
-  tractor_file.cpp
-  value_list.cpp
-  output_file.cpp
-  interrupt.cpp
-  gnuplot.cpp
-  tyre_table.cpp
-  tyre_plots.cpp
-  tyre_profile.cpp
-  tyre_command.cpp
-  timeline.cpp
-  drivers.cpp
-  course.cpp
-  scenario_file.cpp
-  runner.cpp
-  run_plots.cpp
-  run_command.cpp
-  study.cpp
-  study_command.cpp
-  steady_pull.cpp
-  validation.cpp
-  validation_report.cpp
-  validate_command.cpp
+# scenarios/: the top layer, in four libraries with one-way dependencies (docs/architecture.md):
+#   io        format plumbing: units, strict YAML, value lists, checked output files, signals, gnuplot
+#   spec      the file specs and their compiler: soil, tyre, tractor, scenario and study files
+#   run       the run loop, its observers, drivers, studies' case runner, the steady pull
+#   commands  the offroad commands and their plots, the validation claims and report
+# The shipped YAML (soils/, tyres/, tractors/, studies/ and the scenarios) stays here, where users look.
+add_library(offroad_io STATIC
+  io/units.cpp
+  io/yaml_reader.cpp
+  io/value_list.cpp
+  io/output_file.cpp
+  io/interrupt.cpp
+  io/gnuplot.cpp
 )
-target_include_directories(offroad_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(offroad_scenarios PUBLIC offroad_render offroad_vehicle offroad_sim offroad_tyre yaml-cpp)
-target_compile_definitions(offroad_scenarios PRIVATE OFFROAD_DEFAULT_DATA_DIR="${OFFROAD_DATA_DIR}")
+target_include_directories(offroad_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(offroad_io PUBLIC offroad_render yaml-cpp)
+
+add_library(offroad_spec STATIC
+  spec/parameter_files.cpp
+  spec/tractor_file.cpp
+  spec/timeline.cpp
+  spec/course.cpp
+  spec/scenario_file.cpp
+  spec/study_file.cpp
+)
+target_link_libraries(offroad_spec PUBLIC offroad_io offroad_vehicle offroad_sim offroad_tyre)
+target_compile_definitions(offroad_spec PRIVATE OFFROAD_DEFAULT_DATA_DIR="${OFFROAD_DATA_DIR}")
+
+add_library(offroad_run STATIC
+  run/drivers.cpp
+  run/runner.cpp
+  run/study_run.cpp
+  run/steady_pull.cpp
+)
+target_link_libraries(offroad_run PUBLIC offroad_spec offroad_render)
+
+add_library(offroad_commands STATIC
+  commands/tyre_table.cpp
+  commands/tyre_plots.cpp
+  commands/tyre_profile.cpp
+  commands/tyre_command.cpp
+  commands/run_plots.cpp
+  commands/run_command.cpp
+  commands/study_plots.cpp
+  commands/study_command.cpp
+  commands/validation.cpp
+  commands/validation_report.cpp
+  commands/validate_command.cpp
+)
+target_link_libraries(offroad_commands PUBLIC offroad_run)
+
+# Everything of the top layer, for the tests and the command.
+add_library(offroad_scenarios INTERFACE)
+target_link_libraries(offroad_scenarios INTERFACE offroad_commands)
 
 add_executable(offroad cli/offroad.cpp)
-target_link_libraries(offroad PRIVATE offroad_scenarios CLI11::CLI11)
+target_link_libraries(offroad PRIVATE offroad_commands CLI11::CLI11)

@@ -20,7 +20,7 @@ add_executable(test_vehicle ${VEHICLE_TESTS})
 target_link_libraries(test_vehicle PRIVATE offroad_vehicle offroad_scenarios GTest::gtest_main)
 gtest_discover_tests(test_vehicle DISCOVERY_TIMEOUT 60)
 
-file(GLOB SCENARIO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/test_*.cpp)
+file(GLOB_RECURSE SCENARIO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/test_*.cpp)
 add_executable(test_scenarios ${SCENARIO_TESTS})
 target_link_libraries(test_scenarios PRIVATE offroad_scenarios GTest::gtest_main)
 target_compile_definitions(test_scenarios PRIVATE

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <iostream>
 
-#include "scenarios/parameter_files.h"
-#include "scenarios/run_command.h"
-#include "scenarios/study_command.h"
-#include "scenarios/tyre_command.h"
-#include "scenarios/validate_command.h"
-#include "scenarios/yaml_reader.h"
+#include "scenarios/spec/parameter_files.h"
+#include "scenarios/commands/run_command.h"
+#include "scenarios/commands/study_command.h"
+#include "scenarios/commands/tyre_command.h"
+#include "scenarios/commands/validate_command.h"
+#include "scenarios/io/yaml_reader.h"
 #include "tyre/model_registry.h"
 
 namespace {

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "render/renderer.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario_file.h"
+#include "scenarios/run/runner.h"
+#include "scenarios/spec/scenario_file.h"
 
 namespace {
 

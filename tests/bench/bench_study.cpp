@@ -16,7 +16,9 @@
 
 #include <unistd.h>
 
-#include "scenarios/study.h"
+#include "scenarios/commands/study_plots.h"
+#include "scenarios/run/study_run.h"
+#include "scenarios/spec/study_file.h"
 #include "vehicle/wheel_ground.h"
 
 namespace {

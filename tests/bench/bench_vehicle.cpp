@@ -9,7 +9,7 @@
 #include <cmath>
 #include <memory>
 
-#include "scenarios/tractor_file.h"
+#include "scenarios/spec/tractor_file.h"
 #include "sim/terrain.h"
 #include "sim/world.h"
 #include "tyre/model_registry.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "command.h"
+#include "tests/scenarios/command.h"
 
 namespace fs = std::filesystem;
 using offroad::testing::run_offroad;

@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-#include "scenarios/parameter_files.h"
+#include "scenarios/spec/parameter_files.h"
 #include "tyre/soil.h"
 #include "tyre/tyre_spec.h"
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <numbers>
 
-#include "scenarios/steady_pull.h"
-#include "scenarios/tractor_file.h"
+#include "scenarios/run/steady_pull.h"
+#include "scenarios/spec/tractor_file.h"
 #include "sim/terrain.h"
 #include "sim/world.h"
 #include "tests/support/record.h"

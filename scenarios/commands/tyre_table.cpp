@@ -1,0 +1,55 @@
+#include "scenarios/commands/tyre_table.h"
+
+#include <cstdio>
+#include <numbers>
+#include <optional>
+
+namespace offroad::scenarios {
+
+std::vector<TyreTableRow> compute_tyre_table(const tyre::TyreModel& model, const std::vector<double>& loads_N,
+                                             const std::vector<double>& slips, const std::vector<double>& slip_angles_rad,
+                                             double speed_mps) {
+  std::vector<TyreTableRow> rows;
+  rows.reserve(loads_N.size() * slips.size() * slip_angles_rad.size());
+  for (double w : loads_N) {
+    for (double s : slips) {
+      tyre::WarmStart warm;  // along a line of slip angles the previous solution is a good start
+      for (double a : slip_angles_rad) {
+        const tyre::OperatingPoint op{s, a, w, speed_mps};
+        rows.push_back({op, model.evaluate(op, &warm)});
+      }
+    }
+  }
+  return rows;
+}
+
+namespace {
+void put(std::ostream& out, const std::optional<double>& v) {
+  out << ',';
+  if (!v) return;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", *v);
+  out << buf;
+}
+}  // namespace
+
+void write_tyre_csv(std::ostream& out, std::string_view model, const std::vector<TyreTableRow>& rows) {
+  out << kTyreCsvHeader << '\n';
+  for (const TyreTableRow& r : rows) {
+    out << model;
+    put(out, r.point.load_N);
+    put(out, r.point.slip);
+    put(out, r.point.slip_angle_rad * 180.0 / std::numbers::pi);
+    put(out, r.forces.fx_N);
+    put(out, r.forces.fy_N);
+    put(out, r.forces.fz_N);
+    put(out, r.forces.mz_Nm);
+    put(out, r.forces.rolling_resistance_N);
+    put(out, r.forces.sinkage_m);
+    put(out, r.forces.contact_length_m);
+    put(out, r.forces.axle_torque_Nm);
+    out << '\n';
+  }
+}
+
+}  // namespace offroad::scenarios

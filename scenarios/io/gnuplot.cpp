@@ -1,0 +1,81 @@
+#include "scenarios/io/gnuplot.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include "render/child_process.h"
+#include "render/output_file.h"
+#include "scenarios/io/yaml_reader.h"
+
+namespace offroad::scenarios {
+
+namespace {
+
+// A PNG is complete when it starts with the signature and ends with the IEND chunk: a disk that
+// filled up while gnuplot wrote leaves a file cut short, and gnuplot may still exit 0.
+bool complete_png(const std::string& path) {
+  static const char signature[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+  static const char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', '\xae', 'B', '\x60', '\x82'};
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {}, tail[12] = {};
+  if (!in.read(head, 8)) return false;
+  in.seekg(-12, std::ios::end);
+  if (!in.read(tail, 12)) return false;
+  return std::equal(head, head + 8, signature) && std::equal(tail, tail + 12, iend);
+}
+
+}  // namespace
+
+void require_gnuplot(const std::string& option) {
+  if (!render::program_runs({"gnuplot", "--version"}))
+    throw InputError("offroad: error: " + option + ": gnuplot is not installed (Debian package gnuplot-nox)");
+}
+
+std::string gnuplot_quote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string gnuplot_text(const std::string& text) {
+  std::string escaped;
+  for (char c : text) {
+    if (c == '_' || c == '^' || c == '@' || c == '&' || c == '~' || c == '{' || c == '}') escaped += '\\';
+    escaped += c;
+  }
+  return gnuplot_quote(escaped);
+}
+
+std::string gnuplot_path(const std::string& path) { return gnuplot_quote(std::filesystem::absolute(path).string()); }
+
+void run_gnuplot(const std::string& script, const std::string& png_path) {
+  render::TemporaryFile png(png_path);
+  png.close_for_child();  // gnuplot writes it by name
+  std::string body = script;
+  const std::string output = gnuplot_path(png.path());
+  for (std::size_t pos; (pos = body.find("@OUTPUT@")) != std::string::npos;) body.replace(pos, 8, output);
+  // gnuplot's messages are kept aside and shown only if it fails: its warnings about a flat
+  // curve (a quantity that stays zero in a run) are no news to the user.
+  render::TemporaryFile log(png_path, ".log");
+  log.close_for_child();
+  bool ok = false;
+  {
+    render::ChildProcess gnuplot({"gnuplot"}, render::ChildOptions{log.path(), false});
+    const bool fed = gnuplot.write_input(body.data(), body.size());
+    ok = gnuplot.finish() && fed;
+  }
+  if (!ok) {
+    std::ifstream in(log.path());
+    std::string first_line;
+    std::getline(in, first_line);
+    throw std::runtime_error("gnuplot failed drawing " + png_path + (first_line.empty() ? "" : ": " + first_line));
+  }
+  if (!complete_png(png.path()))
+    throw std::runtime_error("cannot write " + png_path + ": gnuplot wrote an incomplete PNG (is the disk full?)");
+  png.commit();
+}
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,116 @@
+// A scenario: what to run, as plain data in SI units, filled by scenarios/scenario_file.h from a
+// `kind: scenario` YAML file (keys in docs/scenarios.md) and consumed by scenarios/runner.h.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "scenarios/spec/timeline.h"
+#include "scenarios/io/yaml_reader.h"
+#include "vehicle/drawbar.h"
+
+namespace offroad::scenarios {
+
+struct ZoneSpec {
+  std::string name;
+  std::string soil;                       // soil name or file
+  std::vector<Eigen::Vector2d> polygon;   // world (x, y), >= 3 vertices (a rectangle gives 4)
+};
+
+struct TerrainSpec {
+  enum class Shape { flat, plane, heightfield } shape = Shape::flat;
+  double slope_rad = 0.0;            // plane: slope; in [0, 60 deg]
+  double uphill_azimuth_rad = 1.5707963267948966;  // plane: direction of rise from +x towards +y (default +y: a sideslope for a tractor heading +x)
+  std::string heightfield_file;      // heightfield: .png or .csv
+  double heightfield_spacing_m = 1.0;
+  double heightfield_z_min_m = 0.0, heightfield_z_max_m = 1.0;  // png: black and white
+  std::string soil = "sandy-loam-table-4.1";  // everywhere outside the zones
+  std::vector<ZoneSpec> zones;
+};
+
+struct InitialState {
+  double x_m = 0.0, y_m = 0.0;
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+};
+
+// Open-loop inputs; an empty timeline leaves the quantity to a driver or its default.
+struct InputTimelines {
+  Timeline steer_rad, throttle, gear, brake_left, brake_right, service_brake, parking_brake, diff_lock, drawbar_pull_N;
+  Timeline front_drive;  // > 0.5 engages the front axle drive (a tractor with front_drive_available)
+};
+
+struct SpeedDriverSpec {
+  bool enabled = false;
+  Timeline target_mps;            // the speed to hold
+  double proportional_per_mps = 0.4;
+  double integral_per_m = 0.15;
+};
+
+struct PathDriverSpec {
+  bool enabled = false;
+  bool stanley = false;                    // law: pure pursuit (default) or Stanley
+  double stanley_gain = 1.5;               // 1/s
+  std::vector<Eigen::Vector2d> waypoints;  // world (x, y); from the course when empty and a course is given
+  double preview_m = 6.0;
+};
+
+struct Cone {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+};
+
+struct CourseSpec {
+  enum class Kind { none, iso3888_1, cones, circle } kind = Kind::none;
+  double start_x_m = 10.0;        // iso3888_1: entry of section 1, on y = start_y
+  double start_y_m = 0.0;
+  double vehicle_width_m = 2.1;   // b of the ISO lane widths
+  double offset_m = 3.5;          // lateral offset of section 2's lane
+  double radius_m = 20.0;         // circle: radius (> 0 turns left, < 0 right), entered at start heading +x
+  int laps = 3;                   // circle: laps of centreline
+  std::vector<Cone> cones;        // kind cones: given; iso3888_1: generated
+  std::vector<Eigen::Vector2d> centreline;  // generated for iso3888_1; the path driver's default
+};
+
+struct StopSpec {
+  bool stall = false;
+  double stall_speed_mps = 0.1;      // forward speed below this ...
+  double stall_slip = 0.9;           // ... while the driven wheels' mean slip is above this ...
+  double stall_hold_s = 1.0;         // ... for this long
+  bool stop_on_stall = true;
+  double rollover_roll_rad = 0.6108652381980153;  // 35 deg of roll, or the uphill wheels unloaded
+  bool off_course = false;
+  double off_course_m = 5.0;         // distance from the course centreline
+  bool stop_on_cone_hit = false;
+};
+
+struct VideoSpec {
+  int fps = 30;
+  int width = 1280, height = 720;
+  std::string camera = "chase";
+  bool force_arrows = false;
+  std::string antialiasing = "edge-filter";  // edge-filter, multisample, none
+  int samples = 4;                           // with multisample
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string tractor = "default-2wd";
+  std::vector<Override> tractor_overrides;  // from the file's `tractor_set` and --set tractor.*
+  TerrainSpec terrain;
+  InitialState initial;
+  double duration_s = 10.0;
+  double time_step_s = 1e-3;
+  double output_rate_hz = 100.0;
+  InputTimelines inputs;
+  SpeedDriverSpec speed_driver;
+  PathDriverSpec path_driver;
+  vehicle::DrawbarSpec drawbar;   // its kind; the pull may follow inputs.drawbar_pull_N
+  CourseSpec course;
+  StopSpec stop;
+  VideoSpec video;
+};
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,30 @@
+// Tractor description files (kind: tractor): read strictly with units into vehicle::TractorSpec.
+// Every key is optional and defaults to the TractorSpec default, except kind and name; unknown keys
+// are errors. The keys are those of vehicle/tractor_spec.h without the unit suffixes.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "scenarios/io/yaml_reader.h"
+#include "tyre/tyre_spec.h"
+#include "vehicle/tractor_spec.h"
+
+namespace offroad::scenarios {
+
+// Reads the body of a `kind: tractor` document (the kind is checked by the caller).
+vehicle::TractorSpec read_tractor(MapReader& reader);
+
+// Resolves a name of scenarios/tractors or a path, parses, applies --set tractor.KEY=VALUE
+// overrides, validates. Throws InputError.
+vehicle::TractorSpec load_tractor(std::string_view name_or_path, const std::vector<Override>& overrides = {});
+
+// The tractor and the two tyres it names.
+struct TractorWithTyres {
+  vehicle::TractorSpec tractor;
+  tyre::TyreSpec front_tyre;
+  tyre::TyreSpec rear_tyre;
+};
+TractorWithTyres load_tractor_with_tyres(std::string_view name_or_path, const std::vector<Override>& overrides = {});
+
+}  // namespace offroad::scenarios
