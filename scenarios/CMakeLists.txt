@@ -6,6 +6,7 @@
 # The shipped YAML (soils/, tyres/, tractors/, studies/ and the scenarios) stays here, where users look.
 add_library(offroad_io STATIC
   io/units.cpp
+  io/input_error.cpp
   io/yaml_reader.cpp
   io/value_list.cpp
   io/output_file.cpp
@@ -21,6 +22,7 @@ add_library(offroad_spec STATIC
   spec/timeline.cpp
   spec/course.cpp
   spec/scenario_file.cpp
+  spec/compiled_scenario.cpp
   spec/study_file.cpp
 )
 target_link_libraries(offroad_spec PUBLIC offroad_io offroad_vehicle offroad_sim offroad_tyre)
@@ -28,6 +30,11 @@ target_compile_definitions(offroad_spec PRIVATE OFFROAD_DEFAULT_DATA_DIR="${OFFR
 
 add_library(offroad_run STATIC
   run/drivers.cpp
+  run/run_loop.cpp
+  run/metrics.cpp
+  run/stop_rules.cpp
+  run/outputs.cpp
+  run/video.cpp
   run/runner.cpp
   run/study_run.cpp
   run/steady_pull.cpp

@@ -47,7 +47,8 @@ bool slow_model(std::string_view name) {
 std::string default_tyre_model() { return tyre::find_model("spoke") != nullptr ? "spoke" : "extended"; }
 
 Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec,
-                 const tyre::TyreSpec& front_tyre, const tyre::TyreSpec& rear_tyre, const Placement& placement)
+                 const tyre::TyreSpec& front_tyre, const tyre::TyreSpec& rear_tyre, const Placement& placement,
+                 TyreMapCache* maps)
     : world_(world),
       terrain_(terrain),
       spec_(spec),
@@ -88,9 +89,11 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
       if (map) {
         TyreMapGrid grid;
         grid.load_max_N = 4.0 * static_load_[a == 0 ? 0 : 2];
-        // Shared with every other tractor of the process that has the same tyre, soil and grid
-        // (the cases of a sweep): the map is built once.
-        maps_[k] = shared_tyre_map(*info, *tyres[a], terrain.soils()[static_cast<std::size_t>(s)], grid);
+        // From the owner's store: every tractor of a run or a study with the same tyre, soil and
+        // grid (the cases of a sweep) shares one map, built once.
+        const tyre::Soil& soil = terrain.soils()[static_cast<std::size_t>(s)];
+        maps_[k] = maps != nullptr ? maps->get(*info, *tyres[a], soil, grid)
+                                   : std::make_shared<const TyreMap>(*direct_models_[k], grid);
       }
     }
   }

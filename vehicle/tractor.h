@@ -50,9 +50,10 @@ class Tractor {
   // Builds bodies, joint, tyre models (one per axle and soil of the terrain), maps and tables,
   // and places the tractor in static equilibrium on the terrain at the placement (loads,
   // penetrations, attitude and, at rest, the tread springs' pre-load; see the .cpp).
-  // Throws std::invalid_argument for an unknown tyre model or an inconsistent spec.
+  // Maps come from `maps` (the run's or the study's store), or are built for this tractor alone
+  // when it is null. Throws std::invalid_argument for an unknown tyre model or an inconsistent spec.
   Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec, const tyre::TyreSpec& front_tyre,
-          const tyre::TyreSpec& rear_tyre, const Placement& placement = {});
+          const tyre::TyreSpec& rear_tyre, const Placement& placement = {}, TyreMapCache* maps = nullptr);
   ~Tractor();
   Tractor(const Tractor&) = delete;
   Tractor& operator=(const Tractor&) = delete;
@@ -68,6 +69,7 @@ class Tractor {
   double time_s() const { return world_.time_s(); }
 
   void set_drawbar(const DrawbarSpec& d) { drawbar_ = d; }
+  const DrawbarSpec& drawbar() const { return drawbar_; }
   double drawbar_force_N() const { return drawbar_force_; }  // signed along the heading (< 0 resisting)
 
   const WheelGround& wheel(int i) const { return *wheels_[static_cast<std::size_t>(i)]; }
@@ -110,7 +112,7 @@ class Tractor {
   Eigen::Vector3d chassis_cg_vehicle_, axle_cg_vehicle_;
 
   std::vector<std::unique_ptr<tyre::TyreModel>> direct_models_;  // [axle * soils + soil]
-  std::vector<std::shared_ptr<const TyreMap>> maps_;             // same index, null when direct; shared (shared_tyre_map)
+  std::vector<std::shared_ptr<const TyreMap>> maps_;             // same index, null when direct; shared through the TyreMapCache
   std::array<std::unique_ptr<WheelGround>, 4> wheels_;
   std::array<Eigen::Vector3d, 4> wheel_local_;  // wheel centres in the carrier body's frame
   std::array<double, 4> omega_{};

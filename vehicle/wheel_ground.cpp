@@ -143,23 +143,21 @@ struct MapCacheEntry {
   std::uint64_t last_used = 0;           // guarded by the store's mutex
 };
 
-struct MapCache {
-  std::mutex mutex;  // guards everything below; never held during a build
+}  // namespace
+
+struct TyreMapCache::Store {
+  mutable std::mutex mutex;  // guards everything below; never held during a build
   std::map<std::string, std::shared_ptr<MapCacheEntry>> entries;
   std::uint64_t clock = 0;
   long builds = 0, hits = 0;
 };
 
-MapCache& map_cache() {
-  static MapCache cache;
-  return cache;
-}
+TyreMapCache::TyreMapCache() : store_(std::make_unique<Store>()) {}
+TyreMapCache::~TyreMapCache() = default;
 
-}  // namespace
-
-std::shared_ptr<const TyreMap> shared_tyre_map(const tyre::ModelInfo& model, const tyre::TyreSpec& tyre,
-                                               const tyre::Soil& soil, const TyreMapGrid& grid) {
-  MapCache& cache = map_cache();
+std::shared_ptr<const TyreMap> TyreMapCache::get(const tyre::ModelInfo& model, const tyre::TyreSpec& tyre,
+                                                 const tyre::Soil& soil, const TyreMapGrid& grid) {
+  Store& cache = *store_;
   std::string key = map_key(model.name, tyre, soil, grid);
   std::shared_ptr<MapCacheEntry> entry;
   {
@@ -191,14 +189,14 @@ std::shared_ptr<const TyreMap> shared_tyre_map(const tyre::ModelInfo& model, con
   return entry->map;
 }
 
-TyreMapCacheStats tyre_map_cache_stats() {
-  MapCache& cache = map_cache();
+TyreMapCacheStats TyreMapCache::stats() const {
+  const Store& cache = *store_;
   std::lock_guard<std::mutex> lock(cache.mutex);
   return {cache.builds, cache.hits, cache.entries.size()};
 }
 
-void clear_tyre_map_cache() {
-  MapCache& cache = map_cache();
+void TyreMapCache::clear() {
+  Store& cache = *store_;
   std::lock_guard<std::mutex> lock(cache.mutex);
   cache.entries.clear();
   cache.builds = cache.hits = 0;

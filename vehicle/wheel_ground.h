@@ -32,26 +32,39 @@ namespace offroad::vehicle {
 using tyre::TyreMap;
 using tyre::TyreMapGrid;
 
-// A process-wide store of built maps, for sweeps: every case of a study builds the same tractor on
-// the same few soils, and a map costs thousands of model evaluations (about 0.1 s for extended,
-// more for spoke) where the run itself may take less. A map is a pure function of the model, the
-// tyre, the soil and the grid, so the key is all of them, field by field (the names too); a cached
-// map is the very table a fresh build would give, and results do not change. Maps are immutable
-// once built and shared between threads without locks in evaluate(); one built by a thread while
-// others ask for the same key is built once, the others wait for it. The store keeps the
-// kTyreMapCacheCapacity most recently used maps (about 0.45 MB each with the default grid); an
-// evicted map lives on for as long as a tractor holds it.
-inline constexpr std::size_t kTyreMapCacheCapacity = 64;
-std::shared_ptr<const TyreMap> shared_tyre_map(const tyre::ModelInfo& model, const tyre::TyreSpec& tyre,
-                                               const tyre::Soil& soil, const TyreMapGrid& grid);
-
 struct TyreMapCacheStats {
   long builds = 0;          // maps built since the last clear
   long hits = 0;            // requests answered by a map already built (or being built)
   std::size_t entries = 0;  // maps held now
 };
-TyreMapCacheStats tyre_map_cache_stats();
-void clear_tyre_map_cache();  // drops the store's maps and zeroes the counts
+
+// A store of built maps, owned by whoever runs tractors (a run owns one, a study one for all its
+// cases, so that every case builds the same tractor on the same few soils from maps built once): a
+// map costs thousands of model evaluations (about 0.1 s for extended, more for spoke) where the run
+// itself may take less. A map is a pure function of the model, the tyre, the soil and the grid, so
+// the key is all of them, field by field (the names too); a cached map is the very table a fresh
+// build would give, and results do not change. Maps are immutable once built and shared between
+// threads without locks in evaluate(); one built by a thread while others ask for the same key is
+// built once, the others wait for it. The store keeps the kTyreMapCacheCapacity most recently used
+// maps (about 0.45 MB each with the default grid); an evicted map lives on for as long as a tractor
+// holds it.
+inline constexpr std::size_t kTyreMapCacheCapacity = 64;
+class TyreMapCache {
+ public:
+  TyreMapCache();
+  ~TyreMapCache();
+  TyreMapCache(const TyreMapCache&) = delete;
+  TyreMapCache& operator=(const TyreMapCache&) = delete;
+
+  std::shared_ptr<const TyreMap> get(const tyre::ModelInfo& model, const tyre::TyreSpec& tyre, const tyre::Soil& soil,
+                                     const TyreMapGrid& grid);
+  TyreMapCacheStats stats() const;
+  void clear();  // drops the maps and zeroes the counts
+
+ private:
+  struct Store;
+  std::unique_ptr<Store> store_;
+};
 
 // Vertical load against total deflection d (tyre deflection plus soil sinkage):
 // d(W) = delta_t(W) + z(W), both from the tyre model at free rolling: z its sinkage (or Bekker's

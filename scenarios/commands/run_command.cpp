@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "render/camera.h"
 #include "scenarios/commands/run_plots.h"
@@ -11,23 +12,65 @@
 #include "scenarios/io/interrupt.h"
 #include "scenarios/io/output_file.h"
 #include "scenarios/run/runner.h"
+#include "scenarios/spec/compiled_scenario.h"
 #include "scenarios/spec/scenario_file.h"
 #include "scenarios/io/yaml_reader.h"
 
 namespace offroad::scenarios {
+
+namespace {
+
+// The run's plots, drawn from its time series once the files are in place (a run too short to
+// plot gets a note instead).
+class RunPlots : public RunObserver {
+ public:
+  RunPlots(const Scenario& scenario, std::string csv_path, std::string plots_dir)
+      : scenario_(scenario), csv_path_(std::move(csv_path)), plots_dir_(std::move(plots_dir)) {}
+  void on_row(const StepState&) override { ++rows_; }
+  void close(const RunSummary&) override {
+    if (rows_ < 2)
+      std::fprintf(stderr, "offroad: note: plots skipped: the run has %ld time-series row%s, a plot needs at least 2\n",
+                   rows_, rows_ == 1 ? "" : "s");
+    else
+      draw_run_plots(scenario_, csv_path_, plots_dir_);
+  }
+
+ private:
+  const Scenario& scenario_;
+  std::string csv_path_, plots_dir_;
+  long rows_ = 0;
+};
+
+}  // namespace
 
 int run_command(const RunCommandOptions& o) {
   std::vector<Override> overrides;
   for (const std::string& text : o.sets) {
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw InputError("offroad: error: --set '" + text + "': must be KEY=VALUE, e.g. duration=5s or tractor.mass=3500kg");
+      throw InputError("offroad", "--set", text, "must be KEY=VALUE, e.g. duration=5s or tractor.mass=3500kg");
     overrides.push_back({text.substr(0, eq), text.substr(eq + 1)});
   }
-  const Scenario scenario = load_scenario(o.file, overrides);
-
   RunOptions ro;
+  if (o.fps) {
+    if (*o.fps < 1 || *o.fps > 240) throw InputError("offroad", "--fps", std::to_string(*o.fps), "must be in [1, 240]");
+    ro.fps = *o.fps;
+  }
+  if (!o.size.empty() && !parse_frame_size(o.size, ro.width, ro.height))
+    throw InputError("offroad", "--size", o.size, "must be WIDTHxHEIGHT, even, from 16x16 to 7680x4320");
+  if (!o.camera.empty()) {
+    render::CameraMode mode;
+    if (!render::parse_camera_mode(o.camera, mode))
+      throw InputError("offroad", "--camera", o.camera, "must be one of chase, side, top, fixed");
+    ro.camera = mode;
+  }
+  const CompiledScenario compiled = compile_scenario(o.file, overrides);
+  const Scenario& scenario = compiled.scenario;
   ro.out_dir = o.out_dir.empty() ? (std::filesystem::path("out") / scenario.name).string() : o.out_dir;
+  ro.progress = !o.quiet && ::isatty(STDERR_FILENO);
+  ro.video_path = o.video;
+  ro.frames_dir = o.frames;
+  std::optional<RunPlots> plots;
   if (!o.no_plots) {
     const std::string plots_dir = (std::filesystem::path(ro.out_dir) / "plots").string();
     check_output_folder("--out", ro.out_dir);
@@ -35,33 +78,11 @@ int run_command(const RunCommandOptions& o) {
     for (const std::string& name : run_plot_files())
       check_replaceable("--out", (std::filesystem::path(plots_dir) / name).string());
     require_gnuplot("plots");
-    const std::string csv_path = (std::filesystem::path(ro.out_dir) / "timeseries.csv").string();
-    ro.after_outputs = [&scenario, csv_path, plots_dir](long rows) {
-      if (rows < 2)
-        std::fprintf(stderr, "offroad: note: plots skipped: the run has %ld time-series row%s, a plot needs at least 2\n",
-                     rows, rows == 1 ? "" : "s");
-      else
-        draw_run_plots(scenario, csv_path, plots_dir);
-    };
-  }
-  ro.progress = !o.quiet && ::isatty(STDERR_FILENO);
-  ro.video_path = o.video;
-  ro.frames_dir = o.frames;
-  if (o.fps) {
-    if (*o.fps < 1 || *o.fps > 240) throw InputError("offroad: error: --fps = '" + std::to_string(*o.fps) + "': must be in [1, 240]");
-    ro.fps = *o.fps;
-  }
-  if (!o.size.empty() && !parse_frame_size(o.size, ro.width, ro.height))
-    throw InputError("offroad: error: --size = '" + o.size + "': must be WIDTHxHEIGHT, even, from 16x16 to 7680x4320");
-  if (!o.camera.empty()) {
-    render::CameraMode mode;
-    if (!render::parse_camera_mode(o.camera, mode))
-      throw InputError("offroad: error: --camera = '" + o.camera + "': must be one of chase, side, top, fixed");
-    ro.camera = o.camera;
+    ro.extra_observers.push_back(&plots.emplace(scenario, timeseries_path(ro.out_dir), plots_dir));
   }
   const InterruptGuard interrupt;
   ro.interrupt = interrupt.flag();
-  const RunSummary summary = run_scenario(scenario, ro);
+  const RunSummary summary = run_scenario(compiled, ro);
   if (!o.quiet) {
     std::printf("%s: %s at %.3f s; outputs in %s%s%s\n", scenario.name.c_str(), summary.stop_reason.c_str(),
                 summary.end_time_s, ro.out_dir.c_str(), o.video.empty() ? "" : ", video ", o.video.c_str());

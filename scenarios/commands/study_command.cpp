@@ -58,13 +58,13 @@ void prepare_outputs(const std::string& dir, const std::vector<std::string>& fil
 int sweep_command(const SweepCommandOptions& o) {
   const Study st = load_study(o.file);
   if (o.jobs < 0 || o.jobs > 1024)
-    throw InputError("offroad: error: --jobs = '" + std::to_string(o.jobs) + "': must be in [0, 1024] (0: one a processor core)");
+    throw InputError("offroad", "--jobs", std::to_string(o.jobs), "must be in [0, 1024] (0: one a processor core)");
   const int jobs = o.jobs == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : o.jobs;
   const bool sharded = !o.shard.empty();
   Shard shard;
   if (sharded) shard = parse_shard(o.shard);
   std::vector<std::size_t> numbers = shard_cases(st.case_count(), shard);
-  const std::vector<Scenario> scenarios = validate_cases(st, numbers);
+  const std::vector<CompiledScenario> cases = compile_cases(st, numbers);
 
   const std::string dir = out_dir_of(o.out_dir, st);
   const std::string csv_path =
@@ -93,7 +93,7 @@ int sweep_command(const SweepCommandOptions& o) {
     const InterruptGuard interrupt;
     ro.interrupt = interrupt.flag();
     try {
-      summaries = run_cases(scenarios, numbers, ro);
+      summaries = run_cases(cases, numbers, ro);
     } catch (...) {
       if (progress) std::fputc('\n', stderr);
       throw;
@@ -119,14 +119,14 @@ int sweep_command(const SweepCommandOptions& o) {
 
 int merge_command(const MergeCommandOptions& o) {
   const Study st = load_study(o.study);
-  if (o.shards.empty()) throw InputError("offroad: error: merge: give the shards' results files");
+  if (o.shards.empty()) throw InputError("offroad", "merge", std::nullopt, "give the shards' results files");
   std::map<std::size_t, std::pair<ResultRow, std::string>> by_case;  // case -> row, where it was read
   for (const std::string& path : o.shards) {
     for (ReadRow& r : read_results_csv(st, path)) {
       const std::string where = path + ":" + std::to_string(r.line);
       const auto [it, inserted] = by_case.emplace(r.row.number, std::make_pair(r.row, where));
       if (!inserted)
-        throw InputError(where + ": error: case = '" + std::to_string(r.row.number) + "': also in " + it->second.second);
+        throw InputError(where, "case", std::to_string(r.row.number), "also in " + it->second.second);
     }
   }
   std::vector<std::size_t> missing;
@@ -139,8 +139,9 @@ int merge_command(const MergeCommandOptions& o) {
       list += std::to_string(missing[i]);
     }
     if (missing.size() > 10) list += ", ...";
-    throw InputError("offroad: error: merge: " + std::to_string(missing.size()) + " of the " +
-                     std::to_string(st.case_count()) + " cases of study '" + st.name + "' are in no shard (" + list + ")");
+    throw InputError("offroad", "merge", std::nullopt,
+                     std::to_string(missing.size()) + " of the " + std::to_string(st.case_count()) + " cases of study '" +
+                         st.name + "' are in no shard (" + list + ")");
   }
   std::vector<ResultRow> rows;
   for (auto& [n, row_where] : by_case) rows.push_back(std::move(row_where.first));
@@ -164,7 +165,7 @@ std::string check_any_file(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
   if (root.IsMap() && root["kind"] && root["kind"].IsScalar() && root["kind"].Scalar() == "study") {
     const Study st = load_study(path);
-    validate_cases(st, shard_cases(st.case_count(), Shard{}));
+    compile_cases(st, shard_cases(st.case_count(), Shard{}));
     return "study '" + st.name + "', " + std::to_string(st.case_count()) + (st.case_count() == 1 ? " case" : " cases");
   }
   return check_file(path);

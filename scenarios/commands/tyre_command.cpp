@@ -26,8 +26,9 @@ void check_each(const std::string& option, const std::string& text, const std::v
                 const Dimension& d) {
   for (double v : values)
     if (!rule.holds(v))
-      throw InputError("offroad: error: " + option + " = '" + echo(text) + "': " + format_for_humans(v, d) + " " +
-                       rule.text(d) + (d == dim::angle ? " (a bare number is in radians; write 'deg' for degrees)" : ""));
+      throw InputError("offroad", option, text,
+                       format_for_humans(v, d) + " " + rule.text(d) +
+                           (d == dim::angle ? " (a bare number is in radians; write 'deg' for degrees)" : ""));
 }
 
 // The table to `out`, whole or not at all, or to standard output when `out` is empty; either
@@ -49,14 +50,14 @@ int run_tyre_command(const TyreCommandOptions& o) {
   if (info == nullptr) {
     std::string known;
     for (const tyre::ModelInfo& m : tyre::registered_models()) known += (known.empty() ? "" : ", ") + std::string(m.name);
-    throw InputError("offroad: error: --model = '" + o.model + "': unknown model (known: " + known + ")");
+    throw InputError("offroad", "--model", o.model, "unknown model (known: " + known + ")");
   }
   std::vector<Override> tyre_sets, soil_sets;
   for (const std::string& text : o.sets) {
     auto [prefix, override_value] = split_override(text);
     if (prefix == "tyre") tyre_sets.push_back(override_value);
     else if (prefix == "soil") soil_sets.push_back(override_value);
-    else throw InputError("offroad: error: --set '" + text + "': prefix '" + prefix + "' must be tyre or soil");
+    else throw InputError("offroad", "--set", text, "prefix '" + prefix + "' must be tyre or soil");
   }
   const tyre::TyreSpec spec = load_tyre(o.tyre, tyre_sets);
   const tyre::Soil soil = load_soil(o.soil, soil_sets);
@@ -68,7 +69,7 @@ int run_tyre_command(const TyreCommandOptions& o) {
   check_each("--load", o.loads, loads, Rule::positive(), dim::force);
   check_each("--slip", o.slips, slips, Rule::between(-1.0, 1.0), dim::none);
   check_each("--alpha", o.slip_angles, alphas, Rule::between(-90.0 * kDeg, 90.0 * kDeg, false, false), dim::angle);
-  if (speeds.size() != 1) throw InputError("offroad: error: --speed = '" + o.speed + "': must be one value");
+  if (speeds.size() != 1) throw InputError("offroad", "--speed", o.speed, "must be one value");
   check_each("--speed", o.speed, speeds, Rule::non_negative(), dim::speed);
   if (!o.out.empty()) check_writable("--out", o.out);
   if (!o.plot.empty()) {
@@ -76,24 +77,24 @@ int run_tyre_command(const TyreCommandOptions& o) {
     require_gnuplot("--plot");
   }
 
-  if (o.static_tyre && !o.profile) throw InputError("offroad: error: --static: goes with --profile");
+  if (o.static_tyre && !o.profile) throw InputError("offroad", "--static", std::nullopt, "goes with --profile");
   if (o.profile && (loads.size() != 1 || slips.size() != 1 || alphas.size() != 1))
-    throw InputError("offroad: error: --profile: takes one value each of --load, --slip and --alpha (got " +
-                     std::to_string(loads.size()) + ", " + std::to_string(slips.size()) + ", " +
-                     std::to_string(alphas.size()) + ")");
+    throw InputError("offroad", "--profile", std::nullopt,
+                     "takes one value each of --load, --slip and --alpha (got " + std::to_string(loads.size()) + ", " +
+                         std::to_string(slips.size()) + ", " + std::to_string(alphas.size()) + ")");
 
   // s = -1 is a locked wheel (eq. 4.9): the soil displacement j along the patch grows without bound
   // there, so a profile has no finite j to write. The table's forces stay defined and keep it.
   if (o.profile && !o.static_tyre && slips.front() <= -1.0)
-    throw InputError("offroad: error: --slip = '" + echo(o.slips) +
-                     "': with --profile must be in (-1, 1]; at s = -1 (a locked wheel, eq. 4.9) the soil displacement "
+    throw InputError("offroad", "--slip", o.slips,
+                     "with --profile must be in (-1, 1]; at s = -1 (a locked wheel, eq. 4.9) the soil displacement "
                      "j along the patch is unbounded");
   const auto model = info->make(spec, soil);
   if (o.profile) {
     const tyre::OperatingPoint op{slips.front(), alphas.front(), loads.front(), speeds.front()};
     const std::optional<ContactProfile> profile = contact_profile(*model, op, o.static_tyre);
     if (!profile)
-      throw InputError("offroad: error: --profile: model '" + o.model + "' has no per-spoke profile (spoke, simple do)");
+      throw InputError("offroad", "--profile", std::nullopt, "model '" + o.model + "' has no per-spoke profile (spoke, simple do)");
     std::ostringstream csv;
     write_profile_csv(csv, profile->spokes);
     write_table(o.out, csv.str());

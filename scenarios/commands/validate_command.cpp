@@ -20,7 +20,7 @@ constexpr const char* kImageFolder = "validation";  // beside validation.md
 
 int validate_command(const ValidateCommandOptions& o) {
   const std::string& dir = o.out_dir;
-  if (dir.empty()) throw InputError("offroad: error: --out = '': must name a folder");
+  if (dir.empty()) throw InputError("offroad", "--out", "", "must name a folder");
   const fs::path images = fs::path(dir) / kImageFolder;
   const std::string report = (fs::path(dir) / "validation.md").string();
   // Every path checked before a folder is made.

@@ -31,7 +31,7 @@ bool complete_png(const std::string& path) {
 
 void require_gnuplot(const std::string& option) {
   if (!render::program_runs({"gnuplot", "--version"}))
-    throw InputError("offroad: error: " + option + ": gnuplot is not installed (Debian package gnuplot-nox)");
+    throw InputError("offroad", option, std::nullopt, "gnuplot is not installed (Debian package gnuplot-nox)");
 }
 
 std::string gnuplot_quote(const std::string& text) {

@@ -19,7 +19,7 @@ bool is_file_name(std::string_view name) {
 
 void check_replaceable(const std::string& option, const std::string& path) {
   const std::string refusal = render::output_file_refusal(path);
-  if (!refusal.empty()) throw InputError("offroad: error: " + option + " = '" + path + "': " + refusal);
+  if (!refusal.empty()) throw InputError("offroad", option, path, refusal);
 }
 
 void check_writable(const std::string& option, const std::string& path) {
@@ -28,21 +28,21 @@ void check_writable(const std::string& option, const std::string& path) {
   if (dir.empty()) dir = ".";
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError("offroad: error: " + option + " = '" + path + "': folder '" + dir.string() + "' does not exist");
+    throw InputError("offroad", option, path, "folder '" + dir.string() + "' does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
-    throw InputError("offroad: error: " + option + " = '" + path + "': folder '" + dir.string() + "' is not writable");
+    throw InputError("offroad", option, path, "folder '" + dir.string() + "' is not writable");
 }
 
 void check_output_folder(const std::string& option, const std::string& dir) {
   const std::string refusal = render::output_folder_refusal(dir);
-  if (!refusal.empty()) throw InputError("offroad: error: " + option + " = '" + dir + "': " + refusal);
+  if (!refusal.empty()) throw InputError("offroad", option, dir, refusal);
   fs::path existing = fs::absolute(dir).lexically_normal();
   std::error_code ec;
   while (!fs::exists(fs::symlink_status(existing, ec)) && existing.has_relative_path()) existing = existing.parent_path();
   if (!fs::is_directory(existing, ec))
-    throw InputError("offroad: error: " + option + " = '" + dir + "': '" + existing.string() + "' is not a folder");
+    throw InputError("offroad", option, dir, "'" + existing.string() + "' is not a folder");
   if (::access(existing.c_str(), W_OK) != 0)
-    throw InputError("offroad: error: " + option + " = '" + dir + "': folder '" + existing.string() + "' is not writable");
+    throw InputError("offroad", option, dir, "folder '" + existing.string() + "' is not writable");
 }
 
 OutputFolder::OutputFolder(const std::string& dir) {

@@ -25,7 +25,7 @@ std::vector<std::string_view> split(std::string_view text, char sep) {
 
 std::vector<double> parse_value_list(std::string_view option, std::string_view text, const Dimension& d) {
   auto fail = [&](const std::string& rule) -> std::vector<double> {
-    throw InputError("offroad: error: " + std::string(option) + " = '" + echo(text) + "': " + rule);
+    throw InputError("offroad", std::string(option), std::string(text), rule);
   };
   const bool is_range = text.find(':') != std::string_view::npos;
   const std::vector<std::string_view> parts = split(text, is_range ? ':' : ',');

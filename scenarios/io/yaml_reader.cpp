@@ -11,7 +11,7 @@
 namespace offroad::scenarios {
 
 void fail_at(const std::string& where, const std::string& key, const std::string& value, const std::string& rule) {
-  throw InputError(where + ": error: " + echo(key) + " = '" + echo(value) + "': " + rule);
+  throw InputError(where, key, value, rule);
 }
 
 std::string joined(const std::vector<std::string>& items, const std::string& separator) {
@@ -68,8 +68,8 @@ void check_utf8(std::string_view text, const std::string& path) {
     if (n == 0) {
       char byte[8];
       std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[i]));
-      throw InputError(path + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                       ": error: invalid UTF-8 (byte " + byte + "): input files must be UTF-8 text");
+      throw InputError(path + ":" + std::to_string(line) + ":" + std::to_string(column),
+                       std::string("invalid UTF-8 (byte ") + byte + "): input files must be UTF-8 text");
     }
     if (text[i] == '\n') {
       ++line;
@@ -90,7 +90,7 @@ class StructureCheck : public YAML::EventHandler {
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (++documents_ > 1)
-      throw InputError(position(path_, mark) + ": error: a second YAML document: an input file holds one document");
+      throw InputError(position(path_, mark), "a second YAML document: an input file holds one document");
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr, "(empty)"); }
@@ -123,8 +123,8 @@ class StructureCheck : public YAML::EventHandler {
   // `scalar` is the node's text when it is a scalar; `shown` how a message echoes it.
   std::string enter(const YAML::Mark& mark, const std::string* scalar, const std::string& shown) {
     if (++values_ > kMaxFileValues)
-      throw InputError(position(path_, mark) + ": error: more than " + std::to_string(kMaxFileValues) +
-                       " values in one file (the limit of an input file)");
+      throw InputError(position(path_, mark),
+                       "more than " + std::to_string(kMaxFileValues) + " values in one file (the limit of an input file)");
     if (stack_.empty()) return "";
     Container& c = stack_.back();
     if (!c.is_map) {
@@ -148,8 +148,8 @@ class StructureCheck : public YAML::EventHandler {
     c.expecting_key = true;
     const std::string key = c.path.empty() ? c.key : c.path + "." + c.key;
     if (!c.duplicate_at.empty())
-      throw InputError(c.duplicate_at + ": error: " + echo(key) + " = '" + echo(shown) + "': given twice in one mapping (first at line " +
-                       std::to_string(c.first_line) + ")");
+      throw InputError(c.duplicate_at, key, shown,
+                       "given twice in one mapping (first at line " + std::to_string(c.first_line) + ")");
     return key;
   }
   void node(const YAML::Mark& mark, const std::string* scalar, const std::string& shown) { enter(mark, scalar, shown); }
@@ -163,9 +163,10 @@ class StructureCheck : public YAML::EventHandler {
   }
   void close() { stack_.pop_back(); }
   [[noreturn]] void fail_long(const YAML::Mark& mark, const Container& c) const {
-    throw InputError(position(path_, mark) + ": error: " + (c.path.empty() ? std::string("(the file)") : echo(c.path)) +
-                     " = '" + (c.is_map ? "(a mapping)" : "(a list)") + "': more than " + std::to_string(kMaxListItems) +
-                     (c.is_map ? " keys" : " items") + " (the limit of one list or mapping)");
+    throw InputError(position(path_, mark), c.path.empty() ? std::string("(the file)") : c.path,
+                     c.is_map ? "(a mapping)" : "(a list)",
+                     "more than " + std::to_string(kMaxListItems) + (c.is_map ? " keys" : " items") +
+                         " (the limit of one list or mapping)");
   }
 
   std::string path_;
@@ -178,14 +179,13 @@ class StructureCheck : public YAML::EventHandler {
 
 std::string read_input_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": error: cannot open file");
+  if (!in) throw InputError(path, "cannot open file");
   // Read one byte more than the limit, so that a file of any kind (a pipe, too) is never read whole.
   std::string text(kMaxInputFileBytes + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxInputFileBytes)
-    throw InputError(path + ": error: more than " + std::to_string(kMaxInputFileBytes) +
-                     " bytes (16 MiB, the limit of an input file)");
+    throw InputError(path, "more than " + std::to_string(kMaxInputFileBytes) + " bytes (16 MiB, the limit of an input file)");
   check_utf8(text, path);
   return text;
 }
@@ -200,7 +200,7 @@ YAML::Node load_yaml_file(const std::string& path) {
     }
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(position(path, e.mark) + ": error: YAML syntax: " + e.msg);
+    throw InputError(position(path, e.mark), "YAML syntax: " + e.msg);
   }
 }
 
@@ -209,7 +209,7 @@ std::pair<std::string, Override> split_override(std::string_view text) {
   const auto eq = text.find('=');
   const auto dot = text.find('.');
   if (eq == std::string_view::npos || dot == std::string_view::npos || dot > eq || dot == 0 || dot + 1 == eq) {
-    throw InputError("offroad: error: --set '" + echo(text) + "': must be PREFIX.KEY=VALUE, e.g. soil.cohesion=4kPa");
+    throw InputError("offroad", "--set", std::string(text), "must be PREFIX.KEY=VALUE, e.g. soil.cohesion=4kPa");
   }
   return {std::string(text.substr(0, dot)),
           Override{std::string(text.substr(dot + 1, eq - dot - 1)), std::string(text.substr(eq + 1))}};
@@ -230,7 +230,7 @@ void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
       }
       YAML::Node next = map[key];
       if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
-        throw InputError("offroad: error: --set " + o.path + ": '" + key + "' is not a section");
+        throw InputError("--set " + o.path, key, std::nullopt, "is not a section");
       }
       map.reset(next);  // rebind; yaml-cpp's operator= would overwrite the node's content instead
       path = path.substr(dot + 1);
@@ -294,8 +294,7 @@ std::string MapReader::where(std::string_view key) const {
 }
 
 void MapReader::fail(std::string_view key, std::string_view value, std::string_view rule) const {
-  throw InputError(where(key) + ": error: " + echo(key_prefix_ + std::string(key)) + " = '" + echo(value) + "': " +
-                   std::string(rule));
+  throw InputError(where(key), key_prefix_ + std::string(key), std::string(value), std::string(rule));
 }
 
 std::string MapReader::scalar(std::string_view key) const {
@@ -389,8 +388,8 @@ std::vector<MapReader> MapReader::sections(std::string_view key) {
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node item = node[i];
     if (!item.IsMap())
-      throw InputError(position(file_, item.Mark()) + ": error: " + key_prefix_ + std::string(key) + "[" +
-                       std::to_string(i) + "] = '" + echo(show(item)) + "': must be a mapping of keys");
+      throw InputError(position(file_, item.Mark()), key_prefix_ + std::string(key) + "[" + std::to_string(i) + "]",
+                       show(item), "must be a mapping of keys");
     out.emplace_back(item, file_, key_prefix_ + std::string(key) + "[" + std::to_string(i) + "].", override_prefix_);
   }
   return out;
@@ -404,13 +403,14 @@ std::vector<double> MapReader::row(std::string_view key, const std::vector<Dimen
     fail(key, show(node), "must be a list of " + std::to_string(dims.size()) + " values");
   for (std::size_t k = 0; k < dims.size(); ++k) {
     const YAML::Node v = node[k];
-    const std::string at = position(file_, v.Mark()) + ": error: " + key_prefix_ + std::string(key) + "[" + std::to_string(k) + "]";
-    if (!v.IsScalar()) throw InputError(at + " = '" + show(v) + "': must be a number with an optional unit");
+    const std::string at = position(file_, v.Mark());
+    const std::string item = key_prefix_ + std::string(key) + "[" + std::to_string(k) + "]";
+    if (!v.IsScalar()) throw InputError(at, item, show(v), "must be a number with an optional unit");
     try {
       values.push_back(parse_si(v.Scalar(), dims[k]));
     } catch (const UnitError& e) {
-      throw InputError(at + " = '" + echo(v.Scalar()) + "': " + e.what() + " (a number with an optional unit of " +
-                       describe(dims[k]) + ")");
+      throw InputError(at, item, v.Scalar(),
+                       std::string(e.what()) + " (a number with an optional unit of " + describe(dims[k]) + ")");
     }
   }
   return values;
@@ -424,19 +424,19 @@ std::vector<std::vector<double>> MapReader::rows(std::string_view key, const std
   if (!node.IsSequence()) fail(key, show(node), "must be a list of [" + std::to_string(dims.size()) + " values]");
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node row = node[i];
-    const std::string at = position(file_, row.Mark()) + ": error: " + name + "[" + std::to_string(i) + "]";
+    const std::string at = position(file_, row.Mark());
+    const std::string item = name + "[" + std::to_string(i) + "]";
     if (!row.IsSequence() || row.size() != dims.size())
-      throw InputError(at + " = '" + show(row) + "': must be a list of " + std::to_string(dims.size()) + " values");
+      throw InputError(at, item, show(row), "must be a list of " + std::to_string(dims.size()) + " values");
     std::vector<double> values;
     for (std::size_t k = 0; k < dims.size(); ++k) {
       const YAML::Node v = row[k];
-      if (!v.IsScalar()) throw InputError(at + " = '" + show(v) + "': must be a number with an optional unit");
+      if (!v.IsScalar()) throw InputError(at, item, show(v), "must be a number with an optional unit");
       try {
         values.push_back(parse_si(v.Scalar(), dims[k]));
       } catch (const UnitError& e) {
-        throw InputError(position(file_, v.Mark()) + ": error: " + name + "[" + std::to_string(i) + "][" +
-                         std::to_string(k) + "] = '" + echo(v.Scalar()) + "': " + e.what() + " (a number with an optional unit of " +
-                         describe(dims[k]) + ")");
+        throw InputError(position(file_, v.Mark()), item + "[" + std::to_string(k) + "]", v.Scalar(),
+                         std::string(e.what()) + " (a number with an optional unit of " + describe(dims[k]) + ")");
       }
     }
     out.push_back(std::move(values));
@@ -446,15 +446,14 @@ std::vector<std::vector<double>> MapReader::rows(std::string_view key, const std
 
 void MapReader::finish() const {
   if (!map_.IsDefined() || map_.IsNull()) return;
-  if (!map_.IsMap()) throw InputError(position(file_, map_.Mark()) + ": error: expected a mapping of keys");
+  if (!map_.IsMap()) throw InputError(position(file_, map_.Mark()), "expected a mapping of keys");
   for (const auto& kv : map_) {
     const std::string& key = kv.first.Scalar();
     if (used_.count(key)) continue;
     std::string known;
     for (const std::string& k : used_) known += (known.empty() ? "" : ", ") + k;
     const std::string at = kv.second.Mark().is_null() ? override_label(key_prefix_ + key) : position(file_, kv.first.Mark());
-    throw InputError(at + ": error: " + echo(key_prefix_ + key) + " = '" + echo(show(kv.second)) +
-                     "': unknown key (known: " + known + ")");
+    throw InputError(at, key_prefix_ + key, show(kv.second), "unknown key (known: " + known + ")");
   }
 }
 

@@ -13,15 +13,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "scenarios/io/input_error.h"
 #include "scenarios/io/units.h"
 
 namespace offroad::scenarios {
 
-// The whole, formatted one-line message of a bad input.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Throws the one-line message "WHERE: error: KEY = 'VALUE': RULE" (key and value echoed bounded).
 [[noreturn]] void fail_at(const std::string& where, const std::string& key, const std::string& value,
@@ -104,6 +100,8 @@ class MapReader {
 
   // "file:line:column" of a key (or of the map when the key is absent), or "--set PREFIX.KEY".
   std::string where(std::string_view key) const;
+  // The key as messages name it, with its section's prefix ("terrain.zones[0].soil").
+  std::string key_name(std::string_view key) const { return key_prefix_ + std::string(key); }
   [[noreturn]] void fail(std::string_view key, std::string_view value, std::string_view rule) const;
 
  private:

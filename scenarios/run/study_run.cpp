@@ -92,7 +92,7 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& pat
       field_started = true;
     }
   }
-  if (quoted) throw InputError(path + ":" + std::to_string(line) + ": error: a quoted field is not closed");
+  if (quoted) throw InputError(path + ":" + std::to_string(line), "a quoted field is not closed");
   if (field_started || !rec.fields.empty()) {
     end_field();
     rec.ended = false;
@@ -113,7 +113,7 @@ std::string number_text(double v) {
 
 Shard parse_shard(std::string_view text) {
   const std::string rule =
-      "': must be I/N, whole numbers with 1 <= I <= N (shard I runs cases I, I+N, I+2N, ...), e.g. --shard 2/3";
+      "must be I/N, whole numbers with 1 <= I <= N (shard I runs cases I, I+N, I+2N, ...), e.g. --shard 2/3";
   const std::size_t slash = text.find('/');
   Shard s;
   auto whole = [](std::string_view t, int& out) {
@@ -123,7 +123,7 @@ Shard parse_shard(std::string_view text) {
   };
   if (slash == std::string_view::npos || !whole(text.substr(0, slash), s.index) || !whole(text.substr(slash + 1), s.count) ||
       s.index < 1 || s.count < 1 || s.index > s.count)
-    throw InputError("offroad: error: --shard = '" + std::string(text) + rule);
+    throw InputError("offroad", "--shard", std::string(text), rule);
   return s;
 }
 
@@ -148,9 +148,11 @@ ResultRow result_row(const Study& st, std::size_t number, const RunSummary& summ
   return row;
 }
 
-std::vector<RunSummary> run_cases(const std::vector<Scenario>& scenarios, const std::vector<std::size_t>& numbers,
+std::vector<RunSummary> run_cases(const std::vector<CompiledScenario>& cases, const std::vector<std::size_t>& numbers,
                                   const RunCasesOptions& o) {
-  const std::size_t n = scenarios.size();
+  const std::size_t n = cases.size();
+  vehicle::TyreMapCache own_maps;
+  vehicle::TyreMapCache* maps = o.maps != nullptr ? o.maps : &own_maps;
   std::vector<RunSummary> summaries(n);
   std::vector<std::exception_ptr> errors(n);
   std::atomic<std::size_t> next{0}, done{0};
@@ -163,13 +165,14 @@ std::vector<RunSummary> run_cases(const std::vector<Scenario>& scenarios, const 
       if (i >= n) break;
       RunOptions options;  // no out_dir: the case writes nothing
       options.interrupt = o.interrupt;
+      options.maps = maps;
       if (!o.runs_dir.empty()) {
         char name[32];
         std::snprintf(name, sizeof name, "case-%04zu", numbers.at(i));
         options.out_dir = (fs::path(o.runs_dir) / name).string();
       }
       try {
-        summaries[i] = run_scenario(scenarios[i], options);
+        summaries[i] = run_scenario(cases[i], options);
       } catch (...) {
         errors[i] = std::current_exception();
         failed.store(true);
@@ -247,18 +250,18 @@ void check_result_cells(const Study& st, const std::string& path, const CsvRecor
 
 std::vector<ReadRow> read_results_csv(const Study& st, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": error: cannot open file");
+  if (!in) throw InputError(path, "cannot open file");
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::vector<CsvRecord> records = parse_csv(buffer.str(), path);
   const std::string header = results_header(st);
   const std::string header_text = header.substr(0, header.size() - 1);
   if (records.empty())
-    throw InputError(path + ":1: error: empty file, expected the results of study '" + st.name + "' (" + header_text + ")");
+    throw InputError(path + ":1", "empty file, expected the results of study '" + st.name + "' (" + header_text + ")");
   const std::string got = csv_line(records[0].fields);
   if (got != header)
-    throw InputError(path + ":1: error: header = '" + got.substr(0, got.size() - 1) + "': not the results of study '" +
-                     st.name + "' (" + header_text + ")");
+    throw InputError(path + ":1", "header", got.substr(0, got.size() - 1),
+                     "not the results of study '" + st.name + "' (" + header_text + ")");
   const std::size_t columns = records[0].fields.size();
   const std::size_t keys = st.grid.size();
   std::vector<ReadRow> rows;
@@ -267,8 +270,7 @@ std::vector<ReadRow> read_results_csv(const Study& st, const std::string& path) 
     const std::string at = path + ":" + std::to_string(rec.line);
     if (rec.fields.size() == 1 && rec.fields[0].empty()) continue;  // a blank line
     if (rec.fields.size() != columns)
-      throw InputError(at + ": error: row has " + std::to_string(rec.fields.size()) + " cells, the header " +
-                       std::to_string(columns));
+      throw InputError(at, "row has " + std::to_string(rec.fields.size()) + " cells, the header " + std::to_string(columns));
     const std::string& number_text = rec.fields[0];
     std::size_t number = 0;
     const auto parsed = std::from_chars(number_text.data(), number_text.data() + number_text.size(), number);

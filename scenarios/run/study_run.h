@@ -43,13 +43,15 @@ struct RunCasesOptions {
   // be thread-safe. May be empty.
   std::function<void(std::size_t)> on_done;
   std::string runs_dir;  // each case's time series and summary in RUNS_DIR/case-NNNN; empty: none
+  // The tyre maps every case takes from; null: a store of this call's own, shared by its cases.
+  vehicle::TyreMapCache* maps = nullptr;
 };
 
-// Runs the cases (scenarios[i] is case numbers[i]) and returns their summaries in that order. A
+// Runs the cases (cases[i] is case numbers[i]) and returns their summaries in that order. A
 // case that throws stops the study (cases already running finish): the exception of the
 // lowest-numbered failing case is rethrown, an InputError as it is, anything else as
 // std::runtime_error naming the case.
-std::vector<RunSummary> run_cases(const std::vector<Scenario>& scenarios, const std::vector<std::size_t>& numbers,
+std::vector<RunSummary> run_cases(const std::vector<CompiledScenario>& cases, const std::vector<std::size_t>& numbers,
                                   const RunCasesOptions& options);
 
 // The results table: header `case,<grid keys>,stop_reason,<metrics>`, one line per row.

@@ -1,6 +1,6 @@
 #include "scenarios/spec/parameter_files.h"
 
-#include "scenarios/spec/scenario_file.h"
+#include "scenarios/spec/compiled_scenario.h"
 #include "scenarios/spec/tractor_file.h"
 
 #include <algorithm>
@@ -36,7 +36,7 @@ std::string read_kind(MapReader& reader, std::string_view expected) {
 
 YAML::Node load_with_overrides(const std::string& path, const std::vector<Override>& overrides) {
   YAML::Node root = load_yaml_file(path);
-  if (!root.IsMap()) throw InputError(path + ":1:1: error: expected a mapping of keys at the top level");
+  if (!root.IsMap()) throw InputError(path + ":1:1", "expected a mapping of keys at the top level");
   apply_overrides(root, overrides);
   return root;
 }
@@ -69,7 +69,7 @@ std::vector<CatalogEntry> list_catalog(std::string_view kind) {
   return entries;
 }
 
-std::string resolve_parameter_file(std::string_view name_or_path, std::string_view kind) {
+std::string resolve_parameter_file(std::string_view name_or_path, std::string_view kind, const Origin* origin) {
   const bool is_path = name_or_path.find('/') != std::string_view::npos ||
                        (name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".yaml");
   if (is_path) return std::string(name_or_path);
@@ -77,8 +77,10 @@ std::string resolve_parameter_file(std::string_view name_or_path, std::string_vi
   if (fs::exists(candidate)) return candidate.string();
   std::string known;
   for (const CatalogEntry& e : list_catalog(kind)) known += (known.empty() ? "" : ", ") + e.name;
-  throw InputError("offroad: error: --" + std::string(kind) + " = '" + std::string(name_or_path) + "': unknown " +
-                   std::string(kind) + " (known: " + known + "; or a path to a .yaml file)");
+  const Origin option{"offroad", "--" + std::string(kind)};
+  const Origin& at = origin != nullptr ? *origin : option;
+  throw InputError(at.where, at.key, std::string(name_or_path),
+                   "unknown " + std::string(kind) + " (known: " + known + "; or a path to a .yaml file)");
 }
 
 tyre::Soil read_soil(MapReader& r) {
@@ -202,16 +204,16 @@ tyre::TyreSpec read_tyre(MapReader& r) {
   return t;
 }
 
-tyre::Soil load_soil(std::string_view name_or_path, const std::vector<Override>& overrides) {
-  const std::string path = resolve_parameter_file(name_or_path, "soil");
+tyre::Soil load_soil(std::string_view name_or_path, const std::vector<Override>& overrides, const Origin* origin) {
+  const std::string path = resolve_parameter_file(name_or_path, "soil", origin);
   const YAML::Node root = load_with_overrides(path, overrides);
   MapReader r(root, path, "", "soil");
   read_kind(r, "soil");
   return read_soil(r);
 }
 
-tyre::TyreSpec load_tyre(std::string_view name_or_path, const std::vector<Override>& overrides) {
-  const std::string path = resolve_parameter_file(name_or_path, "tyre");
+tyre::TyreSpec load_tyre(std::string_view name_or_path, const std::vector<Override>& overrides, const Origin* origin) {
+  const std::string path = resolve_parameter_file(name_or_path, "tyre", origin);
   const YAML::Node root = load_with_overrides(path, overrides);
   MapReader r(root, path, "", "tyre");
   read_kind(r, "tyre");
@@ -225,16 +227,8 @@ std::string check_file(const std::string& path) {
   if (kind == "soil") return "soil '" + read_soil(r).name + "'";
   if (kind == "tyre") return "tyre '" + read_tyre(r).name + "'";
   if (kind == "tractor") return "tractor '" + read_tractor(r).name + "'";
-  // A scenario is checked as a run would load it, with the files it names.
-  const Scenario s = load_scenario(path);
-  for (const std::string& soil : [&] {
-         std::vector<std::string> names{s.terrain.soil};
-         for (const ZoneSpec& z : s.terrain.zones) names.push_back(z.soil);
-         return names;
-       }())
-    load_soil(soil);
-  load_tractor_with_tyres(s.tractor, s.tractor_overrides);
-  return "scenario '" + s.name + "'";
+  // A scenario is checked by compiling it, as a run would.
+  return "scenario '" + compile_scenario(path).scenario.name + "'";
 }
 
 }  // namespace offroad::scenarios

@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "render/camera.h"
+#include "render/gl_context.h"
 #include "scenarios/spec/timeline.h"
 #include "scenarios/io/yaml_reader.h"
 #include "vehicle/drawbar.h"
@@ -17,6 +19,7 @@ struct ZoneSpec {
   std::string name;
   std::string soil;                       // soil name or file
   std::vector<Eigen::Vector2d> polygon;   // world (x, y), >= 3 vertices (a rectangle gives 4)
+  Origin soil_origin, polygon_origin;
 };
 
 struct TerrainSpec {
@@ -28,6 +31,7 @@ struct TerrainSpec {
   double heightfield_z_min_m = 0.0, heightfield_z_max_m = 1.0;  // png: black and white
   std::string soil = "sandy-loam-table-4.1";  // everywhere outside the zones
   std::vector<ZoneSpec> zones;
+  Origin soil_origin, file_origin;
 };
 
 struct InitialState {
@@ -88,16 +92,17 @@ struct StopSpec {
 struct VideoSpec {
   int fps = 30;
   int width = 1280, height = 720;
-  std::string camera = "chase";
+  render::CameraMode camera = render::CameraMode::chase;
   bool force_arrows = false;
-  std::string antialiasing = "edge-filter";  // edge-filter, multisample, none
-  int samples = 4;                           // with multisample
+  render::Antialiasing antialiasing = render::Antialiasing::edge_filter;
+  int samples = 4;  // with multisample
 };
 
 struct Scenario {
   std::string name;
   std::string description;
   std::string tractor = "default-2wd";
+  Origin tractor_origin;
   std::vector<Override> tractor_overrides;  // from the file's `tractor_set` and --set tractor.*
   TerrainSpec terrain;
   InitialState initial;

@@ -78,10 +78,13 @@ void read_terrain(MapReader r, TerrainSpec& t, const std::string& folder) {
     r.quantity("z_max", dim::length, 1.0, Rule::any());
   }
   t.soil = r.text("soil", t.soil);
+  t.soil_origin = {r.where("soil"), r.key_name("soil")};
+  t.file_origin = {r.where("file"), r.key_name("file")};
   for (MapReader z : r.sections("zones")) {
     ZoneSpec zone;
     zone.name = z.required_text("name");
     zone.soil = z.required_text("soil");
+    zone.soil_origin = {z.where("soil"), z.key_name("soil")};
     const auto corners = read_points(z, "rectangle");
     const auto polygon = read_points(z, "polygon");
     if (!corners.empty() == !polygon.empty()) z.fail("rectangle", "", "give a rectangle [[x0, y0], [x1, y1]] or a polygon");
@@ -90,9 +93,11 @@ void read_terrain(MapReader r, TerrainSpec& t, const std::string& folder) {
       const Eigen::Vector2d lo = corners[0].cwiseMin(corners[1]), hi = corners[0].cwiseMax(corners[1]);
       if (!(hi.x() > lo.x() && hi.y() > lo.y())) z.fail("rectangle", "", "the corners must span an area");
       zone.polygon = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+      zone.polygon_origin = {z.where("rectangle"), z.key_name("rectangle")};
     } else {
       if (polygon.size() < 3) z.fail("polygon", std::to_string(polygon.size()) + " points", "at least 3 points");
       zone.polygon = polygon;
+      zone.polygon_origin = {z.where("polygon"), z.key_name("polygon")};
     }
     z.finish();
     t.zones.push_back(std::move(zone));
@@ -162,9 +167,12 @@ void read_video(MapReader r, VideoSpec& v) {
   v.fps = r.integer("fps", v.fps, 1, 240);
   const std::string size = r.text("size", "1280x720");
   if (!parse_frame_size(size, v.width, v.height)) r.fail("size", size, "must be WIDTHxHEIGHT, each in [16, 7680]");
-  v.camera = r.choice("camera", {"chase", "side", "top", "fixed"}, "chase");
+  render::parse_camera_mode(r.choice("camera", {"chase", "side", "top", "fixed"}, "chase"), v.camera);
   v.force_arrows = r.boolean("force_arrows", false);
-  v.antialiasing = r.choice("antialiasing", {"edge-filter", "multisample", "none"}, "edge-filter");
+  const std::string aa = r.choice("antialiasing", {"edge-filter", "multisample", "none"}, "edge-filter");
+  v.antialiasing = aa == "multisample" ? render::Antialiasing::multisample
+                   : aa == "none"      ? render::Antialiasing::none
+                                       : render::Antialiasing::edge_filter;
   v.samples = r.integer("samples", v.samples, 2, 8);
   r.finish();
 }
@@ -193,6 +201,7 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
   if (!is_file_name(s.name)) r.fail("name", s.name, std::string(kFileNameRule) + " (it names the output folder)");
   s.description = r.text("description", "");
   s.tractor = r.text("tractor", s.tractor);
+  s.tractor_origin = {r.where("tractor"), "tractor"};
   r.section("tractor_set");  // its keys go to the tractor file (load_scenario), checked there
   read_terrain(r.section("terrain"), s.terrain, folder);
 
@@ -263,7 +272,7 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   YAML::Node root = load_yaml_file(path);
-  if (!root.IsMap()) throw InputError(path + ":1:1: error: expected a mapping of keys at the top level");
+  if (!root.IsMap()) throw InputError(path + ":1:1", "expected a mapping of keys at the top level");
   // --set tractor.KEY goes to the tractor file; everything else overrides this file.
   std::vector<Override> own, tractor;
   for (const Override& o : overrides) (o.path.rfind("tractor.", 0) == 0 ? tractor : own).push_back(o);
@@ -284,7 +293,7 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   // Front drive engaged on a tractor that has none: caught here, where the input's place is known.
   double engaged_at = 0.0;
   if (s.inputs.front_drive.exceeds(0.5, &engaged_at)) {
-    const vehicle::TractorSpec spec = load_tractor(s.tractor, s.tractor_overrides);
+    const vehicle::TractorSpec spec = load_tractor(s.tractor, s.tractor_overrides, &s.tractor_origin);
     if (!spec.driveline.front_drive_available) {
       MapReader in = r.section("inputs");
       const std::string value = in.is_mapping("front_drive")

@@ -5,7 +5,9 @@
 #include <set>
 
 #include "scenarios/io/output_file.h"
+#include "scenarios/spec/run_metrics.h"
 #include "scenarios/spec/parameter_files.h"
+#include "scenarios/spec/compiled_scenario.h"
 #include "scenarios/spec/scenario_file.h"
 #include "scenarios/spec/tractor_file.h"
 #include "scenarios/io/units.h"
@@ -50,46 +52,20 @@ Dimension metric_dimension(std::string_view name) {
   return dim::none;
 }
 
-
-// it ("--set inputs.drawbar_pull: error: ..."); in a study it came from the study file, so the
-// message names that position instead.
-std::string relocate(const std::string& message, const std::vector<StudySetting>& settings) {
-  if (starts_with(message, "--set ")) {
-    const std::size_t colon = message.find(": error: ");
-    if (colon != std::string::npos) {
-      const std::string label = message.substr(6, colon - 6);
-      for (const StudySetting& s : settings) {
-        if (s.key != label && !starts_with(s.key, label + ".")) continue;
-        std::string rest = message.substr(colon + 9);
-        // The tractor file's reader names its keys without the "tractor." that routed them there.
-        if (starts_with(label, "tractor.") && starts_with(rest, label.substr(8) + " = ")) rest = "tractor." + rest;
-        return s.where + ": error: " + rest;
-      }
+// Errors of the scenario and the files it names place a value that an override gave at the
+// override ("--set inputs.drawbar_pull"); in a study it came from the study file, so the error
+// moves to that position. The tractor file's reader names its keys without the "tractor." that
+// routed them there; the moved error names the key as the study file wrote it.
+InputError relocated(const InputError& e, const std::vector<StudySetting>& settings) {
+  if (starts_with(e.where(), "--set ")) {
+    const std::string label = e.where().substr(6);
+    for (const StudySetting& s : settings) {
+      if (s.key != label && !starts_with(s.key, label + ".")) continue;
+      const bool tractor_key = starts_with(label, "tractor.") && e.key() == label.substr(8);
+      return e.moved_to(s.where, tractor_key ? std::optional<std::string>(label) : std::nullopt);
     }
   }
-  if (starts_with(message, "offroad: error: --set ")) {  // apply_overrides: a key below a value
-    const std::size_t colon = message.find(": ", 22);
-    const std::string label = message.substr(22, colon == std::string::npos ? std::string::npos : colon - 22);
-    for (const StudySetting& s : settings)
-      if (s.key == label && colon != std::string::npos)
-        return s.where + ": error: " + s.key + " = '" + s.value + "': " + message.substr(colon + 2);
-  }
-  // Names that the parameter files did not find: the soil, the tractor, a tyre.
-  const std::pair<const char*, const char*> named[] = {{"soil", "terrain.soil"},
-                                                       {"tractor", "tractor"},
-                                                       {"tyre", "tractor.front.tyre"},
-                                                       {"tyre", "tractor.rear.tyre"}};
-  for (const auto& [kind, key] : named) {
-    const std::string prefix = std::string("offroad: error: --") + kind + " = '";
-    if (!starts_with(message, prefix)) continue;
-    const std::size_t close = message.find("': ", prefix.size());
-    if (close == std::string::npos) continue;
-    const std::string value = message.substr(prefix.size(), close - prefix.size());
-    for (const StudySetting& s : settings)
-      if (s.key == key && s.value == value)
-        return s.where + ": error: " + s.key + " = '" + value + "': " + message.substr(close + 3);
-  }
-  return message;
+  return e;
 }
 
 std::string scalar_of(const YAML::Node& node, const std::string& where, const std::string& key) {
@@ -100,13 +76,11 @@ std::string scalar_of(const YAML::Node& node, const std::string& where, const st
 }  // namespace
 
 const std::vector<std::string>& known_metrics() {
-  static const std::vector<std::string> names = {
-      "end_time_s", "distance_m", "final_x_m", "final_y_m", "final_heading_rad", "lateral_drift_m",
-      "peak_lateral_acceleration_mps2", "peak_yaw_rate_radps", "max_roll_rad", "max_pitch_rad", "min_wheel_load_N",
-      "max_load_transfer_ratio", "cones_hit", "max_path_deviation_m", "rms_path_deviation_m",
-      "second_half_crab_angle_rad", "second_half_steer_rad", "second_half_speed_mps", "second_half_yaw_rate_radps",
-      "second_half_rear_slip", "stalled", "stall_time_s", "stall_steer_rad", "stall_front_left_slip_angle_rad",
-      "stall_front_right_slip_angle_rad", "stall_rear_slip"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all(kRunMetrics.begin(), kRunMetrics.end());
+    all.insert(all.end(), kStallMetrics.begin(), kStallMetrics.end());
+    return all;
+  }();
   return names;
 }
 
@@ -141,7 +115,7 @@ std::vector<StudySetting> Study::case_settings(std::size_t number) const {
 
 Study load_study(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
-  if (!root.IsMap()) throw InputError(path + ":1:1: error: expected a mapping of keys at the top level");
+  if (!root.IsMap()) throw InputError(path + ":1:1", "expected a mapping of keys at the top level");
   // Unknown keys first: a misspelt `grid` should be named as such, not reported missing.
   const std::vector<std::string> keys = {"description", "grid", "kind", "metrics", "name", "plot", "scenario", "set"};
   for (const auto& kv : root) {
@@ -266,36 +240,21 @@ Study load_study(const std::string& path) {
   return st;
 }
 
-std::vector<Scenario> validate_cases(const Study& st, const std::vector<std::size_t>& numbers) {
-  std::vector<Scenario> scenarios;
-  scenarios.reserve(numbers.size());
-  std::set<std::string> soils_ok;     // names already loaded without error
-  std::set<std::string> tractors_ok;  // tractor name and overrides already loaded
+std::vector<CompiledScenario> compile_cases(const Study& st, const std::vector<std::size_t>& numbers) {
+  std::vector<CompiledScenario> cases;
+  cases.reserve(numbers.size());
+  CompileCache cache;  // each soil, tractor and heightfield read once, each tractor dry-built once
   for (const std::size_t n : numbers) {
     const std::vector<StudySetting> settings = st.case_settings(n);
     std::vector<Override> overrides;
     for (const StudySetting& s : settings) overrides.push_back({s.key, s.value});
     try {
-      Scenario sc = load_scenario(st.scenario_path, overrides);
-      std::vector<std::string> soils{sc.terrain.soil};
-      for (const ZoneSpec& z : sc.terrain.zones) soils.push_back(z.soil);
-      for (const std::string& soil : soils) {
-        if (soils_ok.count(soil)) continue;
-        load_soil(soil);
-        soils_ok.insert(soil);
-      }
-      std::string tractor_key = sc.tractor;
-      for (const Override& o : sc.tractor_overrides) tractor_key += "\n" + o.path + "=" + o.value;
-      if (!tractors_ok.count(tractor_key)) {
-        load_tractor_with_tyres(sc.tractor, sc.tractor_overrides);
-        tractors_ok.insert(tractor_key);
-      }
-      scenarios.push_back(std::move(sc));
+      cases.push_back(compile_scenario(st.scenario_path, overrides, &cache));
     } catch (const InputError& e) {
-      throw InputError(relocate(e.what(), settings));
+      throw relocated(e, settings);
     }
   }
-  return scenarios;
+  return cases;
 }
 
 }  // namespace offroad::scenarios

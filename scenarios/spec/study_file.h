@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scenarios/io/yaml_reader.h"
+#include "scenarios/spec/compiled_scenario.h"
 #include "scenarios/spec/scenario.h"
 
 namespace offroad::scenarios {
@@ -63,10 +64,10 @@ const std::vector<std::string>& known_metrics();
 // Reads and checks the study file itself (keys, grid, metrics, plot). Throws InputError.
 Study load_study(const std::string& path);
 
-// Loads the scenario with each case's overrides, and the tractor, tyres and soils it names, so
-// that a bad value fails before anything runs. Errors name the study file's position of the value
-// that caused them. Returns the scenarios of the cases, in order. Throws InputError.
-std::vector<Scenario> validate_cases(const Study& study, const std::vector<std::size_t>& numbers);
+// Compiles the scenario with each case's overrides (scenarios/spec/compiled_scenario.h), so that a
+// bad value fails before anything runs. Errors name the study file's position of the value that
+// caused them. Returns the cases, in order. Throws InputError.
+std::vector<CompiledScenario> compile_cases(const Study& study, const std::vector<std::size_t>& numbers);
 
 
 }  // namespace offroad::scenarios

@@ -17,7 +17,8 @@ vehicle::TractorSpec read_tractor(MapReader& reader);
 
 // Resolves a name of scenarios/tractors or a path, parses, applies --set tractor.KEY=VALUE
 // overrides, validates. Throws InputError.
-vehicle::TractorSpec load_tractor(std::string_view name_or_path, const std::vector<Override>& overrides = {});
+vehicle::TractorSpec load_tractor(std::string_view name_or_path, const std::vector<Override>& overrides = {},
+                                  const Origin* origin = nullptr);
 
 // The tractor and the two tyres it names.
 struct TractorWithTyres {
@@ -25,6 +26,7 @@ struct TractorWithTyres {
   tyre::TyreSpec front_tyre;
   tyre::TyreSpec rear_tyre;
 };
-TractorWithTyres load_tractor_with_tyres(std::string_view name_or_path, const std::vector<Override>& overrides = {});
+TractorWithTyres load_tractor_with_tyres(std::string_view name_or_path, const std::vector<Override>& overrides = {},
+                                         const Origin* origin = nullptr);
 
 }  // namespace offroad::scenarios

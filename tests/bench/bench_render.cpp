@@ -6,7 +6,7 @@
 
 #include "render/renderer.h"
 #include "scenarios/run/runner.h"
-#include "scenarios/spec/scenario_file.h"
+#include "scenarios/spec/compiled_scenario.h"
 
 namespace {
 
@@ -18,7 +18,7 @@ const std::string kLaneChange = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/la
 void lane_change_video(benchmark::State& state) {
   // 0: no anti-aliasing, 1: the edge filter, 2: 4x multisampling.
   const char* modes[] = {"none", "edge-filter", "multisample"};
-  const scenarios::Scenario s = scenarios::load_scenario(kLaneChange, {{"video.antialiasing", modes[state.range(0)]}});
+  const scenarios::CompiledScenario s = scenarios::compile_scenario(kLaneChange, {{"video.antialiasing", modes[state.range(0)]}});
   scenarios::RunOptions o;
   o.video_path = (std::filesystem::temp_directory_path() / "offroad-bench-lane-change.mp4").string();
   double simulated = 0.0;
@@ -32,7 +32,7 @@ BENCHMARK(lane_change_video)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->
 
 // The simulation alone, for the share of the job it takes.
 void lane_change_simulation(benchmark::State& state) {
-  const scenarios::Scenario s = scenarios::load_scenario(kLaneChange);
+  const scenarios::CompiledScenario s = scenarios::compile_scenario(kLaneChange);
   double simulated = 0.0;
   for (auto _ : state) simulated += scenarios::run_scenario(s, {}).end_time_s;
   state.counters["realtime_x"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);

@@ -3,8 +3,8 @@
 // and the threads share the work evenly). Counter cases_per_min, wall clock.
 //   threads/1, threads/2  run_cases on 1 and 2 threads with the tyre maps already built, as every
 //                         case after the first few of a sweep finds them. Target: 2 threads >= 1.8x.
-//   uncached              1 thread, the map store emptied before each case: what every case cost
-//                         before the store (vehicle::shared_tyre_map), for comparison.
+//   uncached              1 thread, each case with a map store of its own (built afresh): what every
+//                         case cost before the store, for comparison.
 // Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true for medians.
 #include <benchmark/benchmark.h>
 
@@ -28,7 +28,7 @@ using namespace offroad;
 struct SmallSweep {
   scenarios::Study study;
   std::vector<std::size_t> numbers;
-  std::vector<scenarios::Scenario> scenarios;
+  std::vector<scenarios::CompiledScenario> scenarios;
 };
 
 const SmallSweep& small_sweep() {
@@ -42,7 +42,7 @@ const SmallSweep& small_sweep() {
     SmallSweep s;
     s.study = scenarios::load_study(file.string());
     s.numbers = scenarios::shard_cases(s.study.case_count(), scenarios::Shard{});
-    s.scenarios = scenarios::validate_cases(s.study, s.numbers);
+    s.scenarios = scenarios::compile_cases(s.study, s.numbers);
     std::filesystem::remove_all(dir);
     return s;
   }();
@@ -53,6 +53,8 @@ void threads(benchmark::State& state) {
   const SmallSweep& s = small_sweep();
   scenarios::RunCasesOptions o;
   o.jobs = static_cast<int>(state.range(0));
+  vehicle::TyreMapCache maps;  // the study's store, as offroad sweep keeps it
+  o.maps = &maps;
   scenarios::run_cases({s.scenarios.front()}, {1}, o);  // builds the maps once, untimed
   double wall_s = 0.0;
   for (auto _ : state) {
@@ -69,8 +71,7 @@ void uncached(benchmark::State& state) {
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < s.scenarios.size(); ++i) {
-      vehicle::clear_tyre_map_cache();
-      benchmark::DoNotOptimize(scenarios::run_scenario(s.scenarios[i], {}));
+      benchmark::DoNotOptimize(scenarios::run_scenario(s.scenarios[i], {}));  // a store of its own: built afresh
     }
     wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

@@ -169,7 +169,7 @@ TEST(TyreCommand, BadValuesOnTheCommandLine) {
                                         "lateral_stiffness, longitudinal_relaxation_length, longitudinal_stiffness, "
                                         "models, name, rated_load, relaxation_length, section_height, section_width, source, spoke, "
                                         "tread_stiffness, unloaded_radius)"},
-      {"--set wheel.x=1", "offroad: error: --set 'wheel.x=1': prefix 'wheel' must be tyre or soil"},
+      {"--set wheel.x=1", "offroad: error: --set = 'wheel.x=1': prefix 'wheel' must be tyre or soil"},
   };
   for (const Case& c : cases) {
     const auto r = run_offroad("tyre " + c.args + " --out '" + (dir / "o.csv").string() + "'", dir);

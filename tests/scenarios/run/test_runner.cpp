@@ -27,7 +27,7 @@ namespace {
 std::string shipped(const std::string& name) { return offroad::testing::shipped_scenario(name); }
 
 RunSummary run(const std::string& name, const std::vector<Override>& overrides = {}) {
-  return run_scenario(load_scenario(shipped(name), overrides), RunOptions{});
+  return run_scenario(compile_scenario(shipped(name), overrides), RunOptions{});
 }
 
 }  // namespace
@@ -93,7 +93,7 @@ FrontPeak front_peak_of_run(const std::string& name) {
   const fs::path dir = scratch_dir("front-peak-" + name);
   RunOptions options;
   options.out_dir = dir.string();
-  run_scenario(load_scenario(shipped(name)), options);
+  run_scenario(compile_scenario(shipped(name)), options);
   const TimeSeries t = read_time_series(dir / "timeseries.csv");
   const std::size_t alpha = t.column("fl_slip_angle_rad"), fy = t.column("fl_Fy_N"), fz = t.column("fl_Fz_N");
   FrontPeak peak;
@@ -183,7 +183,7 @@ TEST(RunCommand, BadScenarioInputIsOneLineAndWritesNothing) {
       {"duration: 8 s", "duration: 8 s\ncolour: red", "FILE:11:1: error: colour = 'red': unknown key (known: course, description, drawbar, drivers, duration, initial, inputs, kind, name, output_rate, stop, terrain, time_step, tractor, tractor_set, video)"},
       {"duration: 8 s", "duration: -8 s", "FILE:10:11: error: duration = '-8 s': must be in (0 s, 3600 s]"},
       {"duration: 8 s", "duration: 8 m", "FILE:10:11: error: duration = '8 m': unit is a length (m), expected a time (s) (a number with an optional unit of a time (s))"},
-      {"  soil: concrete-dry", "  soil: marsh", "offroad: error: --soil = 'marsh': unknown soil (known: asphalt-dry, asphalt-wet, clayey-soil-38-thailand, clayey-soil-55-thailand, concrete-dry, concrete-wet, dry-sand-lll, grenville-loam-24, heavy-clay-25-wes, heavy-clay-40-wes, lean-clay-22-wes, lean-clay-32-wes, lete-sand, north-gower-clayey-loam-46, rubicon-sandy-loam-43, sandy-loam-11-michigan, sandy-loam-15-lll, sandy-loam-22-lll, sandy-loam-23-michigan, sandy-loam-26-hanamoto, sandy-loam-32-hanamoto, sandy-loam-table-4.1, snow-sweden, snow-us, snow-us-harrison, upland-sandy-loam-51; or a path to a .yaml file)"},
+      {"  soil: concrete-dry", "  soil: marsh", "FILE:7:9: error: terrain.soil = 'marsh': unknown soil (known: asphalt-dry, asphalt-wet, clayey-soil-38-thailand, clayey-soil-55-thailand, concrete-dry, concrete-wet, dry-sand-lll, grenville-loam-24, heavy-clay-25-wes, heavy-clay-40-wes, lean-clay-22-wes, lean-clay-32-wes, lete-sand, north-gower-clayey-loam-46, rubicon-sandy-loam-43, sandy-loam-11-michigan, sandy-loam-15-lll, sandy-loam-22-lll, sandy-loam-23-michigan, sandy-loam-26-hanamoto, sandy-loam-32-hanamoto, sandy-loam-table-4.1, snow-sweden, snow-us, snow-us-harrison, upland-sandy-loam-51; or a path to a .yaml file)"},
       {"keys: [[0 s, 0 deg], [2 s, 8 deg]]", "keys: [[2 s, 0 deg], [1 s, 8 deg]]", "FILE:17:11: error: inputs.steer.keys = '1 s': keyframe times must increase strictly"},
       {"    target: 20 km/h", "    target: fast", "FILE:13:13: error: drivers.speed.target = 'fast': not a number (a number with an optional unit of a speed (m/s))"},
   };
@@ -202,7 +202,7 @@ TEST(RunCommand, BadScenarioInputIsOneLineAndWritesNothing) {
   }
   const auto bad_set = run_offroad("run '" + shipped("step_steer") + "' --set duration --quiet", dir);
   EXPECT_EQ(bad_set.exit_code, 2);
-  EXPECT_EQ(bad_set.err, "offroad: error: --set 'duration': must be KEY=VALUE, e.g. duration=5s or tractor.mass=3500kg\n");
+  EXPECT_EQ(bad_set.err, "offroad: error: --set = 'duration': must be KEY=VALUE, e.g. duration=5s or tractor.mass=3500kg\n");
   const auto bad_size = run_offroad("run '" + shipped("step_steer") + "' --video '" + (dir / "v.mp4").string() + "' --size 1280x7 --quiet", dir);
   EXPECT_EQ(bad_size.exit_code, 2);
   EXPECT_EQ(bad_size.err, "offroad: error: --size = '1280x7': must be WIDTHxHEIGHT, even, from 16x16 to 7680x4320\n");

@@ -67,7 +67,7 @@ TEST(Study, ShardSpecIsOneBasedIOfN) {
 
 TEST(Study, KnownMetricsAreExactlyWhatTheRunnerReportsForAStall) {
   // 13.5 kN on the Table 4.1 loam stalls within seconds, so every metric, the stall's too, is there.
-  const Scenario sc = load_scenario(kScenario, {{"inputs.drawbar_pull", "13.5 kN"}, {"duration", "8 s"}});
+  const CompiledScenario sc = compile_scenario(kScenario, {{"inputs.drawbar_pull", "13.5 kN"}, {"duration", "8 s"}});
   const RunSummary s = run_scenario(sc, RunOptions{});
   ASSERT_EQ(s.stop_reason, "stall");
   std::vector<std::string> names;
@@ -123,7 +123,7 @@ TEST(Study, ResultsAreBitIdenticalOnOneAndTwoThreads) {
       "threads", "set:\n  duration: 4 s\ngrid:\n  terrain.soil: [sandy-loam-table-4.1, lete-sand]\n"
                  "  inputs.drawbar_pull: [0 kN, 13.5 kN]\n"));
   std::vector<std::size_t> numbers{1, 2, 3, 4};
-  const std::vector<Scenario> scenarios = validate_cases(st, numbers);
+  const std::vector<CompiledScenario> scenarios = compile_cases(st, numbers);
   auto csv_with = [&](int jobs) {
     RunCasesOptions o;
     o.jobs = jobs;

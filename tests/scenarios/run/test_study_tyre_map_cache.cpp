@@ -1,4 +1,4 @@
-// The process-wide store of tyre maps (vehicle::shared_tyre_map) that makes the cases of a sweep
+// The store of tyre maps (vehicle::TyreMapCache) that a run or a study owns, which makes the cases of a sweep
 // cheaper: one build per distinct input, the very table a fresh build gives, safe across threads,
 // and runs that do not change with it.
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "scenarios/run/runner.h"
-#include "scenarios/spec/scenario_file.h"
+#include "scenarios/spec/compiled_scenario.h"
 #include "tyre/model_registry.h"
 #include "vehicle/wheel_ground.h"
 
@@ -37,68 +37,68 @@ bool same_bits(const std::optional<double>& a, const std::optional<double>& b) {
 }  // namespace
 
 TEST(TyreMapCache, SameInputsShareOneMapBuiltOnce) {
-  vehicle::clear_tyre_map_cache();
-  const auto a = vehicle::shared_tyre_map(model("empirical"), tyre::TyreSpec{}, tyre::Soil{}, small_grid());
-  const auto b = vehicle::shared_tyre_map(model("empirical"), tyre::TyreSpec{}, tyre::Soil{}, small_grid());
+  vehicle::TyreMapCache cache;
+  const auto a = cache.get(model("empirical"), tyre::TyreSpec{}, tyre::Soil{}, small_grid());
+  const auto b = cache.get(model("empirical"), tyre::TyreSpec{}, tyre::Soil{}, small_grid());
   EXPECT_EQ(a.get(), b.get());
-  const vehicle::TyreMapCacheStats s = vehicle::tyre_map_cache_stats();
+  const vehicle::TyreMapCacheStats s = cache.stats();
   EXPECT_EQ(s.builds, 1);
   EXPECT_EQ(s.hits, 1);
   EXPECT_EQ(s.entries, 1u);
 }
 
 TEST(TyreMapCache, AnyDifferentInputGivesAnotherMap) {
-  vehicle::clear_tyre_map_cache();
+  vehicle::TyreMapCache cache;
   const tyre::TyreSpec tyre;
   const tyre::Soil soil;
-  const auto base = vehicle::shared_tyre_map(model("empirical"), tyre, soil, small_grid());
+  const auto base = cache.get(model("empirical"), tyre, soil, small_grid());
   std::vector<std::shared_ptr<const vehicle::TyreMap>> others;
   {
     tyre::Soil s = soil;
     s.cohesion_Pa += 1.0;
-    others.push_back(vehicle::shared_tyre_map(model("empirical"), tyre, s, small_grid()));
+    others.push_back(cache.get(model("empirical"), tyre, s, small_grid()));
   }
   {
     tyre::Soil s = soil;
     s.name = "another";
-    others.push_back(vehicle::shared_tyre_map(model("empirical"), tyre, s, small_grid()));
+    others.push_back(cache.get(model("empirical"), tyre, s, small_grid()));
   }
   {
     tyre::TyreSpec t = tyre;
     t.empirical.lateral_force_coefficient_max = 0.5;
-    others.push_back(vehicle::shared_tyre_map(model("empirical"), t, soil, small_grid()));
+    others.push_back(cache.get(model("empirical"), t, soil, small_grid()));
   }
   {
     tyre::TyreSpec t = tyre;
     t.models.empirical_combination = tyre::EllipseCombination::krick_linear;
-    others.push_back(vehicle::shared_tyre_map(model("empirical"), t, soil, small_grid()));
+    others.push_back(cache.get(model("empirical"), t, soil, small_grid()));
   }
   {
     tyre::TyreSpec t = tyre;
     t.spoke.spacing_rad *= 2.0;  // not used by this model, but part of what a map may depend on
-    others.push_back(vehicle::shared_tyre_map(model("empirical"), t, soil, small_grid()));
+    others.push_back(cache.get(model("empirical"), t, soil, small_grid()));
   }
   {
     vehicle::TyreMapGrid g = small_grid();
     g.load_max_N = 21e3;
-    others.push_back(vehicle::shared_tyre_map(model("empirical"), tyre, soil, g));
+    others.push_back(cache.get(model("empirical"), tyre, soil, g));
   }
-  others.push_back(vehicle::shared_tyre_map(model("jurkat-brady"), tyre, soil, small_grid()));
+  others.push_back(cache.get(model("jurkat-brady"), tyre, soil, small_grid()));
   for (std::size_t i = 0; i < others.size(); ++i) {
     EXPECT_NE(others[i].get(), base.get()) << i;
     for (std::size_t j = 0; j < i; ++j) EXPECT_NE(others[i].get(), others[j].get()) << i << " " << j;
   }
-  EXPECT_EQ(vehicle::tyre_map_cache_stats().builds, static_cast<long>(1 + others.size()));
+  EXPECT_EQ(cache.stats().builds, static_cast<long>(1 + others.size()));
 }
 
 TEST(TyreMapCache, ACachedMapIsTheFreshBuildToTheBit) {
-  vehicle::clear_tyre_map_cache();
+  vehicle::TyreMapCache cache;
   const tyre::Soil soil;
   const tyre::TyreSpec tyre;
   vehicle::TyreMapGrid grid;  // the tractor's grid for the front axle
   grid.load_max_N = 20.8e3;
-  vehicle::shared_tyre_map(model("extended"), tyre, soil, grid);  // built ...
-  const auto cached = vehicle::shared_tyre_map(model("extended"), tyre, soil, grid);  // ... and found
+  cache.get(model("extended"), tyre, soil, grid);  // built ...
+  const auto cached = cache.get(model("extended"), tyre, soil, grid);  // ... and found
   const auto direct = model("extended").make(tyre, soil);
   const vehicle::TyreMap fresh(*direct, grid);
   for (double s : {-0.9, -0.05, 0.0, 0.02, 0.3, 0.95})
@@ -113,45 +113,47 @@ TEST(TyreMapCache, ACachedMapIsTheFreshBuildToTheBit) {
 }
 
 TEST(TyreMapCache, ThreadsAskingAtOnceGetOneMapBuiltOnce) {
-  vehicle::clear_tyre_map_cache();
+  vehicle::TyreMapCache cache;
   vehicle::TyreMapGrid grid;  // the full grid of extended: a build of about 0.1 s, so that the threads overlap
   std::vector<std::shared_ptr<const vehicle::TyreMap>> got(4);
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < got.size(); ++i)
-    threads.emplace_back([&, i] { got[i] = vehicle::shared_tyre_map(model("extended"), tyre::TyreSpec{}, tyre::Soil{}, grid); });
+    threads.emplace_back([&, i] { got[i] = cache.get(model("extended"), tyre::TyreSpec{}, tyre::Soil{}, grid); });
   for (std::thread& t : threads) t.join();
   for (const auto& m : got) EXPECT_EQ(m.get(), got[0].get());
-  EXPECT_EQ(vehicle::tyre_map_cache_stats().builds, 1);
-  EXPECT_EQ(vehicle::tyre_map_cache_stats().hits, 3);
+  EXPECT_EQ(cache.stats().builds, 1);
+  EXPECT_EQ(cache.stats().hits, 3);
 }
 
 TEST(TyreMapCache, KeepsTheMostRecentlyUsedAndEvictedMapsStayUsable) {
-  vehicle::clear_tyre_map_cache();
+  vehicle::TyreMapCache cache;
   std::vector<std::shared_ptr<const vehicle::TyreMap>> held;
   tyre::Soil soil;
   for (std::size_t i = 0; i <= vehicle::kTyreMapCacheCapacity; ++i) {
     soil.cohesion_Pa = 1000.0 + static_cast<double>(i);
-    held.push_back(vehicle::shared_tyre_map(model("empirical"), tyre::TyreSpec{}, soil, small_grid()));
+    held.push_back(cache.get(model("empirical"), tyre::TyreSpec{}, soil, small_grid()));
   }
-  EXPECT_EQ(vehicle::tyre_map_cache_stats().entries, vehicle::kTyreMapCacheCapacity);
+  EXPECT_EQ(cache.stats().entries, vehicle::kTyreMapCacheCapacity);
   // The first was evicted: asking again builds it anew; the old one still evaluates.
   soil.cohesion_Pa = 1000.0;
-  const auto again = vehicle::shared_tyre_map(model("empirical"), tyre::TyreSpec{}, soil, small_grid());
+  const auto again = cache.get(model("empirical"), tyre::TyreSpec{}, soil, small_grid());
   EXPECT_NE(again.get(), held[0].get());
-  EXPECT_EQ(vehicle::tyre_map_cache_stats().builds, static_cast<long>(vehicle::kTyreMapCacheCapacity) + 2);
+  EXPECT_EQ(cache.stats().builds, static_cast<long>(vehicle::kTyreMapCacheCapacity) + 2);
   const tyre::OperatingPoint op{0.1, 0.1, 5e3, 1.0};
   EXPECT_EQ(*held[0]->evaluate(op).fy_N, *again->evaluate(op).fy_N);
 }
 
 TEST(TyreMapCache, ARunGivesTheSameResultWithTheStoreColdOrWarm) {
-  const scenarios::Scenario sc = scenarios::load_scenario(std::string(OFFROAD_SOURCE_DIR) + "/scenarios/stall_in_turn.yaml",
+  const scenarios::CompiledScenario sc = scenarios::compile_scenario(std::string(OFFROAD_SOURCE_DIR) + "/scenarios/stall_in_turn.yaml",
                                                           {{"inputs.drawbar_pull", "9.5 kN"}, {"duration", "6 s"}});
-  vehicle::clear_tyre_map_cache();
-  const scenarios::RunSummary cold = scenarios::run_scenario(sc, {});
-  const long builds = vehicle::tyre_map_cache_stats().builds;
+  vehicle::TyreMapCache cache;
+  scenarios::RunOptions options;
+  options.maps = &cache;
+  const scenarios::RunSummary cold = scenarios::run_scenario(sc, options);
+  const long builds = cache.stats().builds;
   EXPECT_EQ(builds, 2);  // front and rear tyre on the one soil
-  const scenarios::RunSummary warm = scenarios::run_scenario(sc, {});
-  EXPECT_EQ(vehicle::tyre_map_cache_stats().builds, builds);  // nothing built the second time
+  const scenarios::RunSummary warm = scenarios::run_scenario(sc, options);
+  EXPECT_EQ(cache.stats().builds, builds);  // nothing built the second time
   EXPECT_EQ(scenarios::summary_yaml(warm), scenarios::summary_yaml(cold));
   ASSERT_EQ(warm.metrics.size(), cold.metrics.size());
   for (std::size_t i = 0; i < cold.metrics.size(); ++i)

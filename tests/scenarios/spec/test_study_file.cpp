@@ -64,5 +64,5 @@ TEST(Study, TheShippedStallMapValidates) {
   EXPECT_EQ(st.grid.size(), 2u);
   EXPECT_EQ(st.grid[0].values.size(), 3u);  // three soils
   EXPECT_TRUE(st.plot.enabled);
-  EXPECT_EQ(validate_cases(st, shard_cases(st.case_count(), Shard{})).size(), st.case_count());
+  EXPECT_EQ(compile_cases(st, shard_cases(st.case_count(), Shard{})).size(), st.case_count());
 }

@@ -1,0 +1,87 @@
+#include "scenarios/run/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scenarios/spec/run_metrics.h"
+
+namespace offroad::scenarios {
+
+MetricsObserver::MetricsObserver(const Simulation& simulation)
+    : s_(simulation.scenario()), tractor_(simulation.tractor()), last_position_(simulation.tractor().position()) {}
+
+void MetricsObserver::after_step(const StepState& st, RunSummary&, StopRequest&) {
+  const vehicle::Tractor& t = tractor_;
+  distance_ += (t.position() - last_position_).norm();
+  last_position_ = t.position();
+  // Load transfer ratio (left - right) / (left + right) of the wheels' vertical loads.
+  double fz_left = 0.0, fz_right = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const double fz = t.wheel(i).in_contact() ? t.wheel(i).forces().force_tyre_frame.z() : 0.0;
+    (i % 2 == 0 ? fz_left : fz_right) += fz;
+    min_wheel_load_ = std::min(min_wheel_load_, fz);
+  }
+  const double ltr = (fz_left + fz_right) > 0.0 ? (fz_left - fz_right) / (fz_left + fz_right) : 0.0;
+  max_ltr_ = std::max(max_ltr_, std::abs(ltr));
+  peak_yaw_rate_ = std::max(peak_yaw_rate_, std::abs(st.yaw_rate_radps));
+  max_roll_ = std::max(max_roll_, std::abs(st.roll_rad));
+  max_pitch_ = std::max(max_pitch_, std::abs(st.pitch_rad));
+  if (st.has_course) {
+    max_path_deviation_ = std::max(max_path_deviation_, std::abs(st.path_deviation_m));
+    sum_sq_deviation_ += st.path_deviation_m * st.path_deviation_m;
+    ++deviation_samples_;
+  }
+  if (st.time_s > 0.5 * s_.duration_s) {
+    half_sum_crab_ += std::abs(st.forward_mps) > 0.05 ? std::atan2(st.lateral_mps, std::abs(st.forward_mps)) : 0.0;
+    half_sum_steer_ += t.steer_angle_rad();
+    half_sum_speed_ += st.forward_mps;
+    half_sum_yaw_rate_ += st.yaw_rate_radps;
+    half_sum_rear_slip_ += st.rear_slip;
+    ++half_samples_;
+  }
+}
+
+void MetricsObserver::on_row(const StepState& st) {
+  peak_lateral_acceleration_ = std::max(peak_lateral_acceleration_, std::abs(st.lateral_acceleration_mps2));
+}
+
+void MetricsObserver::finish(const StepState&, RunSummary& summary) {
+  const Eigen::Vector2d start_xy(s_.initial.x_m, s_.initial.y_m);
+  const Eigen::Vector2d start_heading(std::cos(s_.initial.heading_rad), std::sin(s_.initial.heading_rad));
+  const Eigen::Vector2d end_xy = rear_axle_xy(tractor_);
+  const Eigen::Vector2d moved = end_xy - start_xy;
+  const Eigen::Vector2d left_of_start(-start_heading.y(), start_heading.x());
+  const double half = half_samples_ > 0 ? 1.0 / half_samples_ : 0.0;
+  const long cones_hit = std::count_if(summary.events.begin(), summary.events.end(),
+                                       [](const SummaryEvent& e) { return e.kind == "cone hit"; });
+  const bool stalled = !std::isnan(summary.metric(std::string(kStallMetrics[0])));
+  // In the order of kRunMetrics.
+  const std::array<double, kRunMetrics.size()> values = {
+      summary.end_time_s,
+      distance_,
+      end_xy.x(),
+      end_xy.y(),
+      heading_rad(tractor_),
+      moved.dot(left_of_start),
+      peak_lateral_acceleration_,
+      peak_yaw_rate_,
+      max_roll_,
+      max_pitch_,
+      min_wheel_load_,
+      max_ltr_,
+      static_cast<double>(cones_hit),
+      max_path_deviation_,
+      deviation_samples_ > 0 ? std::sqrt(sum_sq_deviation_ / deviation_samples_) : 0.0,
+      half_sum_crab_ * half,
+      half_sum_steer_ * half,
+      half_sum_speed_ * half,
+      half_sum_yaw_rate_ * half,
+      half_sum_rear_slip_ * half,
+      stalled ? 1.0 : 0.0,
+  };
+  std::vector<std::pair<std::string, double>> front;
+  for (std::size_t i = 0; i < values.size(); ++i) front.emplace_back(std::string(kRunMetrics[i]), values[i]);
+  summary.metrics.insert(summary.metrics.begin(), front.begin(), front.end());
+}
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,34 @@
+// The run's metrics (scenarios/spec/run_metrics.h names them): peaks, extremes and second-half
+// means accumulated after every step, the lateral acceleration's peak at the rows, and the final
+// pose, put at the front of the summary's metrics when the run ends. Definitions: docs/scenarios.md.
+#pragma once
+
+#include <limits>
+
+#include "scenarios/run/run_loop.h"
+
+namespace offroad::scenarios {
+
+class MetricsObserver : public RunObserver {
+ public:
+  explicit MetricsObserver(const Simulation& simulation);
+  void after_step(const StepState& st, RunSummary& summary, StopRequest& stop) override;
+  void on_row(const StepState& st) override;
+  void finish(const StepState& st, RunSummary& summary) override;
+
+ private:
+  const Scenario& s_;
+  const vehicle::Tractor& tractor_;
+  Eigen::Vector3d last_position_;
+  double peak_lateral_acceleration_ = 0.0, peak_yaw_rate_ = 0.0, max_roll_ = 0.0, max_pitch_ = 0.0;
+  double min_wheel_load_ = std::numeric_limits<double>::infinity();
+  double max_ltr_ = 0.0, max_path_deviation_ = 0.0, sum_sq_deviation_ = 0.0;
+  int deviation_samples_ = 0;
+  double distance_ = 0.0;
+  // Means over the second half of the run (a steady state, for the sideslope and circle studies).
+  double half_sum_crab_ = 0.0, half_sum_steer_ = 0.0, half_sum_speed_ = 0.0, half_sum_yaw_rate_ = 0.0,
+         half_sum_rear_slip_ = 0.0;
+  int half_samples_ = 0;
+};
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,122 @@
+#include "scenarios/run/outputs.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "scenarios/io/output_file.h"
+
+namespace offroad::scenarios {
+
+namespace {
+
+constexpr const char* kWheelNames[4] = {"fl", "fr", "rl", "rr"};
+
+// Time-series cells, as "%.9g": the first of a row, and the others with their comma.
+void put_first(std::string& row, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  row += buf;
+}
+void put(std::string& row, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, ",%.9g", v);
+  row += buf;
+}
+
+}  // namespace
+
+std::string timeseries_header() {
+  std::string h =
+      "time_s,x_m,y_m,z_m,heading_rad,forward_speed_mps,lateral_speed_mps,yaw_rate_radps,lateral_acceleration_mps2,"
+      "roll_rad,pitch_rad,steer_rad,engine_speed_radps,throttle,gear,drawbar_N,path_deviation_m";
+  for (const char* w : kWheelNames) {
+    for (const char* q : {"slip", "slip_angle_rad", "Fx_N", "Fy_N", "Fz_N", "Mz_Nm", "sinkage_m"}) {
+      h += ",";
+      h += w;
+      h += "_";
+      h += q;
+    }
+  }
+  return h;
+}
+
+TimeSeriesWriter::TimeSeriesWriter(const Simulation& simulation, const std::string& path)
+    : tractor_(simulation.tractor()), file_(path) {
+  file_.write(timeseries_header());
+  file_.write("\n");
+}
+
+void TimeSeriesWriter::on_row(const StepState& st) {
+  const vehicle::Tractor& t = tractor_;
+  const Eigen::Vector3d p = t.position();
+  const vehicle::TractorControls& c = *st.controls;
+  row_.clear();
+  put_first(row_, st.time_s);
+  for (double q : {p.x(), p.y(), p.z(), st.heading_rad, st.forward_mps, st.lateral_mps, st.yaw_rate_radps,
+                   st.lateral_acceleration_mps2, st.roll_rad, st.pitch_rad, t.steer_angle_rad(),
+                   t.driveline().state().engine_speed_radps, c.drive.throttle, static_cast<double>(c.drive.gear),
+                   t.drawbar_force_N(), st.path_deviation_m})
+    put(row_, q);
+  for (int i = 0; i < 4; ++i) {
+    const vehicle::WheelForces& f = t.wheel(i).forces();
+    const bool contact = t.wheel(i).in_contact();
+    for (double q : {f.slip, f.slip_angle_rad, contact ? f.force_tyre_frame.x() : 0.0, contact ? f.force_tyre_frame.y() : 0.0,
+                     contact ? f.force_tyre_frame.z() : 0.0, contact ? f.mz_Nm : 0.0, f.sinkage_m})
+      put(row_, q);
+  }
+  row_ += '\n';
+  file_.write(row_);
+  ++rows_;
+}
+
+void TimeSeriesWriter::close(const RunSummary&) { file_.commit(); }
+
+void SummaryWriter::close(const RunSummary& summary) { write_file_atomically(path_, summary_yaml(summary)); }
+
+void ProgressLine::after_step(const StepState& st, RunSummary&, StopRequest&) {
+  const auto wall = std::chrono::steady_clock::now();
+  if (wall - last_ > std::chrono::milliseconds(250)) {
+    std::fprintf(stderr, "\r%s: t = %6.2f / %.2f s", s_.name.c_str(), st.time_s, s_.duration_s);
+    std::fflush(stderr);
+    last_ = wall;
+  }
+}
+
+void ProgressLine::finish(const StepState&, RunSummary& summary) {
+  std::fprintf(stderr, "\r%s: t = %6.2f / %.2f s, %s\n", s_.name.c_str(), summary.end_time_s, s_.duration_s,
+               summary.stop_reason.c_str());
+}
+
+double RunSummary::metric(const std::string& name) const {
+  for (const auto& [k, v] : metrics)
+    if (k == name) return v;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string summary_yaml(const RunSummary& s) {
+  std::ostringstream y;
+  y << "# offroad run summary; SI units (names say them)\n";
+  y << "scenario: " << s.scenario << "\n";
+  y << "stop_reason: " << s.stop_reason << "\n";
+  y << "interrupted: " << (s.interrupted ? "true" : "false") << "\n";
+  y << "frames: " << s.frames << "\n";
+  y << "metrics:\n";
+  char buf[64];
+  for (const auto& [k, v] : s.metrics) {
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    y << "  " << k << ": " << (std::isfinite(v) ? buf : ".nan") << "\n";
+  }
+  y << "events:" << (s.events.empty() ? " []" : "") << "\n";
+  for (const SummaryEvent& e : s.events) {
+    std::snprintf(buf, sizeof buf, "%.6g", e.time_s);
+    y << "  - {kind: " << e.kind << ", time_s: " << buf;
+    if (e.wheel >= 0) y << ", wheel: " << kWheelNames[e.wheel];
+    std::snprintf(buf, sizeof buf, "%.9g", e.value);
+    y << ", value: " << (std::isfinite(e.value) ? buf : ".nan") << ", what: \"" << e.what << "\"}\n";
+  }
+  return y.str();
+}
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,53 @@
+// The run's files and terminal output, as run observers: the time series (timeseries.csv), the
+// summary (summary.yaml), and the progress line. Files stream to temporaries that are renamed into
+// place at close, once the run is whole; a run that fails on the way leaves none of them.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "render/output_file.h"
+#include "scenarios/run/run_loop.h"
+
+namespace offroad::scenarios {
+
+// Columns of the time series, in order (docs/scenarios.md, "Outputs").
+std::string timeseries_header();
+
+class TimeSeriesWriter : public RunObserver {
+ public:
+  TimeSeriesWriter(const Simulation& simulation, const std::string& path);
+  void on_row(const StepState& st) override;
+  void close(const RunSummary& summary) override;
+  long rows() const { return rows_; }
+
+ private:
+  const vehicle::Tractor& tractor_;
+  render::TemporaryFile file_;
+  std::string row_;  // one line, its capacity reused
+  long rows_ = 0;
+};
+
+class SummaryWriter : public RunObserver {
+ public:
+  explicit SummaryWriter(std::string path) : path_(std::move(path)) {}
+  void close(const RunSummary& summary) override;
+
+ private:
+  std::string path_;
+};
+
+// "\rNAME: t = T / D s" on standard error four times a second, and the closing line.
+class ProgressLine : public RunObserver {
+ public:
+  explicit ProgressLine(const Scenario& scenario) : s_(scenario) {}
+  void after_step(const StepState& st, RunSummary& summary, StopRequest& stop) override;
+  void finish(const StepState& st, RunSummary& summary) override;
+
+ private:
+  const Scenario& s_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace offroad::scenarios

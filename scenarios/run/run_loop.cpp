@@ -1,0 +1,174 @@
+#include "scenarios/run/run_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace offroad::scenarios {
+
+namespace {
+
+// The lowest forward gear whose speed at the engine's rated speed is at least 1.25 times `speed`.
+int gear_for(const vehicle::Driveline& d, double rear_radius_m, double speed_mps) {
+  const int gears = static_cast<int>(d.spec().forward_ratios.size());
+  for (int g = 1; g <= gears; ++g) {
+    const double top = d.spec().engine.rated_speed_radps / d.overall_ratio(g) * rear_radius_m;
+    if (top >= 1.25 * speed_mps) return g;
+  }
+  return gears;
+}
+
+// The state after a step; the row-interval lateral acceleration is the loop's, kept as it was.
+void measure(StepState& st, const vehicle::Tractor& tractor, std::optional<PathFollower>& course_line) {
+  st.velocity = tractor.velocity();
+  st.rotation = tractor.rotation();
+  st.rear_axle_xy = rear_axle_xy(tractor);
+  st.heading_rad = heading_rad(tractor);
+  st.pitch_rad = -std::asin(std::clamp(st.rotation(2, 0), -1.0, 1.0));
+  st.roll_rad = std::atan2(st.rotation(2, 1), st.rotation(2, 2));
+  st.yaw_rate_radps = tractor.yaw_rate_radps();
+  st.forward_mps = st.velocity.dot(st.rotation.col(0));
+  st.lateral_mps = st.velocity.dot(st.rotation.col(1));
+  st.rear_slip = 0.5 * (tractor.wheel(2).forces().slip + tractor.wheel(3).forces().slip);
+  st.has_course = course_line.has_value();
+  st.path_deviation_m = 0.0;
+  if (course_line) {
+    course_line->track(st.rear_axle_xy);
+    st.path_deviation_m = course_line->cross_track_error(st.rear_axle_xy);
+  }
+}
+
+}  // namespace
+
+Eigen::Vector2d rear_axle_xy(const vehicle::Tractor& tractor) {
+  const Eigen::Vector3d c = 0.5 * (tractor.wheel(2).geometry().centre_world + tractor.wheel(3).geometry().centre_world);
+  return {c.x(), c.y()};
+}
+
+double heading_rad(const vehicle::Tractor& tractor) {
+  const Eigen::Vector3d x = tractor.rotation().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+Simulation::Simulation(const CompiledScenario& compiled, vehicle::TyreMapCache* maps)
+    : compiled_(compiled),
+      terrain_(compiled.terrain()),
+      world_([&] {
+        sim::WorldParams wp;
+        wp.step_s = compiled.scenario.time_step_s;
+        return wp;
+      }()),
+      tractor_(world_, terrain_, compiled.tractor, compiled.front_tyre, compiled.rear_tyre,
+               vehicle::Placement{compiled.scenario.initial.x_m, compiled.scenario.initial.y_m,
+                                  compiled.scenario.initial.heading_rad, compiled.scenario.initial.speed_mps},
+               maps) {}
+
+ScenarioControls::ScenarioControls(const CompiledScenario& compiled, vehicle::Tractor& tractor)
+    : s_(compiled.scenario),
+      tractor_(tractor),
+      speed_({1.0, s_.speed_driver.proportional_per_mps, s_.speed_driver.integral_per_m, 0.0}),
+      drawbar_(s_.drawbar) {
+  if (s_.path_driver.enabled)
+    follower_.emplace(s_.path_driver.waypoints,
+                      PathFollowerParams{s_.path_driver.preview_m, compiled.tractor.wheelbase_m,
+                                         compiled.tractor.steering.max_angle_rad,
+                                         s_.path_driver.stanley ? PathLaw::stanley : PathLaw::pure_pursuit,
+                                         s_.path_driver.stanley_gain});
+  double max_target = s_.initial.speed_mps;
+  for (const Keyframe& k : s_.speed_driver.target_mps.keys()) max_target = std::max(max_target, k.value);
+  default_gear_ = gear_for(tractor.driveline(), compiled.rear_tyre.unloaded_radius_m, std::max(max_target, 1.0));
+  tractor_.set_drawbar(drawbar_);
+}
+
+const vehicle::TractorControls& ScenarioControls::at(double time, double dt) {
+  const InputTimelines& in = s_.inputs;
+  vehicle::TractorControls& c = controls_;
+  c.steer_rad = follower_ ? follower_->steer(rear_axle_xy(tractor_), heading_rad(tractor_), tractor_.forward_speed_mps())
+                          : in.steer_rad.at(time);
+  c.drive.throttle = s_.speed_driver.enabled
+                         ? speed_.update(s_.speed_driver.target_mps.at(time), tractor_.forward_speed_mps(), dt)
+                         : in.throttle.at(time);
+  c.drive.gear = in.gear.empty() ? default_gear_ : static_cast<int>(std::lround(in.gear.at(time)));
+  c.drive.brake_left = in.brake_left.at(time);
+  c.drive.brake_right = in.brake_right.at(time);
+  c.drive.service_brake = in.service_brake.at(time);
+  c.drive.parking_brake = in.parking_brake.at(time) > 0.5;
+  c.drive.diff_lock = in.diff_lock.at(time) > 0.5;
+  c.drive.front_drive = in.front_drive.at(time) > 0.5;
+  if (!in.drawbar_pull_N.empty()) {
+    drawbar_.pull_N = in.drawbar_pull_N.at(time);
+    if (drawbar_.kind == vehicle::DrawbarKind::none) drawbar_.kind = vehicle::DrawbarKind::constant;
+    tractor_.set_drawbar(drawbar_);
+  }
+  return c;
+}
+
+RunSummary run_loop(Simulation& simulation, const std::vector<RunObserver*>& observers,
+                    const std::atomic<bool>* interrupt) {
+  const Scenario& s = simulation.scenario();
+  vehicle::Tractor& tractor = simulation.tractor();
+  RunSummary summary;
+  summary.scenario = s.name;
+
+  ScenarioControls controls(simulation.compiled(), tractor);
+  std::optional<PathFollower> course_line;  // for the path deviation, also when driven open-loop
+  if (s.course.centreline.size() >= 2) course_line.emplace(s.course.centreline, PathFollowerParams{});
+
+  const double dt = s.time_step_s;
+  const long steps = std::lround(s.duration_s / dt);
+  const long row_every = std::max(1L, std::lround(1.0 / (s.output_rate_hz * dt)));
+  StepState st;
+  st.tractor = &tractor;
+  st.dt_s = dt;
+  double last_row_t = 0.0;
+  Eigen::Vector3d last_row_velocity = tractor.velocity();
+
+  long k = 0;
+  for (; k < steps; ++k) {
+    const double time = k * dt;
+    if (interrupt != nullptr && interrupt->load()) {
+      summary.interrupted = true;
+      summary.stop_reason = "interrupted";
+      break;
+    }
+    st.controls = &controls.at(time, dt);
+    st.time_s = time;
+    for (RunObserver* o : observers) o->before_step(st, summary);
+
+    const bool running = tractor.step(*st.controls);
+    st.time_s = time + dt;
+    measure(st, tractor, course_line);
+    StopRequest stop;
+    if (!running) {
+      stop.stop = true;
+      summary.stop_reason = tractor.events().count(sim::EventKind::rollover) > 0 ? "rollover" : "numerical trouble";
+    }
+    for (RunObserver* o : observers) o->after_step(st, summary, stop);
+
+    if ((k + 1) % row_every == 0 || stop.stop) {
+      // The world-frame change of velocity over the row interval, projected on the chassis y axis:
+      // the lateral acceleration an accelerometer on the chassis would read, less gravity.
+      const double interval = st.time_s - last_row_t;
+      if (interval > 0.0) st.lateral_acceleration_mps2 = (st.velocity - last_row_velocity).dot(st.rotation.col(1)) / interval;
+      last_row_t = st.time_s;
+      last_row_velocity = st.velocity;
+      for (RunObserver* o : observers) o->on_row(st);
+    }
+    if (stop.stop) {
+      ++k;
+      break;
+    }
+  }
+  summary.end_time_s = k * dt;
+  if (k == 0) measure(st, tractor, course_line);  // no step taken: the start is the state
+  for (RunObserver* o : observers) o->finish(st, summary);
+
+  for (const sim::RunEvent& e : tractor.events().events())
+    summary.events.push_back({std::string(sim::to_string(e.kind)), e.time_s, e.wheel, e.value, std::string(e.what)});
+  std::stable_sort(summary.events.begin(), summary.events.end(),
+                   [](const SummaryEvent& a, const SummaryEvent& b) { return a.time_s < b.time_s; });
+  for (RunObserver* o : observers) o->close(summary);
+  return summary;
+}
+
+}  // namespace offroad::scenarios

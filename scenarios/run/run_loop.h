@@ -1,0 +1,106 @@
+// The run loop: it steps a compiled scenario's tractor at the fixed step with the scenario's
+// controls, and does nothing else. Everything a run produces (metrics, events and stop rules, the
+// time series, video frames, the progress line, files) is an observer: the loop measures the state
+// once after each step and hands it to each observer in order, and an observer may ask to stop.
+//
+// One step, in order (docs/architecture.md, "The run loop"):
+//   controls at t (drivers or input timelines)  ->  before_step (a video frame when one is due)
+//   Tractor::step  ->  measure the state at t + dt  ->  after_step (metrics, cone hits, stop rules)
+//   at the output rate and at the last step: the lateral acceleration over the row interval, on_row
+// At the end: finish (each observer adds to the summary), the tractor's own events merged in time
+// order, then close (observers put their outputs in place, once the summary is whole).
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "scenarios/run/drivers.h"
+#include "scenarios/run/run_summary.h"
+#include "scenarios/spec/compiled_scenario.h"
+#include "sim/terrain.h"
+#include "sim/world.h"
+#include "vehicle/tractor.h"
+#include "vehicle/wheel_ground.h"
+
+namespace offroad::scenarios {
+
+// The simulated things of one run, made from a compiled scenario: the terrain, the ODE world and
+// the tractor placed at the scenario's start. Maps come from `maps` (the run's or study's store).
+class Simulation {
+ public:
+  Simulation(const CompiledScenario& compiled, vehicle::TyreMapCache* maps);
+  const CompiledScenario& compiled() const { return compiled_; }
+  const Scenario& scenario() const { return compiled_.scenario; }
+  const sim::Terrain& terrain() const { return terrain_; }
+  vehicle::Tractor& tractor() { return tractor_; }
+  const vehicle::Tractor& tractor() const { return tractor_; }
+
+ private:
+  const CompiledScenario& compiled_;
+  sim::Terrain terrain_;
+  sim::World world_;
+  vehicle::Tractor tractor_;
+};
+
+// The state after a step, measured once for every observer (SI; angles in rad).
+struct StepState {
+  const vehicle::Tractor* tractor = nullptr;
+  const vehicle::TractorControls* controls = nullptr;  // the controls of the step just taken
+  double time_s = 0.0;     // before_step: the step's start; afterwards: its end
+  double dt_s = 0.0;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // of the chassis, world frame
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector2d rear_axle_xy = Eigen::Vector2d::Zero();
+  double heading_rad = 0.0, roll_rad = 0.0, pitch_rad = 0.0, yaw_rate_radps = 0.0;
+  double forward_mps = 0.0, lateral_mps = 0.0;  // chassis velocity along its x and y axes
+  double rear_slip = 0.0;                       // mean of the rear wheels' slip
+  bool has_course = false;                      // a course centreline to measure against
+  double path_deviation_m = 0.0;                // from it, > 0 left; 0 without one
+  double lateral_acceleration_mps2 = 0.0;       // over the last row interval (updated at rows)
+};
+
+struct StopRequest {
+  bool stop = false;
+};
+
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void before_step(const StepState&, const RunSummary&) {}
+  // May record events and metrics, set summary.stop_reason and ask to stop.
+  virtual void after_step(const StepState&, RunSummary&, StopRequest&) {}
+  virtual void on_row(const StepState&) {}
+  virtual void finish(const StepState&, RunSummary&) {}
+  virtual void close(const RunSummary&) {}
+};
+
+// The controls a scenario gives at each time: its drivers where enabled, its input timelines
+// otherwise; a drawbar pull timeline is applied to the tractor here.
+class ScenarioControls {
+ public:
+  ScenarioControls(const CompiledScenario& compiled, vehicle::Tractor& tractor);
+  const vehicle::TractorControls& at(double time_s, double dt_s);
+
+ private:
+  const Scenario& s_;
+  vehicle::Tractor& tractor_;
+  SpeedController speed_;
+  std::optional<PathFollower> follower_;
+  int default_gear_ = 1;
+  vehicle::DrawbarSpec drawbar_;
+  vehicle::TractorControls controls_;
+};
+
+// The rear axle's centre (x, y) and the chassis heading, roll and pitch: the measures the metrics,
+// the time series and the drivers share.
+Eigen::Vector2d rear_axle_xy(const vehicle::Tractor& tractor);
+double heading_rad(const vehicle::Tractor& tractor);
+
+// Runs to the end of time, a stop request or the interrupt flag. Observers are called in order.
+RunSummary run_loop(Simulation& simulation, const std::vector<RunObserver*>& observers,
+                    const std::atomic<bool>* interrupt = nullptr);
+
+}  // namespace offroad::scenarios

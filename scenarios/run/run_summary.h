@@ -1,0 +1,34 @@
+// What a run reports: why and when it ended, its events and its metrics (summary.yaml).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace offroad::scenarios {
+
+struct SummaryEvent {
+  std::string kind;   // stall, rollover, cone hit, off course, wheel lift-off, ...
+  double time_s = 0.0;
+  int wheel = -1;
+  double value = 0.0;
+  std::string what;
+};
+
+struct RunSummary {
+  std::string scenario;
+  std::string stop_reason = "end of time";  // end of time, stall, rollover, off course, cone hit, interrupted, numerical trouble
+  bool interrupted = false;
+  double end_time_s = 0.0;
+  std::vector<SummaryEvent> events;
+  // Metrics, SI, by name (written in this order to summary.yaml and to study results).
+  std::vector<std::pair<std::string, double>> metrics;
+  int frames = 0;  // video frames written
+
+  double metric(const std::string& name) const;  // NaN when absent
+};
+
+// The summary as YAML (what summary.yaml holds).
+std::string summary_yaml(const RunSummary& summary);
+
+}  // namespace offroad::scenarios

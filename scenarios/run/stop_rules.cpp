@@ -1,0 +1,77 @@
+#include "scenarios/run/stop_rules.h"
+
+#include <cmath>
+#include <string>
+
+#include "scenarios/spec/course.h"
+#include "scenarios/spec/run_metrics.h"
+
+namespace offroad::scenarios {
+
+ConeObserver::ConeObserver(const Simulation& simulation)
+    : sim_(simulation), hit_(simulation.scenario().course.cones.size(), false) {}
+
+void ConeObserver::after_step(const StepState& st, RunSummary& summary, StopRequest&) {
+  const std::vector<Cone>& cones = sim_.scenario().course.cones;
+  const CompiledScenario& c = sim_.compiled();
+  for (std::size_t k = 0; k < cones.size(); ++k) {
+    if (hit_[k]) continue;
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector3d p = sim_.tractor().wheel(i).geometry().point_world;
+      const double half_width = 0.5 * (i < 2 ? c.front_tyre.section_width_m : c.rear_tyre.section_width_m);
+      if ((Eigen::Vector2d(p.x(), p.y()) - cones[k].position).norm() < half_width + kConeBaseRadiusM) {
+        hit_[k] = true;
+        ++hits_;
+        summary.events.push_back({"cone hit", st.time_s, i, static_cast<double>(k), "cone index"});
+        break;
+      }
+    }
+  }
+}
+
+StopRules::StopRules(const Simulation& simulation, const ConeObserver& cones)
+    : rules_(simulation.scenario().stop), tractor_(simulation.tractor()), cones_(cones) {}
+
+void StopRules::after_step(const StepState& st, RunSummary& summary, StopRequest& stop) {
+  const vehicle::Tractor& t = tractor_;
+  const double now = st.time_s;
+  const bool left_unloaded = !t.wheel(0).in_contact() && !t.wheel(2).in_contact();
+  const bool right_unloaded = !t.wheel(1).in_contact() && !t.wheel(3).in_contact();
+  if (!stop.stop && (std::abs(st.roll_rad) > rules_.rollover_roll_rad || left_unloaded || right_unloaded)) {
+    summary.events.push_back({"rollover", now, -1, st.roll_rad, "roll angle, rad"});
+    summary.stop_reason = "rollover";
+    stop.stop = true;
+  }
+  if (rules_.stall && !stalled_) {
+    if (std::abs(st.forward_mps) < rules_.stall_speed_mps && st.rear_slip > rules_.stall_slip) {
+      if (stall_since_ < 0.0) stall_since_ = now;
+      if (now - stall_since_ >= rules_.stall_hold_s) {
+        stalled_ = true;
+        summary.events.push_back({"stall", stall_since_, -1, t.steer_angle_rad(), "steer angle, rad"});
+        // In the order of kStallMetrics.
+        const double values[kStallMetrics.size()] = {stall_since_, t.steer_angle_rad(),
+                                                     t.wheel(0).forces().slip_angle_rad,
+                                                     t.wheel(1).forces().slip_angle_rad, st.rear_slip};
+        for (std::size_t i = 0; i < kStallMetrics.size(); ++i)
+          summary.metrics.emplace_back(std::string(kStallMetrics[i]), values[i]);
+        if (rules_.stop_on_stall) {
+          summary.stop_reason = "stall";
+          stop.stop = true;
+        }
+      }
+    } else {
+      stall_since_ = -1.0;
+    }
+  }
+  if (!stop.stop && st.has_course && rules_.off_course && std::abs(st.path_deviation_m) > rules_.off_course_m) {
+    summary.events.push_back({"off course", now, -1, st.path_deviation_m, "path deviation, m"});
+    summary.stop_reason = "off course";
+    stop.stop = true;
+  }
+  if (!stop.stop && rules_.stop_on_cone_hit && cones_.hits() > 0) {
+    summary.stop_reason = "cone hit";
+    stop.stop = true;
+  }
+}
+
+}  // namespace offroad::scenarios

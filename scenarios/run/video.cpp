@@ -1,0 +1,155 @@
+#include "scenarios/run/video.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+
+#include "render/image_io.h"
+
+namespace offroad::scenarios {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr const char* kWheelNames[4] = {"fl", "fr", "rl", "rr"};
+
+// Terrain detail around the start and the course, and far enough ahead for the distance the
+// tractor can cover in the run; the renderer's apron does the rest.
+render::TerrainExtent extent_for(const Scenario& s) {
+  double x0 = s.initial.x_m - 30, x1 = s.initial.x_m + 30, y0 = s.initial.y_m - 30, y1 = s.initial.y_m + 30;
+  for (const auto& p : s.course.centreline) {
+    x0 = std::min(x0, p.x() - 15), x1 = std::max(x1, p.x() + 15), y0 = std::min(y0, p.y() - 15), y1 = std::max(y1, p.y() + 15);
+  }
+  double max_target = s.initial.speed_mps;
+  for (const Keyframe& k : s.speed_driver.target_mps.keys()) max_target = std::max(max_target, k.value);
+  const double reach = std::max(max_target, s.initial.speed_mps) * s.duration_s + 30.0;
+  const double c = std::cos(s.initial.heading_rad), sn = std::sin(s.initial.heading_rad);
+  x0 = std::min(x0, s.initial.x_m + reach * c), x1 = std::max(x1, s.initial.x_m + reach * c);
+  y0 = std::min(y0, s.initial.y_m + reach * sn), y1 = std::max(y1, s.initial.y_m + reach * sn);
+  return {std::max(x0, s.initial.x_m - 400), std::min(x1, s.initial.x_m + 400), std::max(y0, s.initial.y_m - 400),
+          std::min(y1, s.initial.y_m + 400), 1.0};
+}
+
+}  // namespace
+
+VideoObserver::VideoObserver(const Simulation& simulation, const ConeObserver& cones, const VideoOutput& output)
+    : sim_(simulation), cones_(cones), out_(output), frame_dt_(1.0 / output.fps) {
+  const Scenario& s = sim_.scenario();
+  render::RenderSettings rs;
+  rs.size = out_.size;
+  rs.antialiasing = s.video.antialiasing;
+  rs.samples = s.video.samples;
+  rs.extent = extent_for(s);
+  renderer_ = std::make_unique<render::Renderer>(sim_.terrain(), rs);
+  render::CameraSettings cs;
+  cs.mode = out_.camera;
+  rig_.emplace(cs);
+  if (!out_.video_path.empty()) {
+    render::VideoSettings video;
+    video.fps = out_.fps;
+    video.size = out_.size;
+    video.path = out_.video_path;
+    video.smooth_edges = renderer_->edge_filter() && out_.frames_dir.empty();  // see draw
+    sink_ = std::make_unique<render::VideoSink>(video);
+  }
+  const sim::Terrain& terrain = sim_.terrain();
+  for (const Cone& cone : s.course.cones)
+    view_.cones.push_back(
+        {Eigen::Vector3d(cone.position.x(), cone.position.y(), terrain.query(cone.position.x(), cone.position.y()).height_m),
+         false});
+  for (const auto& p : s.course.centreline)
+    view_.course_world.push_back(Eigen::Vector3d(p.x(), p.y(), terrain.query(p.x(), p.y()).height_m));
+}
+
+VideoObserver::~VideoObserver() = default;
+
+void VideoObserver::before_step(const StepState& st, const RunSummary& summary) {
+  if (st.time_s + 1e-12 < next_frame_t_) return;
+  draw(st, summary);
+  next_frame_t_ += frame_dt_;
+}
+
+void VideoObserver::after_step(const StepState& st, RunSummary&, StopRequest&) {
+  for (int i = 0; i < 4; ++i) spin_angle_[static_cast<std::size_t>(i)] += sim_.tractor().wheel_speed_radps(i) * st.dt_s;
+}
+
+void VideoObserver::finish(const StepState&, RunSummary& summary) { summary.frames = frames_; }
+
+void VideoObserver::close(const RunSummary&) {
+  if (sink_ && !sink_->finish()) std::fprintf(stderr, "offroad: note: no video: the run ended before its first frame\n");
+}
+
+std::array<std::string, 3> VideoObserver::hud_text(const StepState& st) const {
+  const vehicle::Tractor& t = sim_.tractor();
+  char l0[160], l1[160], l2[160];
+  std::snprintf(l0, sizeof l0, "%s   t = %5.2f s   v = %5.1f km/h   steer = %5.1f deg   gear %d   engine %4.0f rpm",
+                sim_.scenario().name.c_str(), st.time_s, t.forward_speed_mps() * 3.6, t.steer_angle_rad() / kDeg,
+                st.controls->drive.gear, t.driveline().state().engine_speed_radps * 60.0 / (2 * std::numbers::pi));
+  auto wheel_text = [&](int i) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%s s=%+5.2f a=%+5.1f deg", kWheelNames[i], t.wheel(i).forces().slip,
+                  t.wheel(i).forces().slip_angle_rad / kDeg);
+    return std::string(b);
+  };
+  std::snprintf(l1, sizeof l1, "%s   %s", wheel_text(0).c_str(), wheel_text(1).c_str());
+  std::snprintf(l2, sizeof l2, "%s   %s", wheel_text(2).c_str(), wheel_text(3).c_str());
+  return {l0, l1, l2};
+}
+
+void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
+  const vehicle::Tractor& tractor = sim_.tractor();
+  const CompiledScenario& c = sim_.compiled();
+  render::TractorView& tv = view_.tractor;
+  const Eigen::Matrix3d rot = tractor.rotation();
+  tv.chassis_world.linear() = rot;
+  tv.chassis_world.translation() =
+      0.5 * (tractor.wheel(2).geometry().centre_world + tractor.wheel(3).geometry().centre_world);
+  tv.wheelbase_m = c.tractor.wheelbase_m;
+  tv.front_axle_roll_rad = tractor.front_axle_angle_rad();
+  tv.front_pivot_height_m = c.tractor.front_axle.pivot_height_m - c.rear_tyre.unloaded_radius_m;
+  const vehicle::WheelSteer steer = tractor.wheel_steer();
+  for (int i = 0; i < 4; ++i) {
+    const vehicle::WheelGround& w = tractor.wheel(i);
+    render::WheelView& wv = tv.wheels[i];
+    const double angle = i == 0 ? steer.left_rad : i == 1 ? steer.right_rad : 0.0;
+    const Eigen::Matrix3d turned = rot * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    wv.centre_world = w.geometry().centre_world;
+    wv.forward_world = turned.col(0);
+    wv.axle_left_world = turned.col(1);
+    wv.radius_m = i < 2 ? c.front_tyre.unloaded_radius_m : c.rear_tyre.unloaded_radius_m;
+    wv.width_m = i < 2 ? c.front_tyre.section_width_m : c.rear_tyre.section_width_m;
+    wv.spin_angle_rad = spin_angle_[static_cast<std::size_t>(i)];
+    wv.in_contact = w.in_contact();
+    wv.contact_world = w.geometry().point_world;
+    wv.force_world = sim::tyre_to_world(w.geometry().frame, w.forces().force_tyre_frame);
+    wv.sinkage_m = w.forces().sinkage_m;
+    wv.slip = w.forces().slip;
+    wv.slip_angle_rad = w.forces().slip_angle_rad;
+  }
+  tv.has_drawbar = tractor.drawbar().kind != vehicle::DrawbarKind::none;
+  tv.hitch_world = tv.chassis_world * Eigen::Vector3d(c.tractor.hitch_x_m, 0.0,
+                                                      c.tractor.hitch_height_m - c.rear_tyre.unloaded_radius_m);
+  tv.drawbar_pull_N = -tractor.drawbar_force_N();
+  for (std::size_t k = 0; k < cones_.hit().size(); ++k) view_.cones[k].hit = cones_.hit()[k];
+  view_.time_s = st.time_s;
+  view_.force_arrows = sim_.scenario().video.force_arrows;
+  const std::array<std::string, 3> hud = hud_text(st);
+  view_.hud_lines = {hud[0], hud[1], hud[2]};
+  if (cones_.hits() > 0) view_.hud_lines.push_back("cones hit: " + std::to_string(cones_.hits()));
+  if (!summary.events.empty()) view_.hud_lines.push_back("last event: " + summary.events.back().kind);
+  const render::Camera cam = rig_->update(tv, frame_dt_);
+  // With a video only, the sink applies the edge filter on its own thread; PNG frames need the
+  // finished picture here.
+  if (sink_ && out_.frames_dir.empty()) renderer_->render_unfiltered(view_, cam, frame_);
+  else renderer_->render(view_, cam, frame_);
+  if (sink_) sink_->write(frame_);
+  if (!out_.frames_dir.empty()) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", frames_);
+    render::write_png(frame_, (std::filesystem::path(out_.frames_dir) / name).string());
+  }
+  ++frames_;
+}
+
+}  // namespace offroad::scenarios

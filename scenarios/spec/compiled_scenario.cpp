@@ -1,0 +1,176 @@
+#include "scenarios/spec/compiled_scenario.h"
+
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include "scenarios/spec/parameter_files.h"
+#include "scenarios/spec/scenario_file.h"
+#include "sim/world.h"
+#include "vehicle/tractor.h"
+
+namespace offroad::scenarios {
+
+namespace {
+
+// Whether segments p0-p1 and q0-q1 share a point (touching counts).
+bool segments_meet(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0,
+                   const Eigen::Vector2d& q1) {
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  auto within = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
+    return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= p.y() &&
+           p.y() <= std::max(a.y(), b.y());
+  };
+  const double d1 = cross(q0, q1, p0), d2 = cross(q0, q1, p1), d3 = cross(p0, p1, q0), d4 = cross(p0, p1, q1);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return (d1 == 0 && within(q0, q1, p0)) || (d2 == 0 && within(q0, q1, p1)) || (d3 == 0 && within(p0, p1, q0)) ||
+         (d4 == 0 && within(p0, p1, q1));
+}
+
+// A zone's polygon must be simple (no edge meets another except its neighbours at their shared
+// vertex), so that "inside" means one thing; a bow-tie is refused at its position.
+void check_zone_polygon(const ZoneSpec& z) {
+  const std::vector<Eigen::Vector2d>& p = z.polygon;
+  const Origin& at = z.polygon_origin;
+  if (p.size() > kMaxZoneVertices)
+    throw InputError(at.where, at.key, std::to_string(p.size()) + " points",
+                     "at most " + std::to_string(kMaxZoneVertices) + " vertices");
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const bool neighbours = j == i + 1 || (i == 0 && j == n - 1);
+      if (neighbours) {
+        if (p[i] == p[(i + 1) % n] || p[j] == p[(j + 1) % n])
+          throw InputError(at.where, at.key, "(a polygon)", "two neighbouring vertices coincide");
+        continue;
+      }
+      if (segments_meet(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n]))
+        throw InputError(at.where, at.key, "(a polygon)",
+                         "edges " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
+                             " cross: a zone must be a simple polygon (vertices in order around it)");
+    }
+  }
+}
+
+std::string override_key(const std::string& name, const std::vector<Override>& overrides) {
+  std::string key = name;
+  for (const Override& o : overrides) key += "\n" + o.path + "=" + o.value;
+  return key;
+}
+
+const tyre::Soil& soil_named(const std::string& name, const Origin& origin, CompileCache& cache) {
+  auto it = cache.soils.find(name);
+  if (it == cache.soils.end()) it = cache.soils.emplace(name, load_soil(name, {}, &origin)).first;
+  return it->second;
+}
+
+std::shared_ptr<const sim::Heightfield> heightfield_of(const TerrainSpec& t, CompileCache& cache) {
+  char scaling[96];
+  std::snprintf(scaling, sizeof scaling, "\n%.17g %.17g %.17g", t.heightfield_spacing_m, t.heightfield_z_min_m,
+                t.heightfield_z_max_m);
+  const std::string key = t.heightfield_file + scaling;
+  if (auto it = cache.heightfields.find(key); it != cache.heightfields.end()) return it->second;
+  const std::string& f = t.heightfield_file;
+  const bool png = f.size() > 4 && f.substr(f.size() - 4) == ".png";
+  try {
+    auto field = std::make_shared<const sim::Heightfield>(
+        png ? sim::heightfield_from_png(f, t.heightfield_spacing_m, t.heightfield_z_min_m, t.heightfield_z_max_m)
+            : sim::heightfield_from_csv(f, t.heightfield_spacing_m));
+    cache.heightfields.emplace(key, field);
+    return field;
+  } catch (const std::runtime_error& e) {
+    throw InputError(t.file_origin.where, t.file_origin.key, f, e.what());
+  }
+}
+
+// Builds the tractor on the terrain in a scratch world, tyre maps off (the models evaluated
+// directly: no table is built, the checks are the same), so that what the constructor refuses is
+// refused here, at the tractor's key.
+void dry_build(const CompiledScenario& c, CompileCache& cache) {
+  const Scenario& s = c.scenario;
+  std::string key = override_key(s.tractor, s.tractor_overrides);
+  for (const tyre::Soil& soil : c.soils) key += "\n" + soil.name;
+  char terrain[160];
+  std::snprintf(terrain, sizeof terrain, "\n%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<int>(s.terrain.shape),
+                s.terrain.slope_rad, s.terrain.uphill_azimuth_rad, s.initial.x_m, s.initial.y_m, s.initial.heading_rad,
+                s.initial.speed_mps, s.time_step_s);
+  key += terrain + s.terrain.heightfield_file;
+  for (const ZoneSpec& z : s.terrain.zones) {
+    key += "\n" + z.soil;
+    for (const Eigen::Vector2d& p : z.polygon) {
+      char xy[64];
+      std::snprintf(xy, sizeof xy, " %.17g,%.17g", p.x(), p.y());
+      key += xy;
+    }
+  }
+  if (cache.dry_builds.count(key)) return;
+  vehicle::TractorSpec spec = c.tractor;
+  spec.front.tyre_map = spec.rear.tyre_map = vehicle::TyreMapMode::off;
+  try {
+    const sim::Terrain ground = c.terrain();
+    sim::WorldParams wp;
+    wp.step_s = s.time_step_s;
+    sim::World world(wp);
+    const vehicle::Placement at{s.initial.x_m, s.initial.y_m, s.initial.heading_rad, s.initial.speed_mps};
+    const vehicle::Tractor tractor(world, ground, spec, c.front_tyre, c.rear_tyre, at);
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    if (why.rfind("Tractor: ", 0) == 0) why = why.substr(9);
+    throw InputError(s.tractor_origin.where, s.tractor_origin.key, s.tractor,
+                     why + " (with tyres '" + c.front_tyre.name + "' and '" + c.rear_tyre.name + "' on soil '" +
+                         c.soils.front().name + "')");
+  }
+  cache.dry_builds.emplace(key, true);
+}
+
+}  // namespace
+
+sim::Terrain CompiledScenario::terrain() const {
+  std::optional<sim::Terrain> t;
+  switch (scenario.terrain.shape) {
+    case TerrainSpec::Shape::flat: t = sim::Terrain::flat(soils); break;
+    case TerrainSpec::Shape::plane: t = sim::Terrain::plane(soils, scenario.terrain.slope_rad, scenario.terrain.uphill_azimuth_rad); break;
+    case TerrainSpec::Shape::heightfield: t = sim::Terrain::heightfield(soils, *heightfield); break;
+  }
+  for (std::size_t i = 0; i < scenario.terrain.zones.size(); ++i)
+    t->zones().add_polygon(scenario.terrain.zones[i].name, scenario.terrain.zones[i].polygon, zone_soils[i]);
+  return std::move(*t);
+}
+
+CompiledScenario compile_scenario(const std::string& path, const std::vector<Override>& overrides, CompileCache* shared) {
+  CompileCache own;
+  CompileCache& cache = shared != nullptr ? *shared : own;
+  CompiledScenario c;
+  c.scenario = load_scenario(path, overrides);
+  const Scenario& s = c.scenario;
+
+  // Soils by name, each once, the terrain's first.
+  std::vector<std::string> names;
+  auto index_of = [&](const std::string& name, const Origin& origin) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return static_cast<int>(i);
+    c.soils.push_back(soil_named(name, origin, cache));
+    names.push_back(name);
+    return static_cast<int>(names.size()) - 1;
+  };
+  index_of(s.terrain.soil, s.terrain.soil_origin);
+  for (const ZoneSpec& z : s.terrain.zones) {
+    check_zone_polygon(z);
+    c.zone_soils.push_back(index_of(z.soil, z.soil_origin));
+  }
+  if (s.terrain.shape == TerrainSpec::Shape::heightfield) c.heightfield = heightfield_of(s.terrain, cache);
+
+  const std::string tractor_key = override_key(s.tractor, s.tractor_overrides);
+  auto t = cache.tractors.find(tractor_key);
+  if (t == cache.tractors.end())
+    t = cache.tractors.emplace(tractor_key, load_tractor_with_tyres(s.tractor, s.tractor_overrides, &s.tractor_origin)).first;
+  c.tractor = t->second.tractor;
+  c.front_tyre = t->second.front_tyre;
+  c.rear_tyre = t->second.rear_tyre;
+  dry_build(c, cache);
+  return c;
+}
+
+}  // namespace offroad::scenarios

@@ -1,0 +1,56 @@
+// The compile step: a scenario file, its --set options and every file it names (soils, the tractor
+// and its tyres, a heightfield) read, converted to SI and checked, into one value that a run can
+// take without meeting bad input. `offroad check` of a scenario is exactly this step; `run` and
+// `sweep` run what it gives, so whatever `check` accepts runs, and a bad value is reported with its
+// position before any output exists.
+//
+// Beyond each file's own rules the compiler checks what only shows when the parts meet: a zone's
+// soil and polygon, a front drive the tractor lacks, and the tractor on its terrain (a dry build of
+// vehicle::Tractor in a scratch world with its tyre models evaluated directly: inertias, tyre
+// models, the vertical load tables), so the very checks a run would make are made here once.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenarios/io/yaml_reader.h"
+#include "scenarios/spec/scenario.h"
+#include "scenarios/spec/tractor_file.h"
+#include "sim/terrain.h"
+#include "tyre/soil.h"
+#include "tyre/tyre_spec.h"
+#include "vehicle/tractor_spec.h"
+
+namespace offroad::scenarios {
+
+struct CompiledScenario {
+  Scenario scenario;                 // SI, checked
+  std::vector<tyre::Soil> soils;     // by value: [0] the terrain's soil, then the zones' (each name once)
+  std::vector<int> zone_soils;       // index into soils of each terrain zone
+  std::shared_ptr<const sim::Heightfield> heightfield;  // terrain shape heightfield: the decoded file
+  vehicle::TractorSpec tractor;
+  tyre::TyreSpec front_tyre, rear_tyre;
+
+  // The terrain the run drives on, made from the above (no file is read).
+  sim::Terrain terrain() const;
+};
+
+// What the cases of a study share while they are compiled: each soil, tractor and heightfield is
+// read once, and a tractor on a terrain is dry-built once.
+struct CompileCache {
+  std::map<std::string, tyre::Soil> soils;                           // by name as written
+  std::map<std::string, TractorWithTyres> tractors;                  // by name and overrides
+  std::map<std::string, std::shared_ptr<const sim::Heightfield>> heightfields;  // by file and scaling
+  std::map<std::string, bool> dry_builds;                            // by everything the build reads
+};
+
+// A polygon zone of more vertices than this is refused (its simplicity check is quadratic).
+inline constexpr std::size_t kMaxZoneVertices = 1000;
+
+// Throws InputError.
+CompiledScenario compile_scenario(const std::string& path, const std::vector<Override>& overrides = {},
+                                  CompileCache* cache = nullptr);
+
+}  // namespace offroad::scenarios

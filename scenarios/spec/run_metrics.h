@@ -1,0 +1,43 @@
+// The names of the metrics a run reports, in the order it reports them (summary.yaml, the study
+// results' columns): the one list that the run's metrics observer fills and a study file's
+// `metrics` may name. The stall metrics come last, and only when the run stalled.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+namespace offroad::scenarios {
+
+inline constexpr std::array<std::string_view, 21> kRunMetrics = {
+    "end_time_s",
+    "distance_m",
+    "final_x_m",
+    "final_y_m",
+    "final_heading_rad",
+    "lateral_drift_m",
+    "peak_lateral_acceleration_mps2",
+    "peak_yaw_rate_radps",
+    "max_roll_rad",
+    "max_pitch_rad",
+    "min_wheel_load_N",
+    "max_load_transfer_ratio",
+    "cones_hit",
+    "max_path_deviation_m",
+    "rms_path_deviation_m",
+    "second_half_crab_angle_rad",
+    "second_half_steer_rad",
+    "second_half_speed_mps",
+    "second_half_yaw_rate_radps",
+    "second_half_rear_slip",
+    "stalled",
+};
+
+inline constexpr std::array<std::string_view, 5> kStallMetrics = {
+    "stall_time_s",
+    "stall_steer_rad",
+    "stall_front_left_slip_angle_rad",
+    "stall_front_right_slip_angle_rad",
+    "stall_rear_slip",
+};
+
+}  // namespace offroad::scenarios
