@@ -118,14 +118,28 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
   } catch (const std::exception& e) {
     std::string why = e.what();
     if (why.rfind("Tractor: ", 0) == 0) why = why.substr(9);
-    throw InputError(s.tractor_origin.where, s.tractor_origin.key, s.tractor,
-                     why + " (with tyres '" + c.front_tyre.name + "' and '" + c.rear_tyre.name + "' on soil '" +
-                         c.soils.front().name + "')");
+    why = "the tractor cannot be built: " + why + " (tyres '" + c.front_tyre.name + "' and '" + c.rear_tyre.name +
+          "' on soil '" + c.soils.front().name + "')";
+    if (s.tractor_origin.key.empty()) throw InputError(s.tractor_origin.where, why);
+    throw InputError(s.tractor_origin.where, s.tractor_origin.key, s.tractor, why);
   }
   cache.dry_builds.emplace(key, true);
 }
 
 }  // namespace
+
+void check_tractor_file(const std::string& path) {
+  CompiledScenario c;
+  const TractorWithTyres t = load_tractor_with_tyres(path);
+  c.tractor = t.tractor;
+  c.front_tyre = t.front_tyre;
+  c.rear_tyre = t.rear_tyre;
+  c.scenario.tractor = path;
+  c.scenario.tractor_origin = {path, ""};  // the file itself: no key to name
+  c.soils.push_back(load_soil(c.scenario.terrain.soil));
+  CompileCache cache;
+  dry_build(c, cache);
+}
 
 sim::Terrain CompiledScenario::terrain() const {
   std::optional<sim::Terrain> t;

@@ -49,6 +49,10 @@ struct CompileCache {
 // A polygon zone of more vertices than this is refused (its simplicity check is quadratic).
 inline constexpr std::size_t kMaxZoneVertices = 1000;
 
+// A tractor file checked alone (`offroad check tractor.yaml`): its tyres loaded and the tractor
+// dry-built at rest on flat ground of the default soil. Throws InputError.
+void check_tractor_file(const std::string& path);
+
 // Throws InputError.
 CompiledScenario compile_scenario(const std::string& path, const std::vector<Override>& overrides = {},
                                   CompileCache* cache = nullptr);

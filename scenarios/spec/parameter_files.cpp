@@ -226,7 +226,11 @@ std::string check_file(const std::string& path) {
   const std::string kind = read_kind(r, "");
   if (kind == "soil") return "soil '" + read_soil(r).name + "'";
   if (kind == "tyre") return "tyre '" + read_tyre(r).name + "'";
-  if (kind == "tractor") return "tractor '" + read_tractor(r).name + "'";
+  if (kind == "tractor") {
+    const std::string name = read_tractor(r).name;
+    check_tractor_file(path);
+    return "tractor '" + name + "'";
+  }
   // A scenario is checked by compiling it, as a run would.
   return "scenario '" + compile_scenario(path).scenario.name + "'";
 }

@@ -4,6 +4,7 @@
 // a list of 100 001 items, a mapping of 100 001 keys) are written here, into a scratch folder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -169,4 +170,52 @@ TEST(Corpus, MergeChecksEveryCell) {
     EXPECT_EQ(r.err, replaced(c.message, "FILE", shard) + "\n") << c.shard;
     EXPECT_FALSE(fs::exists(dir / "out")) << c.shard;
   }
+}
+
+namespace {
+
+// "a, b, c": the names of the shipped files of a folder, sorted, as an unknown name's message lists them.
+std::string shipped_names(const std::string& folder) {
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(std::string(OFFROAD_SOURCE_DIR) + "/scenarios/" + folder))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  std::string text;
+  for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
+}  // namespace
+
+// What only a run found before the compile step: each is found by check as by run, at the place
+// the value was written, and nothing is written.
+TEST(Corpus, WhatOnlyARunFoundIsFoundByCheck) {
+  const fs::path dir = scratch_dir("corpus-compile");
+  const std::string step_steer = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/step_steer.yaml";
+  // A tyre the tractor file names: reported at its key there, not against an option nobody gave.
+  const std::string unknown_tyre = "FILE:19:9: error: front.tyre = 'no-such-tyre': unknown tyre (known: " +
+                                   shipped_names("tyres") + "; or a path to a .yaml file)";
+  expect_bad_input({"check FILE", "tractor_unknown_tyre.yaml", unknown_tyre}, dir);
+  expect_bad_input({"run " + step_steer + " --set tractor=FILE --out OUT --quiet --no-plots", "tractor_unknown_tyre.yaml",
+                    unknown_tyre}, dir);
+  // Inertias that leave the chassis (the whole less the front axle) without a positive principal
+  // inertia: the tractor's own check, made by check on flat ground and by run on the scenario's.
+  const std::string inertia = "the tractor cannot be built: the inertias leave a body with a non-positive principal inertia";
+  expect_bad_input({"check FILE", "tractor_inertia.yaml",
+                    "FILE: error: " + inertia + " (tyres '7.50x18-table-4.1' and '13.6-38-estimate' on soil 'sandy-loam-table-4.1')"},
+                   dir);
+  expect_bad_input({"run " + step_steer + " --set tractor=FILE --out OUT --quiet --no-plots", "tractor_inertia.yaml",
+                    "--set tractor: error: tractor = 'FILE': " + inertia +
+                        " (tyres '7.50x18-table-4.1' and '13.6-38-estimate' on soil 'concrete-dry')"},
+                   dir);
+  // A zone whose edges cross has no inside.
+  expect_check_and_run("bow_tie_zone.yaml",
+                       "FILE:6:47: error: terrain.zones[0].polygon = '(a polygon)': edges 1 and 3 cross: a zone must be a "
+                       "simple polygon (vertices in order around it)",
+                       dir);
+  // A soil name from a study's grid is reported at the grid's value.
+  const std::string marsh = "FILE:5:32: error: terrain.soil = 'marsh': unknown soil (known: " + shipped_names("soils") +
+                            "; or a path to a .yaml file)";
+  expect_bad_input({"check FILE", "study_unknown_soil.yaml", marsh}, dir);
+  expect_bad_input({"sweep FILE --out OUT --quiet", "study_unknown_soil.yaml", marsh}, dir);
 }
