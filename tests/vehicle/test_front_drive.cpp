@@ -34,7 +34,7 @@ vehicle::TractorSpec with_front_drive(vehicle::TractorSpec s, double lead) {
   return s;
 }
 
-// The shared straight pull (scenarios/steady_pull.h: 15 s from 1 m/s, the last 2 s averaged) on the
+// The shared straight pull (scenarios/run/steady_pull.h: 15 s from 1 m/s, the last 2 s averaged) on the
 // Table 4.1 loam with the default tractor's tyres.
 SteadyPull pull_on_loam(const vehicle::TractorSpec& spec, bool front_drive, double pull_N) {
   scenarios::SteadyPullCase c;

@@ -33,7 +33,7 @@ inline vehicle::TractorSpec spec_with_model(const std::string& model, vehicle::T
 }
 
 // The straight pulls of the drawbar, front-drive and power-balance tests: the one constant-pull
-// set-up, shared with the tractor claims of `offroad validate` (scenarios/steady_pull.h).
+// set-up, shared with the tractor claims of `offroad validate` (scenarios/run/steady_pull.h).
 using scenarios::constant_pull;
 
 struct Rig {
