@@ -76,4 +76,12 @@ inline std::string shipped_scenario(const std::string& name) {
   return std::string(OFFROAD_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
 }
 
+// A study file of the shipped stall_in_turn scenario in a fresh folder; `body` follows the kind,
+// name and scenario lines.
+inline std::string study_file(const std::string& test, const std::string& body) {
+  const std::filesystem::path file = scratch_dir(test) / "study.yaml";
+  write_text(file, "kind: study\nname: t\nscenario: " + shipped_scenario("stall_in_turn") + "\n" + body);
+  return file.string();
+}
+
 }  // namespace offroad::testing

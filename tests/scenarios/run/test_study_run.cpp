@@ -1,5 +1,5 @@
-// Studies in the library: the grid's cases and their order, shards, the results table, the
-// metric names, and results that do not depend on the thread count.
+// A study's cases run (scenarios/run/study_run.h): shards, the results table and its reader, the
+// metric names a run reports, and results that do not depend on the thread count.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,20 +16,13 @@
 
 using namespace offroad::scenarios;
 using offroad::testing::scratch_dir;
+using offroad::testing::study_file;
 using offroad::testing::write_text;
 namespace fs = std::filesystem;
 
 namespace {
 
 const std::string kScenario = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/stall_in_turn.yaml";
-
-// A study file in a fresh folder; `body` follows the kind, name and scenario lines.
-std::string study_file(const std::string& test, const std::string& body) {
-  const fs::path dir = scratch_dir(test);
-  const fs::path file = dir / "study.yaml";
-  write_text(file, "kind: study\nname: t\nscenario: " + kScenario + "\n" + body);
-  return file.string();
-}
 
 }  // namespace
 

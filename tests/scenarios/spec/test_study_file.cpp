@@ -1,5 +1,5 @@
-// Studies in the library: the grid's cases and their order, shards, the results table, the
-// metric names, and results that do not depend on the thread count.
+// Study files (scenarios/spec/study_file.h): the grid's cases and their order, the settings that
+// come before the grid and name their place, and the shipped stall map compiled case by case.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,30 +8,15 @@
 #include <vector>
 
 #include "tests/scenarios/command.h"
-#include "scenarios/run/runner.h"
-#include "scenarios/commands/study_plots.h"
 #include "scenarios/run/study_run.h"
 #include "scenarios/spec/study_file.h"
 #include "scenarios/spec/scenario_file.h"
 
 using namespace offroad::scenarios;
 using offroad::testing::scratch_dir;
+using offroad::testing::study_file;
 using offroad::testing::write_text;
 namespace fs = std::filesystem;
-
-namespace {
-
-const std::string kScenario = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/stall_in_turn.yaml";
-
-// A study file in a fresh folder; `body` follows the kind, name and scenario lines.
-std::string study_file(const std::string& test, const std::string& body) {
-  const fs::path dir = scratch_dir(test);
-  const fs::path file = dir / "study.yaml";
-  write_text(file, "kind: study\nname: t\nscenario: " + kScenario + "\n" + body);
-  return file.string();
-}
-
-}  // namespace
 
 TEST(Study, CasesAreTheGridsProductWithTheFirstKeyOutermost) {
   const Study st = load_study(study_file("product", "grid:\n  duration: [5 s, 6 s]\n  terrain.soil: [a, b, c]\n"));
