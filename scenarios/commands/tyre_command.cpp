@@ -89,7 +89,16 @@ int run_tyre_command(const TyreCommandOptions& o) {
     throw InputError("offroad", "--slip", o.slips,
                      "with --profile must be in (-1, 1]; at s = -1 (a locked wheel, eq. 4.9) the soil displacement "
                      "j along the patch is unbounded");
-  const auto model = info->make(spec, soil);
+  // The models check their parameters with the files' own rules (tyre/*_fields.h); what is left for
+  // a constructor to refuse is a combination of the two files, which is still the input's fault.
+  const auto model = [&] {
+    try {
+      return info->make(spec, soil);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("offroad", "--model", o.model,
+                       std::string(e.what()) + " (tyre '" + spec.name + "', soil '" + soil.name + "')");
+    }
+  }();
   if (o.profile) {
     const tyre::OperatingPoint op{slips.front(), alphas.front(), loads.front(), speeds.front()};
     const std::optional<ContactProfile> profile = contact_profile(*model, op, o.static_tyre);
