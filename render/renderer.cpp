@@ -346,18 +346,18 @@ void Renderer::extend_ruts(const TractorView& t) {
   // A new rut point when the wheel has moved 10 cm since the last one: dense enough for a smooth
   // strip, sparse enough that a long run stays small.
   constexpr double kStep = 0.10;
-  for (int i = 0; i < 4; ++i) {
-    const WheelView& w = t.wheels[i];
+  for (vehicle::Wheel wheel : vehicle::all_wheels) {
+    const WheelView& w = t.wheels[wheel];
     // No rut where the wheel leaves none: off the ground, or on a surface it does not sink into
     // (2 mm: below that a rut would not show at any camera distance).
     constexpr double kVisibleSinkage = 0.002;
     if (!w.in_contact || w.sinkage_m < kVisibleSinkage) {
-      if (!ruts_[i].empty() && ruts_[i].back().shade >= 0.0) ruts_[i].push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), -1.0f});  // a break in the strip
+      if (!ruts_[wheel].empty() && ruts_[wheel].back().shade >= 0.0) ruts_[wheel].push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), -1.0f});  // a break in the strip
       continue;
     }
     const Eigen::Vector3d side = 0.5 * w.width_m * w.axle_left_world.normalized();
     const Eigen::Vector3d at = w.contact_world + Eigen::Vector3d(0, 0, 0.005);
-    auto& rut = ruts_[i];
+    auto& rut = ruts_[wheel];
     if (!rut.empty() && rut.back().shade >= 0.0 && (0.5 * (rut.back().left + rut.back().right) - at).norm() < kStep) continue;
     // Shade: a 10 cm rut is as dark as it gets.
     const float shade = static_cast<float>(std::clamp(0.25 + w.sinkage_m / 0.10, 0.25, 1.0));
@@ -400,8 +400,8 @@ void Renderer::draw_tractor(const TractorView& t) {
   parts_->get(parts_->bodies, t.wheelbase_m, t.body_width_m, [&] { return make_body(t.wheelbase_m, t.body_width_m); })
       .draw();
   // Front axle beam, turned about its pivot by the axle's oscillation.
-  const WheelView& fl = t.wheels[0];
-  const WheelView& fr = t.wheels[1];
+  const WheelView& fl = t.wheels[vehicle::Wheel::front_left];
+  const WheelView& fr = t.wheels[vehicle::Wheel::front_right];
   const Eigen::Vector3d pivot(t.wheelbase_m, 0.0, t.front_pivot_height_m);
   glTranslated(pivot.x(), pivot.y(), pivot.z());
   glRotated(t.front_axle_roll_rad * 180.0 / kPi, 1, 0, 0);

@@ -4,7 +4,6 @@
 // the drawbar and a towed implement block, optional force arrows, and a text HUD.
 #pragma once
 
-#include <array>
 #include <memory>
 #include <vector>
 
@@ -77,7 +76,7 @@ class Renderer {
   Mesh apron_;
   Mesh zones_;  // soil zones over a planar terrain
   std::vector<float> grid_lines_;  // x y z pairs of GL_LINES
-  std::array<std::vector<RutPoint>, 4> ruts_;
+  vehicle::PerWheel<std::vector<RutPoint>> ruts_;
   struct PartCache;  // meshes of the tractor's parts by size, built on first use
   std::unique_ptr<PartCache> parts_;
   Frame unfiltered_;         // render()'s frame before the edge filter

@@ -3,12 +3,13 @@
 // simulation objects and never changes them.
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+
+#include "vehicle/wheel.h"
 
 namespace offroad::render {
 
@@ -34,7 +35,7 @@ struct TractorView {
   double body_width_m = 0.7;
   double front_axle_roll_rad = 0.0;  // oscillation of the front axle beam about its pivot
   double front_pivot_height_m = 0.0; // pivot height above the rear axle centre (chassis z)
-  std::array<WheelView, 4> wheels;   // front left, front right, rear left, rear right
+  vehicle::PerWheel<WheelView> wheels;
   bool has_drawbar = false;
   Eigen::Vector3d hitch_world = Eigen::Vector3d::Zero();
   double drawbar_pull_N = 0.0;

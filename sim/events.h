@@ -30,7 +30,7 @@ constexpr std::string_view to_string(EventKind kind) {
 
 struct RunEvent {
   EventKind kind = EventKind::numerical_trouble;
-  int wheel = -1;          // wheel index (0 front left, 1 front right, 2 rear left, 3 rear right); -1: none
+  int wheel = -1;          // the wheel's number (vehicle/wheel.h: event_number, event_wheel); -1: none
   double time_s = 0.0;
   double value = 0.0;
   std::string_view what;   // a static string naming the quantity ("Fx", "chassis position", ...)

@@ -9,6 +9,13 @@
 
 namespace offroad::vehicle {
 
+namespace {
+
+// A wheel's row in the matrices of the step, which hold one row per wheel in the order of all_wheels.
+constexpr Eigen::Index row(Wheel w) { return static_cast<Eigen::Index>(index(w)); }
+
+}  // namespace
+
 double engine_torque(const EngineSpec& e, double throttle, double speed_radps, double* slope) {
   const double t_peak = e.rated_torque_Nm * (1.0 + e.torque_backup);
   const double span = e.rated_speed_radps - e.peak_torque_speed_radps;
@@ -52,8 +59,8 @@ double Driveline::overall_ratio(int gear) const {
   return 0.0;
 }
 
-void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling, 4>& wheels, double dt,
-                     std::array<double, 4>& omega_out) {
+void Driveline::step(const DrivelineControls& c, const PerWheel<WheelCoupling>& wheels, double dt,
+                     PerWheel<double>& omega_out) {
   using Mat4 = Eigen::Matrix4d;
   using Vec4 = Eigen::Vector4d;
   const EngineSpec& e = spec_.engine;
@@ -68,39 +75,41 @@ void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling,
   // carrier to the rear one by rho and leaves one front half-difference.
   Eigen::Matrix<double, 4, 4> g = Eigen::Matrix<double, 4, 4>::Zero();
   const bool locked = c.diff_lock;
-  g(2, 0) = 1.0;
-  g(3, 0) = 1.0;
+  const Eigen::Index fl = row(Wheel::front_left), fr = row(Wheel::front_right);
+  const Eigen::Index rl = row(Wheel::rear_left), rr = row(Wheel::rear_right);
+  g(rl, 0) = 1.0;
+  g(rr, 0) = 1.0;
   if (!locked) {
-    g(2, 1) = 1.0;
-    g(3, 1) = -1.0;
+    g(rl, 1) = 1.0;
+    g(rr, 1) = -1.0;
   }
   // rho: front carrier speed over rear, so that the front rim (omega R_front) runs front_lead times
   // faster than the rear (omega R_rear), R the free-rolling radii that slip is measured with:
   // omega_f R_f = rho q_0 R_f = front_lead (R_r / R_f) q_0 R_f = front_lead q_0 R_r.
   const double rho = front_driven ? spec_.front_lead * rear_over_front_radius_ : 0.0;
   if (front_driven) {
-    g(0, 0) = rho;
-    g(1, 0) = rho;
-    g(0, 2) = 1.0;
-    g(1, 2) = -1.0;
+    g(fl, 0) = rho;
+    g(fr, 0) = rho;
+    g(fl, 2) = 1.0;
+    g(fr, 2) = -1.0;
   } else {
-    g(0, 2) = 1.0;
-    g(1, 3) = 1.0;
+    g(fl, 2) = 1.0;
+    g(fr, 3) = 1.0;
   }
 
   Vec4 omega0;
-  for (int i = 0; i < 4; ++i) omega0[i] = wheels[i].omega_radps;
+  for (Wheel w : all_wheels) omega0[row(w)] = wheels[w].omega_radps;
 
   Mat4 m = Mat4::Zero();
   Mat4 d = Mat4::Zero();
   Vec4 q_force = Vec4::Zero();
   Vec4 q_momentum = Vec4::Zero();  // G^T J omega0
-  for (int i = 0; i < 4; ++i) {
-    const auto gi = g.row(i);
-    m += wheels[i].inertia_kg_m2 * gi.transpose() * gi;
-    d += wheels[i].tyre_damping_Nms * gi.transpose() * gi;
-    q_force += wheels[i].tyre_torque_Nm * gi.transpose();
-    q_momentum += wheels[i].inertia_kg_m2 * omega0[i] * gi.transpose();
+  for (Wheel w : all_wheels) {
+    const auto gi = g.row(row(w));
+    m += wheels[w].inertia_kg_m2 * gi.transpose() * gi;
+    d += wheels[w].tyre_damping_Nms * gi.transpose() * gi;
+    q_force += wheels[w].tyre_torque_Nm * gi.transpose();
+    q_momentum += wheels[w].inertia_kg_m2 * omega0[row(w)] * gi.transpose();
   }
   // Coordinates that no wheel uses (locked differential, driven front's second slot) keep a unit
   // mass so that the system stays regular; they carry no force and stay at zero.
@@ -131,26 +140,26 @@ void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling,
   }
 
   // Brake capacities; only the rear wheels have brakes.
-  std::array<double, 4> capacity{};
+  PerWheel<double> capacity{};
   const BrakeSpec& b = spec_.brakes;
   const double pedal_left = std::clamp(std::max(c.brake_left, c.service_brake), 0.0, 1.0);
   const double pedal_right = std::clamp(std::max(c.brake_right, c.service_brake), 0.0, 1.0);
-  capacity[2] = pedal_left * b.rear_brake_torque_max_Nm + (c.parking_brake ? b.parking_brake_torque_Nm : 0.0);
-  capacity[3] = pedal_right * b.rear_brake_torque_max_Nm + (c.parking_brake ? b.parking_brake_torque_Nm : 0.0);
+  capacity[Wheel::rear_left] = pedal_left * b.rear_brake_torque_max_Nm + (c.parking_brake ? b.parking_brake_torque_Nm : 0.0);
+  capacity[Wheel::rear_right] = pedal_right * b.rear_brake_torque_max_Nm + (c.parking_brake ? b.parking_brake_torque_Nm : 0.0);
 
   // Active set over the brakes: a wheel either sticks (a damper of rate capacity / lock_speed,
   // so that the torque it needs stays below the capacity) or slides at full capacity against
   // its spin. Start from the state the wheel is in and switch until consistent.
   enum class Mode { none, stick, slide };
-  std::array<Mode, 4> mode{};
-  std::array<double, 4> sense{};
-  for (int i = 0; i < 4; ++i) {
-    if (capacity[i] <= 0.0) continue;
-    const double rate = capacity[i] / b.lock_speed_radps;
-    if (std::abs(rate * omega0[i]) <= capacity[i]) mode[i] = Mode::stick;
+  PerWheel<Mode> mode{};
+  PerWheel<double> sense{};
+  for (Wheel w : all_wheels) {
+    if (capacity[w] <= 0.0) continue;
+    const double rate = capacity[w] / b.lock_speed_radps;
+    if (std::abs(rate * omega0[row(w)]) <= capacity[w]) mode[w] = Mode::stick;
     else {
-      mode[i] = Mode::slide;
-      sense[i] = omega0[i] > 0.0 ? 1.0 : -1.0;
+      mode[w] = Mode::slide;
+      sense[w] = omega0[row(w)] > 0.0 ? 1.0 : -1.0;
     }
   }
   Vec4 q1 = q0;
@@ -159,43 +168,43 @@ void Driveline::step(const DrivelineControls& c, const std::array<WheelCoupling,
   for (int iter = 0; iter <= kMaxSwitches; ++iter) {
     Mat4 a = m + dt * d;
     Vec4 rhs = q_force;
-    for (int i = 0; i < 4; ++i) {
-      const auto gi = g.row(i);
-      if (mode[i] == Mode::stick) {
-        const double rate = capacity[i] / b.lock_speed_radps;
+    for (Wheel w : all_wheels) {
+      const auto gi = g.row(row(w));
+      if (mode[w] == Mode::stick) {
+        const double rate = capacity[w] / b.lock_speed_radps;
         a += dt * rate * gi.transpose() * gi;
-        rhs -= rate * omega0[i] * gi.transpose();
-      } else if (mode[i] == Mode::slide) {
-        rhs -= capacity[i] * sense[i] * gi.transpose();
+        rhs -= rate * omega0[row(w)] * gi.transpose();
+      } else if (mode[w] == Mode::slide) {
+        rhs -= capacity[w] * sense[w] * gi.transpose();
       }
     }
     // Backward Euler, linearised: (M + dt D) (q1 - q0) = dt Q(q0).
     q1 = q0 + a.ldlt().solve(dt * rhs);
     omega1 = g * q1;
     bool changed = false;
-    for (int i = 0; i < 4; ++i) {
-      const double rate = capacity[i] / b.lock_speed_radps;
-      if (mode[i] == Mode::stick && std::abs(rate * omega1[i]) > capacity[i] * (1.0 + 1e-12)) {
-        mode[i] = Mode::slide;
-        sense[i] = omega1[i] > 0.0 ? 1.0 : -1.0;
+    for (Wheel w : all_wheels) {
+      const double rate = capacity[w] / b.lock_speed_radps;
+      if (mode[w] == Mode::stick && std::abs(rate * omega1[row(w)]) > capacity[w] * (1.0 + 1e-12)) {
+        mode[w] = Mode::slide;
+        sense[w] = omega1[row(w)] > 0.0 ? 1.0 : -1.0;
         changed = true;
-      } else if (mode[i] == Mode::slide && omega1[i] * sense[i] < 0.0) {
-        mode[i] = Mode::stick;
+      } else if (mode[w] == Mode::slide && omega1[row(w)] * sense[w] < 0.0) {
+        mode[w] = Mode::stick;
         changed = true;
       }
     }
     if (!changed) break;
   }
-  for (int i = 0; i < 4; ++i) {
-    omega_out[i] = omega1[i];
-    const double rate = capacity[i] / b.lock_speed_radps;
-    state_.brake_torque_Nm[i] =
-        mode[i] == Mode::stick ? -rate * omega1[i] : (mode[i] == Mode::slide ? -capacity[i] * sense[i] : 0.0);
+  for (Wheel w : all_wheels) {
+    omega_out[w] = omega1[row(w)];
+    const double rate = capacity[w] / b.lock_speed_radps;
+    state_.brake_torque_Nm[w] =
+        mode[w] == Mode::stick ? -rate * omega1[row(w)] : (mode[w] == Mode::slide ? -capacity[w] * sense[w] : 0.0);
     // What the transmission passed to the wheel over the step: its spin equation
     // J (w1 - w0) / dt = T_drive + T_tyre - D_tyre (w1 - w0) + T_brake, solved for T_drive.
-    const double dw = omega1[i] - omega0[i];
-    state_.drive_torque_Nm[i] = wheels[i].inertia_kg_m2 * dw / dt - wheels[i].tyre_torque_Nm +
-                                wheels[i].tyre_damping_Nms * dw - state_.brake_torque_Nm[i];
+    const double dw = omega1[row(w)] - omega0[row(w)];
+    state_.drive_torque_Nm[w] = wheels[w].inertia_kg_m2 * dw / dt - wheels[w].tyre_torque_Nm +
+                                wheels[w].tyre_damping_Nms * dw - state_.brake_torque_Nm[w];
   }
   if (in_gear) state_.engine_speed_radps = std::abs(n * q1[0]);
 }

@@ -9,8 +9,9 @@
 // torque curve, and the brakes are Coulomb friction found by an active set (stick or slide).
 #pragma once
 
-#include <array>
 #include <vector>
+
+#include "vehicle/wheel.h"
 
 namespace offroad::vehicle {
 
@@ -61,7 +62,7 @@ struct DrivelineControls {
   bool parking_brake = false;
 };
 
-// What one wheel brings to the step. Wheel order: 0 front left, 1 front right, 2 rear left, 3 rear right.
+// What one wheel brings to the step.
 struct WheelCoupling {
   double omega_radps = 0.0;   // spin at the start of the step (> 0 rolling forward)
   double inertia_kg_m2 = 1.0;  // spin inertia; > 0
@@ -72,12 +73,12 @@ struct WheelCoupling {
 struct DrivelineState {
   double engine_speed_radps = 0.0;
   double engine_torque_Nm = 0.0;
-  std::array<double, 4> brake_torque_Nm{};  // on each wheel, signed (opposing its spin)
+  PerWheel<double> brake_torque_Nm{};  // on each wheel, signed (opposing its spin)
   // Torque the transmission (engine through gearbox, differentials and front drive) applied to
   // each wheel over the last step, brakes apart; > 0 drives the wheel forward. Its power
   // sum_i T_i omega_i is the engine's delivered power less what the engine's inertia took: the
   // differentials and the front drive's lead move power between wheels but make or lose none.
-  std::array<double, 4> drive_torque_Nm{};
+  PerWheel<double> drive_torque_Nm{};
 };
 
 // Engine torque at engine speed w and throttle: full-load curve times the governor's fuel fraction,
@@ -92,8 +93,7 @@ class Driveline {
   explicit Driveline(DrivelineSpec spec, double rear_over_front_radius = 1.0);
 
   // Advances the wheel speeds over dt; returns them in omega_out.
-  void step(const DrivelineControls& c, const std::array<WheelCoupling, 4>& wheels, double dt_s,
-            std::array<double, 4>& omega_out);
+  void step(const DrivelineControls& c, const PerWheel<WheelCoupling>& wheels, double dt_s, PerWheel<double>& omega_out);
 
   // Overall ratio engine/wheel for a gear (negative in reverse, 0 in neutral).
   double overall_ratio(int gear) const;

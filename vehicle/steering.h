@@ -3,6 +3,8 @@
 // line at one turn centre.
 #pragma once
 
+#include "vehicle/wheel.h"
+
 namespace offroad::vehicle {
 
 struct SteeringSpec {
@@ -14,6 +16,11 @@ struct WheelSteer {
   double left_rad = 0.0;
   double right_rad = 0.0;
 };
+
+// The angle a wheel is steered to: the front wheels' Ackermann angles; the rear wheels do not steer.
+constexpr double wheel_angle_rad(const WheelSteer& s, Wheel w) {
+  return w == Wheel::front_left ? s.left_rad : (w == Wheel::front_right ? s.right_rad : 0.0);
+}
 
 // Ackermann angles for a mean (bicycle) angle delta (> 0 turns left): tan(delta_i) = L / (R -+ T/2)
 // with R = L / tan(delta), the turn radius of the rear axle centre.

@@ -67,41 +67,45 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   // Static wheel loads on level ground: the axle split of the centre of mass.
   const double front_axle_load = spec.mass_kg * g * b / big_l;
   const double rear_axle_load = spec.mass_kg * g * (big_l - b) / big_l;
-  static_load_ = {0.5 * front_axle_load, 0.5 * front_axle_load, 0.5 * rear_axle_load, 0.5 * rear_axle_load};
+  static_load_ = {{0.5 * front_axle_load, 0.5 * front_axle_load, 0.5 * rear_axle_load, 0.5 * rear_axle_load}};
 
   // Tyre models per axle and soil; slow ones tabulated.
-  const AxleSpec* axles[2] = {&spec.front, &spec.rear};
-  const tyre::TyreSpec* tyres[2] = {&front_tyre, &rear_tyre};
-  direct_models_.resize(static_cast<std::size_t>(2 * soil_count_));
+  auto axle_spec = [&](Axle a) -> const AxleSpec& { return a == Axle::front ? spec.front : spec.rear; };
+  auto axle_tyre = [&](Axle a) -> const tyre::TyreSpec& { return a == Axle::front ? front_tyre : rear_tyre; };
+  direct_models_.resize(all_axles.size() * static_cast<std::size_t>(soil_count_));
   maps_.resize(direct_models_.size());
-  std::array<double, 2> free_rolling_radius{};  // per axle: the reference of the wheels' slip
-  for (int a = 0; a < 2; ++a) {
-    const std::string name = axles[a]->tyre_model.empty() ? default_tyre_model() : axles[a]->tyre_model;
+  std::array<double, all_axles.size()> free_rolling_radius{};  // per axle: the reference of the wheels' slip
+  for (Axle a : all_axles) {
+    const AxleSpec& ax = axle_spec(a);
+    // An axle's static wheel load: its left wheel's (the two are equal on level ground).
+    const double w_static = static_load_[left_wheel(a)];
+    const std::string name = ax.tyre_model.empty() ? default_tyre_model() : ax.tyre_model;
     const tyre::ModelInfo* info = tyre::find_model(name);
     if (info == nullptr) throw std::invalid_argument("Tractor: unknown tyre model '" + name + "'");
-    free_rolling_radius[static_cast<std::size_t>(a)] = free_rolling_radius_m(*info, *tyres[a], static_load_[a == 0 ? 0 : 2]);
-    if (a == 1) driveline_ = Driveline(spec.driveline, free_rolling_radius[1] / free_rolling_radius[0]);
-    const bool map = axles[a]->tyre_map == TyreMapMode::on || (axles[a]->tyre_map == TyreMapMode::automatic && slow_model(name));
+    free_rolling_radius[index(a)] = free_rolling_radius_m(*info, axle_tyre(a), w_static);
+    if (a == Axle::rear)
+      driveline_ = Driveline(spec.driveline, free_rolling_radius[index(Axle::rear)] / free_rolling_radius[index(Axle::front)]);
+    const bool map = ax.tyre_map == TyreMapMode::on || (ax.tyre_map == TyreMapMode::automatic && slow_model(name));
     for (int s = 0; s < soil_count_; ++s) {
-      const std::size_t k = static_cast<std::size_t>(a * soil_count_ + s);
-      direct_models_[k] = info->make(*tyres[a], terrain.soils()[static_cast<std::size_t>(s)]);
+      const std::size_t k = model_slot(a, s);
+      direct_models_[k] = info->make(axle_tyre(a), terrain.soils()[static_cast<std::size_t>(s)]);
       if (map) {
         TyreMapGrid grid;
-        grid.load_max_N = 4.0 * static_load_[a == 0 ? 0 : 2];
+        grid.load_max_N = 4.0 * w_static;
         // Shared with every other tractor of the process that has the same tyre, soil and grid
         // (the cases of a sweep): the map is built once.
-        maps_[k] = shared_tyre_map(*info, *tyres[a], terrain.soils()[static_cast<std::size_t>(s)], grid);
+        maps_[k] = shared_tyre_map(*info, axle_tyre(a), terrain.soils()[static_cast<std::size_t>(s)], grid);
       }
     }
   }
 
   // Wheels.
   const sim::GroundPoint origin_ground = terrain.query(placement.x_m, placement.y_m);
-  std::array<double, 4> ride_height{};
-  for (int i = 0; i < 4; ++i) {
-    const int a = i < 2 ? 0 : 1;
-    const AxleSpec& ax = *axles[a];
-    const tyre::TyreSpec& ts = *tyres[a];
+  PerWheel<double> ride_height{};
+  for (Wheel wheel : all_wheels) {
+    const Axle a = axle_of(wheel);
+    const AxleSpec& ax = axle_spec(a);
+    const tyre::TyreSpec& ts = axle_tyre(a);
     if (!(ax.track_m > 0.0 && ax.wheel_inertia_kg_m2 > 0.0))
       throw std::invalid_argument("Tractor: axle track and wheel inertia must be > 0");
     if (!(ts.deflection_m > 0.0 && ts.rated_load_N > 0.0))
@@ -109,11 +113,11 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     // The carcass's vertical stiffness for the models that have none of their own (the strip
     // models; the spoke models' own deflection wins in the table): the tyre file's.
     const double k_tyre = ts.rated_load_N / ts.deflection_m;
-    const double w_static = static_load_[static_cast<std::size_t>(i)];
+    const double w_static = static_load_[wheel];
     const double quarter_mass = w_static / g;
     std::vector<WheelSoil> soils(static_cast<std::size_t>(soil_count_));
     for (int s = 0; s < soil_count_; ++s) {
-      const std::size_t k = static_cast<std::size_t>(a * soil_count_ + s);
+      const std::size_t k = model_slot(a, s);
       WheelSoil& ws = soils[static_cast<std::size_t>(s)];
       ws.model = maps_[k] ? maps_[k].get() : direct_models_[k].get();
       ws.soil = &terrain.soils()[static_cast<std::size_t>(s)];
@@ -122,18 +126,18 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
       // A soil that cannot carry the loads the wheel may see (4 x static, the tyre map's range):
       // beyond the table's end the last segment continues. Reported with the load it stops at.
       if (ws.vertical.carried_load_N() < 4.0 * w_static)
-        events_.record({sim::EventKind::solver_warning, i, 0.0, ws.vertical.carried_load_N(),
+        events_.record({sim::EventKind::solver_warning, event_number(wheel), 0.0, ws.vertical.carried_load_N(),
                         "tyre model carries less than 4 x the static load on this soil"});
       // dFx/ds in the vehicle's slip, at its zero: the model's slope at the free-rolling slip s0,
       // times ds_model/ds = R_e/R there.
-      const double r_ratio = free_rolling_radius[static_cast<std::size_t>(a)] / ts.unloaded_radius_m;
+      const double r_ratio = free_rolling_radius[index(a)] / ts.unloaded_radius_m;
       ws.slip_stiffness_N = slip_stiffness_N(*direct_models_[k], w_static, 1.0 - r_ratio) * r_ratio;
       ws.cornering_stiffness_N_per_rad = cornering_stiffness_N_per_rad(*direct_models_[k], w_static);
     }
     WheelGroundParams p;
-    p.index = i;
+    p.wheel = wheel;
     p.unloaded_radius_m = ts.unloaded_radius_m;
-    p.rolling_radius_m = free_rolling_radius[static_cast<std::size_t>(a)];
+    p.rolling_radius_m = free_rolling_radius[index(a)];
     p.static_load_N = w_static;
     // Damping against the vertical spring the wheel stands on at its start (tyre and soil in series).
     const double k_vertical = soils[static_cast<std::size_t>(origin_ground.soil)].vertical.stiffness_N_per_m(w_static);
@@ -144,10 +148,10 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     p.deflection_damping_ratio = spec.low_speed.deflection_damping_ratio;
     p.deflection_damping_fade_speed_mps = spec.low_speed.deflection_damping_fade_speed_mps;
     p.rolling_resistance_hold_speed_mps = spec.low_speed.rolling_resistance_hold_speed_mps;
-    ride_height[static_cast<std::size_t>(i)] = ts.unloaded_radius_m - home.vertical.deflection_m(w_static);
-    inertia_[static_cast<std::size_t>(i)] = ax.wheel_inertia_kg_m2;
-    omega_[static_cast<std::size_t>(i)] = placement.forward_speed_mps / p.rolling_radius_m;
-    wheels_[static_cast<std::size_t>(i)] = std::make_unique<WheelGround>(p, std::move(soils));
+    ride_height[wheel] = ts.unloaded_radius_m - home.vertical.deflection_m(w_static);
+    inertia_[wheel] = ax.wheel_inertia_kg_m2;
+    omega_[wheel] = placement.forward_speed_mps / p.rolling_radius_m;
+    wheels_[wheel] = std::make_unique<WheelGround>(p, std::move(soils));
   }
 
   // Vehicle frame in the world: on the ground at the placement, z along the ground normal, x the
@@ -166,7 +170,7 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   const double m_axle = spec.front_axle.mass_kg;
   mass_chassis_ = spec.mass_kg - m_axle;
   const Eigen::Vector3d cg(b, 0.0, spec.cg_height_m);
-  axle_cg_vehicle_ = Eigen::Vector3d(big_l, 0.0, ride_height[0]);
+  axle_cg_vehicle_ = Eigen::Vector3d(big_l, 0.0, ride_height[Wheel::front_left]);
   chassis_cg_vehicle_ = (spec.mass_kg * cg - m_axle * axle_cg_vehicle_) / mass_chassis_;
   const Eigen::Matrix3d i_total =
       Eigen::Vector3d(spec.roll_inertia_kg_m2, spec.pitch_inertia_kg_m2, spec.yaw_inertia_kg_m2).asDiagonal();
@@ -196,12 +200,12 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   dJointSetHingeParam(pivot_, dParamBounce, 0.0);
 
   const double tf = 0.5 * spec.front.track_m, tr = 0.5 * spec.rear.track_m;
-  wheel_local_[0] = Eigen::Vector3d(big_l, tf, ride_height[0]) - axle_cg_vehicle_;
-  wheel_local_[1] = Eigen::Vector3d(big_l, -tf, ride_height[1]) - axle_cg_vehicle_;
-  wheel_local_[2] = Eigen::Vector3d(0.0, tr, ride_height[2]) - chassis_cg_vehicle_;
-  wheel_local_[3] = Eigen::Vector3d(0.0, -tr, ride_height[3]) - chassis_cg_vehicle_;
+  wheel_local_[Wheel::front_left] = Eigen::Vector3d(big_l, tf, ride_height[Wheel::front_left]) - axle_cg_vehicle_;
+  wheel_local_[Wheel::front_right] = Eigen::Vector3d(big_l, -tf, ride_height[Wheel::front_right]) - axle_cg_vehicle_;
+  wheel_local_[Wheel::rear_left] = Eigen::Vector3d(0.0, tr, ride_height[Wheel::rear_left]) - chassis_cg_vehicle_;
+  wheel_local_[Wheel::rear_right] = Eigen::Vector3d(0.0, -tr, ride_height[Wheel::rear_right]) - chassis_cg_vehicle_;
   hitch_local_ = Eigen::Vector3d(spec.hitch_x_m, 0.0, spec.hitch_height_m) - chassis_cg_vehicle_;
-  for (int i = 0; i < 4; ++i) coupling_[static_cast<std::size_t>(i)].inertia_kg_m2 = inertia_[static_cast<std::size_t>(i)];
+  for (Wheel w : all_wheels) coupling_[w].inertia_kg_m2 = inertia_[w];
 
   start_in_static_equilibrium(origin, r, placement.forward_speed_mps == 0.0);
 }
@@ -249,21 +253,25 @@ void Tractor::start_in_static_equilibrium(const Eigen::Vector3d& origin, const E
     const Eigen::Vector3d q = axle ? Eigen::Vector3d(pivot + rotation_of(Eigen::Vector3d(axle_roll, 0.0, 0.0)) * (p - pivot)) : p;
     return origin + r * (rotation_of(Eigen::Vector3d(roll, pitch, 0.0)) * q + Eigen::Vector3d(0.0, 0.0, heave));
   };
-  std::array<ContactGeometry, 4> geom;
-  std::array<int, 4> soil{};
+  PerWheel<ContactGeometry> geom;
+  PerWheel<int> soil{};
   auto update_geometry = [&] {
-    for (int i = 0; i < 4; ++i) {
-      const std::size_t k = static_cast<std::size_t>(i);
-      const bool front = i < 2;
-      const Eigen::Vector3d centre = to_world((front ? axle_cg_vehicle_ : chassis_cg_vehicle_) + wheel_local_[k], front);
+    for (Wheel w : all_wheels) {
+      const bool front = is_front(w);
+      const Eigen::Vector3d centre = to_world((front ? axle_cg_vehicle_ : chassis_cg_vehicle_) + wheel_local_[w], front);
       const Eigen::Vector3d axle_dir = (front ? axle_rotation() : chassis_rotation()).col(1);
       const sim::GroundPoint ground = terrain_.query(centre.x(), centre.y());
-      geom[k] = contact_geometry(centre, axle_dir, wheels_[k]->params().unloaded_radius_m, ground);
-      soil[k] = ground.soil;
+      geom[w] = contact_geometry(centre, axle_dir, wheels_[w]->params().unloaded_radius_m, ground);
+      soil[w] = ground.soil;
     }
   };
+  // The two loads of a wheel's axle, summed left first (the order the shares are computed in).
+  auto axle_pair = [](const PerWheel<double>& load, Wheel w) {
+    const Axle a = axle_of(w);
+    return load[left_wheel(a)] + load[right_wheel(a)];
+  };
 
-  std::array<double, 4> load = static_load_, fx{}, fy{};
+  PerWheel<double> load = static_load_, fx{}, fy{};
   constexpr double kLoadTolerance = 1e-6;  // N: far below anything a tyre model resolves
   constexpr double kPenetrationTolerance = 1e-9;  // m: far below any tyre deflection
   constexpr int kMaxIterations = 20;  // both steps are nearly linear: 3-5 iterations suffice
@@ -271,24 +279,26 @@ void Tractor::start_in_static_equilibrium(const Eigen::Vector3d& origin, const E
   for (int outer = 0; outer < kMaxIterations && !converged; ++outer) {
     // 1. Loads at the present contact points. Column j: what a unit of unknown j gives to the
     // whole tractor's force (rows 0-2) and moment about the origin (3-5), and to the axle's moment
-    // about its hinge (6).
+    // about its hinge (6). The unknowns: the four normal loads (columns 0-3, in wheel order), the
+    // front and the rear axle's lateral force (4, 5) and the rear axle's longitudinal force (6).
     update_geometry();
     const Eigen::Vector3d hinge_axis = chassis_rotation().col(0);
     const Eigen::Vector3d pivot_world = to_world(pivot, false);
     Eigen::Matrix<double, 7, 7> a = Eigen::Matrix<double, 7, 7>::Zero();
-    auto add = [&](int column, int wheel, const Eigen::Vector3d& force) {
-      const Eigen::Vector3d& p = geom[static_cast<std::size_t>(wheel)].point_world;
+    constexpr int kLateralFront = 4, kLateralRear = 5, kLongitudinalRear = 6;
+    auto load_column = [](Wheel w) { return static_cast<int>(index(w)); };
+    auto add = [&](int column, Wheel wheel, const Eigen::Vector3d& force) {
+      const Eigen::Vector3d& p = geom[wheel].point_world;
       a.block<3, 1>(0, column) += force;
       a.block<3, 1>(3, column) += (p - origin).cross(force);
-      if (wheel < 2) a(6, column) += (p - pivot_world).cross(force).dot(hinge_axis);
+      if (is_front(wheel)) a(6, column) += (p - pivot_world).cross(force).dot(hinge_axis);
     };
-    for (int i = 0; i < 4; ++i) {
-      const std::size_t k = static_cast<std::size_t>(i);
-      const sim::ContactFrame& f = geom[k].frame;
-      const double pair = i < 2 ? load[0] + load[1] : load[2] + load[3];
-      add(i, i, f.z_world);
-      add(i < 2 ? 4 : 5, i, (pair > 0.0 ? load[k] / pair : 0.5) * f.y_world);
-      if (i >= 2) add(6, i, 0.5 * f.x_world);
+    for (Wheel w : all_wheels) {
+      const sim::ContactFrame& f = geom[w].frame;
+      const double pair = axle_pair(load, w);
+      add(load_column(w), w, f.z_world);
+      add(is_front(w) ? kLateralFront : kLateralRear, w, (pair > 0.0 ? load[w] / pair : 0.5) * f.y_world);
+      if (!is_front(w)) add(kLongitudinalRear, w, 0.5 * f.x_world);
     }
     const Eigen::Vector3d cg_chassis = to_world(chassis_cg_vehicle_, false);
     const Eigen::Vector3d cg_axle = to_world(axle_cg_vehicle_, true);
@@ -298,17 +308,15 @@ void Tractor::start_in_static_equilibrium(const Eigen::Vector3d& origin, const E
     rhs(6) = -(cg_axle - pivot_world).cross(m_a * gravity).dot(hinge_axis);
     const Eigen::Matrix<double, 7, 1> q = a.fullPivLu().solve(rhs);
     double change = 0.0;
-    std::array<double, 4> next{};
-    for (int i = 0; i < 4; ++i) {
-      const std::size_t k = static_cast<std::size_t>(i);
-      next[k] = std::max(q(i), 0.0);
-      change = std::max(change, std::abs(next[k] - load[k]));
+    PerWheel<double> next{};
+    for (Wheel w : all_wheels) {
+      next[w] = std::max(q(load_column(w)), 0.0);
+      change = std::max(change, std::abs(next[w] - load[w]));
     }
-    for (int i = 0; i < 4; ++i) {
-      const std::size_t k = static_cast<std::size_t>(i);
-      const double pair = i < 2 ? load[0] + load[1] : load[2] + load[3];
-      fy[k] = q(i < 2 ? 4 : 5) * (pair > 0.0 ? load[k] / pair : 0.5);
-      fx[k] = i < 2 ? 0.0 : 0.5 * q(6);
+    for (Wheel w : all_wheels) {
+      const double pair = axle_pair(load, w);
+      fy[w] = q(is_front(w) ? kLateralFront : kLateralRear) * (pair > 0.0 ? load[w] / pair : 0.5);
+      fx[w] = is_front(w) ? 0.0 : 0.5 * q(kLongitudinalRear);
     }
     load = next;
 
@@ -316,22 +324,23 @@ void Tractor::start_in_static_equilibrium(const Eigen::Vector3d& origin, const E
     // point also by axle_roll y (linear in the small angles; iterated on the exact geometry).
     for (int inner = 0; inner < kMaxIterations; ++inner) {
       update_geometry();
-      std::array<double, 4> up{};  // how far each wheel centre must rise along the normal
+      PerWheel<double> up{};  // how far each wheel centre must rise along the normal
       double worst = 0.0;
-      for (int i = 0; i < 4; ++i) {
-        const std::size_t k = static_cast<std::size_t>(i);
-        const double excess = geom[k].penetration_m - wheels_[k]->soil(soil[k]).vertical.deflection_m(load[k]);
-        const double along_normal = geom[k].frame.z_world.dot(r.col(2));
-        up[k] = excess / std::max(along_normal, 0.1);
+      for (Wheel w : all_wheels) {
+        const double excess = geom[w].penetration_m - wheels_[w]->soil(soil[w]).vertical.deflection_m(load[w]);
+        const double along_normal = geom[w].frame.z_world.dot(r.col(2));
+        up[w] = excess / std::max(along_normal, 0.1);
         worst = std::max(worst, std::abs(excess));
       }
       if (worst < kPenetrationTolerance) break;
-      const double d_heave = 0.5 * (up[2] + up[3]);
-      const double d_roll = (up[2] - up[3]) / tr;
+      const double up_fl = up[Wheel::front_left], up_fr = up[Wheel::front_right];
+      const double up_rl = up[Wheel::rear_left], up_rr = up[Wheel::rear_right];
+      const double d_heave = 0.5 * (up_rl + up_rr);
+      const double d_roll = (up_rl - up_rr) / tr;
       heave += d_heave;
       roll += d_roll;
-      pitch += (d_heave - 0.5 * (up[0] + up[1])) / big_l;
-      axle_roll += (up[0] - up[1]) / tf - d_roll;
+      pitch += (d_heave - 0.5 * (up_fl + up_fr)) / big_l;
+      axle_roll += (up_fl - up_fr) / tf - d_roll;
     }
     converged = change < kLoadTolerance;
   }
@@ -344,12 +353,11 @@ void Tractor::start_in_static_equilibrium(const Eigen::Vector3d& origin, const E
 
   // The tread springs pre-loaded with the forces of step 1.
   if (!at_rest) return;
-  for (int i = 0; i < 4; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
+  for (Wheel w : all_wheels) {
     // A tyre that cannot give the force (a slope beyond its grip) is reported; the tractor slides.
-    if (load[k] > 0.0 && !wheels_[k]->hold_at_rest(soil[k], load[k], fx[k], fy[k]))
-      events_.record({sim::EventKind::solver_warning, i, 0.0, static_cast<double>(tyre::SolveStatus::not_converged),
-                      "static start tread pre-load"});
+    if (load[w] > 0.0 && !wheels_[w]->hold_at_rest(soil[w], load[w], fx[w], fy[w]))
+      events_.record({sim::EventKind::solver_warning, event_number(w), 0.0,
+                      static_cast<double>(tyre::SolveStatus::not_converged), "static start tread pre-load"});
   }
 }
 
@@ -359,15 +367,13 @@ Tractor::~Tractor() {
   if (chassis_ != nullptr) dBodyDestroy(chassis_);
 }
 
-const tyre::TyreModel& Tractor::model(int axle, int soil) const {
-  const std::size_t k = static_cast<std::size_t>(axle * soil_count_ + soil);
+const tyre::TyreModel& Tractor::model(Axle axle, int soil) const {
+  const std::size_t k = model_slot(axle, soil);
   if (maps_[k]) return *maps_[k];
   return *direct_models_[k];
 }
 
-const tyre::TyreModel& Tractor::direct_model(int axle, int soil) const {
-  return *direct_models_[static_cast<std::size_t>(axle * soil_count_ + soil)];
-}
+const tyre::TyreModel& Tractor::direct_model(Axle axle, int soil) const { return *direct_models_[model_slot(axle, soil)]; }
 
 bool Tractor::step(const TractorControls& c) {
   if (stopped_) return false;
@@ -382,43 +388,41 @@ void Tractor::apply_forces(const TractorControls& c) {
   steering_.update(c.steer_rad, dt);
   wheel_steer_ = ackermann(steering_.angle_rad(), spec_.wheelbase_m, spec_.front.track_m);
 
-  for (int i = 0; i < 4; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    const dBodyID body = i < 2 ? axle_ : chassis_;
-    const Eigen::Vector3d& l = wheel_local_[k];
+  for (Wheel w : all_wheels) {
+    const dBodyID body = carrier(w);
+    const Eigen::Vector3d& l = wheel_local_[w];
     dVector3 centre, axle_dir, v;
     dBodyGetRelPointPos(body, l.x(), l.y(), l.z(), centre);
-    const double delta = i == 0 ? wheel_steer_.left_rad : (i == 1 ? wheel_steer_.right_rad : 0.0);
+    const double delta = wheel_angle_rad(wheel_steer_, w);
     dBodyVectorToWorld(body, -std::sin(delta), std::cos(delta), 0.0, axle_dir);
     const sim::GroundPoint ground = terrain_.query(centre[0], centre[1]);
     const ContactGeometry geom =
-        contact_geometry(vec(centre), vec(axle_dir), wheels_[k]->params().unloaded_radius_m, ground);
+        contact_geometry(vec(centre), vec(axle_dir), wheels_[w]->params().unloaded_radius_m, ground);
     Eigen::Vector3d v_contact = Eigen::Vector3d::Zero();
     if (geom.in_contact) {
       dBodyGetPointVel(body, geom.point_world.x(), geom.point_world.y(), geom.point_world.z(), v);
       v_contact = vec(v);
     }
-    const WheelForces& f = wheels_[k]->evaluate(geom, v_contact, omega_[k], t, dt, events_);
-    coupling_[k].omega_radps = omega_[k];
-    coupling_[k].tyre_torque_Nm = f.tyre_torque_Nm;
-    coupling_[k].tyre_damping_Nms = f.tyre_damping_Nms;
+    const WheelForces& f = wheels_[w]->evaluate(geom, v_contact, omega_[w], t, dt, events_);
+    coupling_[w].omega_radps = omega_[w];
+    coupling_[w].tyre_torque_Nm = f.tyre_torque_Nm;
+    coupling_[w].tyre_damping_Nms = f.tyre_damping_Nms;
   }
 
   driveline_.step(c.drive, coupling_, dt, omega_new_);
 
-  for (int i = 0; i < 4; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    WheelGround& w = *wheels_[k];
-    const dBodyID body = i < 2 ? axle_ : chassis_;
-    w.advance(omega_new_[k], dt);
-    const double spin_accel = (omega_new_[k] - omega_[k]) / dt;
-    omega_[k] = omega_new_[k];
+  for (Wheel wheel : all_wheels) {
+    WheelGround& w = *wheels_[wheel];
+    const dBodyID body = carrier(wheel);
+    w.advance(omega_new_[wheel], dt);
+    const double spin_accel = (omega_new_[wheel] - omega_[wheel]) / dt;
+    omega_[wheel] = omega_new_[wheel];
     if (!w.in_contact()) {
       // Only the spin reaction remains.
-      const double delta = i == 0 ? wheel_steer_.left_rad : (i == 1 ? wheel_steer_.right_rad : 0.0);
+      const double delta = wheel_angle_rad(wheel_steer_, wheel);
       dVector3 a;
       dBodyVectorToWorld(body, -std::sin(delta), std::cos(delta), 0.0, a);
-      const double tq = -inertia_[k] * spin_accel;
+      const double tq = -inertia_[wheel] * spin_accel;
       dBodyAddTorque(body, tq * a[0], tq * a[1], tq * a[2]);
       continue;
     }
@@ -426,7 +430,7 @@ void Tractor::apply_forces(const TractorControls& c) {
     const WheelForces& f = w.forces();
     const Eigen::Vector3d force = sim::tyre_to_world(g.frame, f.force_tyre_frame);
     dBodyAddForceAtPos(body, force.x(), force.y(), force.z(), g.point_world.x(), g.point_world.y(), g.point_world.z());
-    const Eigen::Vector3d torque = f.mz_Nm * g.frame.z_world - inertia_[k] * spin_accel * g.frame.y_world;
+    const Eigen::Vector3d torque = f.mz_Nm * g.frame.z_world - inertia_[wheel] * spin_accel * g.frame.y_world;
     dBodyAddTorque(body, torque.x(), torque.y(), torque.z());
   }
 
@@ -461,9 +465,9 @@ bool Tractor::finish_step() {
         return false;
       }
   }
-  for (int i = 0; i < 4; ++i)
-    if (!std::isfinite(omega_[static_cast<std::size_t>(i)])) {
-      events_.record({sim::EventKind::numerical_trouble, i, t, omega_[static_cast<std::size_t>(i)], "wheel speed"});
+  for (Wheel wheel : all_wheels)
+    if (!std::isfinite(omega_[wheel])) {
+      events_.record({sim::EventKind::numerical_trouble, event_number(wheel), t, omega_[wheel], "wheel speed"});
       stopped_ = true;
       return false;
     }

@@ -10,7 +10,6 @@
 
 #include <ode/ode.h>
 
-#include <array>
 #include <memory>
 #include <vector>
 
@@ -25,11 +24,10 @@
 #include "vehicle/driveline.h"
 #include "vehicle/steering.h"
 #include "vehicle/tractor_spec.h"
+#include "vehicle/wheel.h"
 #include "vehicle/wheel_ground.h"
 
 namespace offroad::vehicle {
-
-enum Wheel { front_left = 0, front_right = 1, rear_left = 2, rear_right = 3 };
 
 struct Placement {
   double x_m = 0.0, y_m = 0.0;       // world position of the vehicle origin (ground under the rear axle centre)
@@ -70,9 +68,9 @@ class Tractor {
   void set_drawbar(const DrawbarSpec& d) { drawbar_ = d; }
   double drawbar_force_N() const { return drawbar_force_; }  // signed along the heading (< 0 resisting)
 
-  const WheelGround& wheel(int i) const { return *wheels_[static_cast<std::size_t>(i)]; }
-  double wheel_speed_radps(int i) const { return omega_[static_cast<std::size_t>(i)]; }
-  double static_wheel_load_N(int i) const { return static_load_[static_cast<std::size_t>(i)]; }
+  const WheelGround& wheel(Wheel w) const { return *wheels_[w]; }
+  double wheel_speed_radps(Wheel w) const { return omega_[w]; }
+  double static_wheel_load_N(Wheel w) const { return static_load_[w]; }
   const Driveline& driveline() const { return driveline_; }
   double steer_angle_rad() const { return steering_.angle_rad(); }
   WheelSteer wheel_steer() const { return wheel_steer_; }
@@ -88,8 +86,8 @@ class Tractor {
   double tilt_from_normal_rad() const;       // chassis z against the ground normal
 
   const TractorSpec& spec() const { return spec_; }
-  const tyre::TyreModel& model(int axle, int soil) const;  // axle 0 front, 1 rear (the one used, maybe a map)
-  const tyre::TyreModel& direct_model(int axle, int soil) const;
+  const tyre::TyreModel& model(Axle axle, int soil) const;  // the one the wheels use, maybe a map
+  const tyre::TyreModel& direct_model(Axle axle, int soil) const;
 
   // The chassis tilt past which the run stops with a rollover event (60 deg: well past the
   // tipping point of any tractor of this class, static angles 30-45 deg).
@@ -109,15 +107,22 @@ class Tractor {
   double mass_chassis_ = 0.0;
   Eigen::Vector3d chassis_cg_vehicle_, axle_cg_vehicle_;
 
-  std::vector<std::unique_ptr<tyre::TyreModel>> direct_models_;  // [axle * soils + soil]
+  // [index(axle) * soils + soil]
+  std::size_t model_slot(Axle axle, int soil) const {
+    return index(axle) * static_cast<std::size_t>(soil_count_) + static_cast<std::size_t>(soil);
+  }
+  // The body a wheel's forces act on: the front axle carries the front wheels, the chassis the rear.
+  dBodyID carrier(Wheel w) const { return is_front(w) ? axle_ : chassis_; }
+
+  std::vector<std::unique_ptr<tyre::TyreModel>> direct_models_;  // [model_slot]
   std::vector<std::shared_ptr<const TyreMap>> maps_;             // same index, null when direct; shared (shared_tyre_map)
-  std::array<std::unique_ptr<WheelGround>, 4> wheels_;
-  std::array<Eigen::Vector3d, 4> wheel_local_;  // wheel centres in the carrier body's frame
-  std::array<double, 4> omega_{};
-  std::array<double, 4> inertia_{};
-  std::array<double, 4> static_load_{};
-  std::array<WheelCoupling, 4> coupling_{};
-  std::array<double, 4> omega_new_{};
+  PerWheel<std::unique_ptr<WheelGround>> wheels_;
+  PerWheel<Eigen::Vector3d> wheel_local_;  // wheel centres in the carrier body's frame
+  PerWheel<double> omega_{};
+  PerWheel<double> inertia_{};
+  PerWheel<double> static_load_{};
+  PerWheel<WheelCoupling> coupling_{};
+  PerWheel<double> omega_new_{};
   Eigen::Vector3d hitch_local_;
 
   Driveline driveline_;

@@ -306,14 +306,14 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
   forces_ = WheelForces{};
   motion_ = tyre::ContactMotion{0.0, 0.0, omega * p.rolling_radius_m};
   if (!g.in_contact) {
-    if (was_in_contact_) log.record({sim::EventKind::wheel_lift_off, p.index, time_s, -g.penetration_m, "clearance"});
+    if (was_in_contact_) log.record({sim::EventKind::wheel_lift_off, event_number(p.wheel), time_s, -g.penetration_m, "clearance"});
     was_in_contact_ = false;
     transient_.reset(0.0, 0.0);  // off the ground the tread springs back
     last_good_ = forces_;
     return forces_;
   }
   if (!was_in_contact_) {
-    log.record({sim::EventKind::wheel_touch_down, p.index, time_s, g.penetration_m, "penetration"});
+    log.record({sim::EventKind::wheel_touch_down, event_number(p.wheel), time_s, g.penetration_m, "penetration"});
     was_in_contact_ = true;
   }
   assert(g.soil >= 0 && static_cast<std::size_t>(g.soil) < soils_.size());
@@ -341,14 +341,14 @@ const WheelForces& WheelGround::evaluate(const ContactGeometry& g, const Eigen::
     mz = m.mz;
     sinkage = m.sinkage;
     if (m.status != tyre::SolveStatus::ok)
-      log.record({sim::EventKind::solver_warning, p.index, time_s, static_cast<double>(m.status), "tyre model solve"});
+      log.record({sim::EventKind::solver_warning, event_number(p.wheel), time_s, static_cast<double>(m.status), "tyre model solve"});
   }
   // Numerical trouble: report where, when and what, and hold the last good forces for this step.
   const double checks[] = {fz, fx_model, fy_model, mz, rr, axle};
   static constexpr std::string_view kNames[] = {"Fz", "Fx", "Fy", "Mz", "rolling resistance", "axle torque"};
   for (int k = 0; k < 6; ++k) {
     if (!finite(checks[k])) {
-      log.record({sim::EventKind::numerical_trouble, p.index, time_s, checks[k], kNames[k]});
+      log.record({sim::EventKind::numerical_trouble, event_number(p.wheel), time_s, checks[k], kNames[k]});
       forces_ = last_good_;
       forces_.tyre_damping_Nms = std::max(forces_.tyre_damping_Nms, 0.0);
       return forces_;

@@ -25,6 +25,7 @@
 #include "tyre/transient_slip.h"
 #include "tyre/tyre_model.h"
 #include "tyre/tyre_spec.h"
+#include "vehicle/wheel.h"
 
 namespace offroad::vehicle {
 
@@ -84,7 +85,7 @@ struct WheelSoil {
 };
 
 struct WheelGroundParams {
-  int index = 0;                       // wheel number for events
+  Wheel wheel = Wheel::front_left;    // which wheel this is, for its events
   double unloaded_radius_m = 0.42;     // R of the tyre; > 0
   // Radius for the vehicle's slip (eq. 4.8 / 4.9) and the tread speed: the free-rolling radius on
   // a hard surface (free_rolling_radius_m). The models take slip against the unloaded radius and

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "scenarios/io/gnuplot.h"
+#include "vehicle/wheel.h"
 
 namespace offroad::scenarios {
 
@@ -25,12 +26,10 @@ std::string header(const std::string& csv, const std::string& title, int width, 
 std::string wheel_panel(const std::string& quantity, const std::string& label, double scale) {
   std::ostringstream s;
   s << "set ylabel " << gnuplot_quote(label) << "\nplot ";
-  const char* wheels[4] = {"fl", "fr", "rl", "rr"};
-  const char* names[4] = {"front left", "front right", "rear left", "rear right"};
-  for (int i = 0; i < 4; ++i) {
-    if (i > 0) s << ", ";
-    s << "file using 'time_s':(column('" << wheels[i] << "_" << quantity << "')*" << scale << ") with lines lw 2 title '"
-      << names[i] << "'";
+  for (vehicle::Wheel w : vehicle::all_wheels) {
+    if (w != vehicle::all_wheels.front()) s << ", ";
+    s << "file using 'time_s':(column('" << vehicle::name(w) << "_" << quantity << "')*" << scale
+      << ") with lines lw 2 title '" << vehicle::label(w) << "'";
   }
   s << "\n";
   return s.str();

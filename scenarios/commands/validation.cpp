@@ -1272,18 +1272,23 @@ ClaimOutcome tractor_wheel_balance() {
   const TractorWithTyres& t = tractor_2wd();
   const auto front = axle_model(t.tractor.front, t.front_tyre);
   const auto rear = axle_model(t.tractor.rear, t.rear_tyre);
-  auto mean = [&](int a, double SteadyWheel::*q) { return 0.5 * (m.wheel[a].*q + m.wheel[a + 1].*q); };
+  auto mean = [&](vehicle::Axle a, double SteadyWheel::*q) {
+    return 0.5 * (m.wheel[left_wheel(a)].*q + m.wheel[right_wheel(a)].*q);
+  };
   // Towed front wheels: where their model's axle torque vanishes, its net Fx is about minus its
   // compaction resistance.
-  const double wf = mean(0, &SteadyWheel::fz_N), sf = mean(0, &SteadyWheel::slip), fxf = mean(0, &SteadyWheel::fx_N);
+  constexpr vehicle::Axle kFront = vehicle::Axle::front, kRear = vehicle::Axle::rear;
+  const double wf = mean(kFront, &SteadyWheel::fz_N), sf = mean(kFront, &SteadyWheel::slip),
+               fxf = mean(kFront, &SteadyWheel::fx_N);
   const double s0 = slip_for_torque(*front, wf, 0.0, -0.2, 0.2);
   const Point p0 = evaluate(*front, s0, 0.0, wf);
   const double rc = p0.all.rolling_resistance_N.value_or(0.0);
-  const double towed_torque = mean(0, &SteadyWheel::drive_torque_Nm);
+  const double towed_torque = mean(kFront, &SteadyWheel::drive_torque_Nm);
   // Driven rear wheels: the slip at which their model's axle torque is what the driveline gave
   // them, and the model's net Fx there.
-  const double wr = mean(2, &SteadyWheel::fz_N), sr = mean(2, &SteadyWheel::slip), fxr = mean(2, &SteadyWheel::fx_N);
-  const double tr = mean(2, &SteadyWheel::drive_torque_Nm);
+  const double wr = mean(kRear, &SteadyWheel::fz_N), sr = mean(kRear, &SteadyWheel::slip),
+               fxr = mean(kRear, &SteadyWheel::fx_N);
+  const double tr = mean(kRear, &SteadyWheel::drive_torque_Nm);
   const double s_t = slip_for_torque(*rear, wr, tr, 0.0, 0.95);
   const double fx_t = fx_of(*rear, s_t, 0.0, wr);
   // The vehicle applies its model's net Fx (the map's error: 2 % + 2 N); that net drag is the

@@ -26,15 +26,16 @@
 #include "sim/terrain.h"
 #include "sim/world.h"
 #include "vehicle/tractor.h"
+#include "vehicle/wheel.h"
 
 namespace offroad::scenarios {
 
 namespace fs = std::filesystem;
+using vehicle::Wheel;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr const char* kWheelNames[4] = {"fl", "fr", "rl", "rr"};
 
 // Soils by name, each loaded once; zones refer to them by index.
 struct SoilTable {
@@ -94,10 +95,10 @@ std::string timeseries_header() {
   std::string h =
       "time_s,x_m,y_m,z_m,heading_rad,forward_speed_mps,lateral_speed_mps,yaw_rate_radps,lateral_acceleration_mps2,"
       "roll_rad,pitch_rad,steer_rad,engine_speed_radps,throttle,gear,drawbar_N,path_deviation_m";
-  for (const char* w : kWheelNames) {
+  for (Wheel w : vehicle::all_wheels) {
     for (const char* q : {"slip", "slip_angle_rad", "Fx_N", "Fy_N", "Fz_N", "Mz_Nm", "sinkage_m"}) {
       h += ",";
-      h += w;
+      h += vehicle::name(w);
       h += "_";
       h += q;
     }
@@ -220,7 +221,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
   std::optional<render::CameraRig> rig;
   render::Frame frame;
   render::SceneView view;
-  std::array<double, 4> spin_angle{};
+  vehicle::PerWheel<double> spin_angle{};
   if (rendering) {
     render::RenderSettings rs;
     rs.size = video.size;
@@ -282,7 +283,8 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
   };
 
   auto rear_axle_xy = [&]() {
-    const Eigen::Vector3d c = 0.5 * (tractor.wheel(2).geometry().centre_world + tractor.wheel(3).geometry().centre_world);
+    const Eigen::Vector3d c = 0.5 * (tractor.wheel(Wheel::rear_left).geometry().centre_world +
+                                     tractor.wheel(Wheel::rear_right).geometry().centre_world);
     return Eigen::Vector2d(c.x(), c.y());
   };
   auto heading = [&]() {
@@ -299,23 +301,23 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
     render::TractorView& tv = view.tractor;
     const Eigen::Matrix3d rot = tractor.rotation();
     tv.chassis_world.linear() = rot;
-    tv.chassis_world.translation() =
-        0.5 * (tractor.wheel(2).geometry().centre_world + tractor.wheel(3).geometry().centre_world);
+    tv.chassis_world.translation() = 0.5 * (tractor.wheel(Wheel::rear_left).geometry().centre_world +
+                                            tractor.wheel(Wheel::rear_right).geometry().centre_world);
     tv.wheelbase_m = t.tractor.wheelbase_m;
     tv.front_axle_roll_rad = tractor.front_axle_angle_rad();
     tv.front_pivot_height_m = t.tractor.front_axle.pivot_height_m - t.rear_tyre.unloaded_radius_m;
     const vehicle::WheelSteer steer = tractor.wheel_steer();
-    for (int i = 0; i < 4; ++i) {
+    for (Wheel i : vehicle::all_wheels) {
       const vehicle::WheelGround& w = tractor.wheel(i);
       render::WheelView& wv = tv.wheels[i];
-      const double angle = i == 0 ? steer.left_rad : i == 1 ? steer.right_rad : 0.0;
+      const double angle = vehicle::wheel_angle_rad(steer, i);
       const Eigen::Matrix3d turned = rot * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       wv.centre_world = w.geometry().centre_world;
       wv.forward_world = turned.col(0);
       wv.axle_left_world = turned.col(1);
-      wv.radius_m = i < 2 ? t.front_tyre.unloaded_radius_m : t.rear_tyre.unloaded_radius_m;
-      wv.width_m = i < 2 ? t.front_tyre.section_width_m : t.rear_tyre.section_width_m;
-      wv.spin_angle_rad = spin_angle[static_cast<std::size_t>(i)];
+      wv.radius_m = is_front(i) ? t.front_tyre.unloaded_radius_m : t.rear_tyre.unloaded_radius_m;
+      wv.width_m = is_front(i) ? t.front_tyre.section_width_m : t.rear_tyre.section_width_m;
+      wv.spin_angle_rad = spin_angle[i];
       wv.in_contact = w.in_contact();
       wv.contact_world = w.geometry().point_world;
       wv.force_world = sim::tyre_to_world(w.geometry().frame, w.forces().force_tyre_frame);
@@ -334,14 +336,14 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
     std::snprintf(l0, sizeof l0, "%s   t = %5.2f s   v = %5.1f km/h   steer = %5.1f deg   gear %d   engine %4.0f rpm",
                   s.name.c_str(), time, tractor.forward_speed_mps() * 3.6, tractor.steer_angle_rad() / kDeg,
                   controls.drive.gear, tractor.driveline().state().engine_speed_radps * 60.0 / (2 * std::numbers::pi));
-    auto wheel_text = [&](int i) {
+    auto wheel_text = [&](Wheel i) {
       char b[64];
-      std::snprintf(b, sizeof b, "%s s=%+5.2f a=%+5.1f deg", kWheelNames[i], tractor.wheel(i).forces().slip,
+      std::snprintf(b, sizeof b, "%s s=%+5.2f a=%+5.1f deg", vehicle::name(i), tractor.wheel(i).forces().slip,
                     tractor.wheel(i).forces().slip_angle_rad / kDeg);
       return std::string(b);
     };
-    std::snprintf(l1, sizeof l1, "%s   %s", wheel_text(0).c_str(), wheel_text(1).c_str());
-    std::snprintf(l2, sizeof l2, "%s   %s", wheel_text(2).c_str(), wheel_text(3).c_str());
+    std::snprintf(l1, sizeof l1, "%s   %s", wheel_text(Wheel::front_left).c_str(), wheel_text(Wheel::front_right).c_str());
+    std::snprintf(l2, sizeof l2, "%s   %s", wheel_text(Wheel::rear_left).c_str(), wheel_text(Wheel::rear_right).c_str());
     view.hud_lines = {l0, l1, l2};
     if (cones_hit > 0) view.hud_lines.push_back("cones hit: " + std::to_string(cones_hit));
     if (!summary.events.empty()) view.hud_lines.push_back("last event: " + summary.events.back().kind);
@@ -393,7 +395,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
 
     const bool running = tractor.step(controls);
     const double now = time + dt;
-    for (int i = 0; i < 4; ++i) spin_angle[static_cast<std::size_t>(i)] += tractor.wheel_speed_radps(i) * dt;
+    for (Wheel i : vehicle::all_wheels) spin_angle[i] += tractor.wheel_speed_radps(i) * dt;
 
     // Kinematics for the metrics.
     const Eigen::Vector3d v = tractor.velocity();
@@ -404,9 +406,9 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
     acc.distance += (tractor.position() - last_position).norm();
     last_position = tractor.position();
     double fz_left = 0.0, fz_right = 0.0;
-    for (int i = 0; i < 4; ++i) {
+    for (Wheel i : vehicle::all_wheels) {
       const double fz = tractor.wheel(i).in_contact() ? tractor.wheel(i).forces().force_tyre_frame.z() : 0.0;
-      (i % 2 == 0 ? fz_left : fz_right) += fz;
+      (is_left(i) ? fz_left : fz_right) += fz;
       acc.min_wheel_load = std::min(acc.min_wheel_load, fz);
     }
     const double ltr = (fz_left + fz_right) > 0.0 ? (fz_left - fz_right) / (fz_left + fz_right) : 0.0;
@@ -428,20 +430,21 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
       acc.half_sum_steer += tractor.steer_angle_rad();
       acc.half_sum_speed += forward;
       acc.half_sum_yaw_rate += yaw_rate;
-      acc.half_sum_rear_slip += 0.5 * (tractor.wheel(2).forces().slip + tractor.wheel(3).forces().slip);
+      acc.half_sum_rear_slip +=
+          0.5 * (tractor.wheel(Wheel::rear_left).forces().slip + tractor.wheel(Wheel::rear_right).forces().slip);
       ++acc.half_samples;
     }
 
     // Cones: a tyre's contact within half its width plus the cone's base radius.
     for (std::size_t c = 0; c < s.course.cones.size(); ++c) {
       if (cone_hit[c]) continue;
-      for (int i = 0; i < 4; ++i) {
+      for (Wheel i : vehicle::all_wheels) {
         const Eigen::Vector3d p = tractor.wheel(i).geometry().point_world;
-        const double half_width = 0.5 * (i < 2 ? t.front_tyre.section_width_m : t.rear_tyre.section_width_m);
+        const double half_width = 0.5 * (is_front(i) ? t.front_tyre.section_width_m : t.rear_tyre.section_width_m);
         if ((Eigen::Vector2d(p.x(), p.y()) - s.course.cones[c].position).norm() < half_width + kConeBaseRadiusM) {
           cone_hit[c] = true;
           ++cones_hit;
-          event("cone hit", now, i, static_cast<double>(c), "cone index");
+          event("cone hit", now, vehicle::event_number(i), static_cast<double>(c), "cone index");
           break;
         }
       }
@@ -452,15 +455,17 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
       summary.stop_reason = tractor.events().count(sim::EventKind::rollover) > 0 ? "rollover" : "numerical trouble";
     }
     // Rollover by roll angle, or every uphill wheel unloaded (a lift-off of one side).
-    const bool left_unloaded = !tractor.wheel(0).in_contact() && !tractor.wheel(2).in_contact();
-    const bool right_unloaded = !tractor.wheel(1).in_contact() && !tractor.wheel(3).in_contact();
+    const bool left_unloaded = !tractor.wheel(Wheel::front_left).in_contact() && !tractor.wheel(Wheel::rear_left).in_contact();
+    const bool right_unloaded =
+        !tractor.wheel(Wheel::front_right).in_contact() && !tractor.wheel(Wheel::rear_right).in_contact();
     if (!stop && (std::abs(roll) > s.stop.rollover_roll_rad || left_unloaded || right_unloaded)) {
       event("rollover", now, -1, roll, "roll angle, rad");
       summary.stop_reason = "rollover";
       stop = true;
     }
     // Stall: forward speed below the threshold while the driven wheels slip above theirs, held.
-    const double rear_slip = 0.5 * (tractor.wheel(2).forces().slip + tractor.wheel(3).forces().slip);
+    const double rear_slip =
+        0.5 * (tractor.wheel(Wheel::rear_left).forces().slip + tractor.wheel(Wheel::rear_right).forces().slip);
     if (s.stop.stall && !stalled) {
       if (std::abs(forward) < s.stop.stall_speed_mps && rear_slip > s.stop.stall_slip) {
         if (stall_since < 0.0) stall_since = now;
@@ -469,8 +474,10 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
           event("stall", stall_since, -1, tractor.steer_angle_rad(), "steer angle, rad");
           summary.metrics.push_back({"stall_time_s", stall_since});
           summary.metrics.push_back({"stall_steer_rad", tractor.steer_angle_rad()});
-          summary.metrics.push_back({"stall_front_left_slip_angle_rad", tractor.wheel(0).forces().slip_angle_rad});
-          summary.metrics.push_back({"stall_front_right_slip_angle_rad", tractor.wheel(1).forces().slip_angle_rad});
+          summary.metrics.push_back(
+              {"stall_front_left_slip_angle_rad", tractor.wheel(Wheel::front_left).forces().slip_angle_rad});
+          summary.metrics.push_back(
+              {"stall_front_right_slip_angle_rad", tractor.wheel(Wheel::front_right).forces().slip_angle_rad});
           summary.metrics.push_back({"stall_rear_slip", rear_slip});
           if (s.stop.stop_on_stall) {
             summary.stop_reason = "stall";
@@ -509,7 +516,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& o) {
                          tractor.steer_angle_rad(), tractor.driveline().state().engine_speed_radps, controls.drive.throttle,
                          static_cast<double>(controls.drive.gear), tractor.drawbar_force_N(), deviation})
           put(row, q);
-        for (int i = 0; i < 4; ++i) {
+        for (Wheel i : vehicle::all_wheels) {
           const vehicle::WheelForces& f = tractor.wheel(i).forces();
           const bool contact = tractor.wheel(i).in_contact();
           for (double q : {f.slip, f.slip_angle_rad, contact ? f.force_tyre_frame.x() : 0.0,
@@ -601,7 +608,7 @@ std::string summary_yaml(const RunSummary& s) {
   for (const SummaryEvent& e : s.events) {
     std::snprintf(buf, sizeof buf, "%.6g", e.time_s);
     y << "  - {kind: " << e.kind << ", time_s: " << buf;
-    if (e.wheel >= 0) y << ", wheel: " << kWheelNames[e.wheel];
+    if (const std::optional<Wheel> w = vehicle::event_wheel(e.wheel)) y << ", wheel: " << vehicle::name(*w);
     std::snprintf(buf, sizeof buf, "%.9g", e.value);
     y << ", value: " << (std::isfinite(e.value) ? buf : ".nan") << ", what: \"" << e.what << "\"}\n";
   }

@@ -36,9 +36,9 @@ SteadyPull run_steady_pull(const vehicle::TractorSpec& spec, const tyre::TyreSpe
     ++samples;
     m.speed_mps += tractor.forward_speed_mps();
     m.pull_N += -tractor.drawbar_force_N();
-    for (int i = 0; i < 4; ++i) {
+    for (vehicle::Wheel i : vehicle::all_wheels) {
       const vehicle::WheelForces& f = tractor.wheel(i).forces();
-      SteadyWheel& w = m.wheel[static_cast<std::size_t>(i)];
+      SteadyWheel& w = m.wheel[i];
       // The vehicle's slip is against the free-rolling radius; the model's against the unloaded one.
       w.slip += tyre::slip_at_radius(f.slip, tractor.wheel(i).params().rolling_radius_m,
                                      tractor.wheel(i).params().unloaded_radius_m);
@@ -46,7 +46,7 @@ SteadyPull run_steady_pull(const vehicle::TractorSpec& spec, const tyre::TyreSpe
       w.fz_N += f.force_tyre_frame.z();
       w.rolling_resistance_N += f.rolling_resistance_N;
       w.tyre_torque_Nm += f.tyre_torque_Nm;
-      w.drive_torque_Nm += tractor.driveline().state().drive_torque_Nm[static_cast<std::size_t>(i)];
+      w.drive_torque_Nm += tractor.driveline().state().drive_torque_Nm[i];
       w.omega_radps += tractor.wheel_speed_radps(i);
       w.rim_speed_mps += tractor.wheel_speed_radps(i) * tractor.wheel(i).params().unloaded_radius_m;
       w.contact_speed_mps += f.forward_speed_mps;

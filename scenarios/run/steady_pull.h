@@ -5,12 +5,11 @@
 // be is for each caller to work out (the tyre models alone, a balance of forces or of power).
 #pragma once
 
-#include <array>
-
 #include "tyre/soil.h"
 #include "tyre/tyre_spec.h"
 #include "vehicle/tractor.h"
 #include "vehicle/tractor_spec.h"
+#include "vehicle/wheel.h"
 
 namespace offroad::scenarios {
 
@@ -29,7 +28,7 @@ struct SteadyPullCase {
   double average_s = 2.0;
 };
 
-// Means over the averaging window, per wheel (0 front left, 1 front right, 2 rear left, 3 rear right).
+// Means over the averaging window, per wheel.
 struct SteadyWheel {
   double slip = 0.0;                  // s the wheel gave its model (forward convention, eq. 4.8 at the unloaded R)
   double fx_N = 0.0;                  // net Fx, tyre frame
@@ -45,12 +44,15 @@ struct SteadyWheel {
 struct SteadyPull {
   double speed_mps = 0.0;  // chassis forward speed
   double pull_N = 0.0;     // drawbar pull (> 0 resisting)
-  std::array<SteadyWheel, 4> wheel{};
+  vehicle::PerWheel<SteadyWheel> wheel{};
   bool completed = false;  // ran the whole time without stopping and without numerical trouble
-  double front_fx() const { return wheel[0].fx_N + wheel[1].fx_N; }
-  double rear_fx() const { return wheel[2].fx_N + wheel[3].fx_N; }
-  double front_slip() const { return 0.5 * (wheel[0].slip + wheel[1].slip); }
-  double rear_slip() const { return 0.5 * (wheel[2].slip + wheel[3].slip); }
+  // Sums and means of an axle's two wheels, left first.
+  double axle_fx(vehicle::Axle a) const { return wheel[left_wheel(a)].fx_N + wheel[right_wheel(a)].fx_N; }
+  double axle_slip(vehicle::Axle a) const { return 0.5 * (wheel[left_wheel(a)].slip + wheel[right_wheel(a)].slip); }
+  double front_fx() const { return axle_fx(vehicle::Axle::front); }
+  double rear_fx() const { return axle_fx(vehicle::Axle::rear); }
+  double front_slip() const { return axle_slip(vehicle::Axle::front); }
+  double rear_slip() const { return axle_slip(vehicle::Axle::rear); }
 };
 
 // Runs the tractor (its own world, flat ground of `soil`) through the case.

@@ -34,12 +34,13 @@ render::RenderSettings small() {
 render::TractorView tractor_at(double x, double y) {
   render::TractorView t;
   t.chassis_world.translation() = Eigen::Vector3d(x, y, 0.775);
-  const double pos[4][3] = {{2.3, 0.75, -0.355}, {2.3, -0.75, -0.355}, {0, 0.8, 0}, {0, -0.8, 0}};
-  for (int i = 0; i < 4; ++i) {
-    render::WheelView& w = t.wheels[i];
-    w.radius_m = i < 2 ? 0.42 : 0.775;
-    w.width_m = i < 2 ? 0.19 : 0.345;
-    w.centre_world = t.chassis_world * Eigen::Vector3d(pos[i][0], pos[i][1], pos[i][2]);
+  const vehicle::PerWheel<Eigen::Vector3d> centre{{Eigen::Vector3d(2.3, 0.75, -0.355), Eigen::Vector3d(2.3, -0.75, -0.355),
+                                                    Eigen::Vector3d(0, 0.8, 0), Eigen::Vector3d(0, -0.8, 0)}};
+  for (vehicle::Wheel wheel : vehicle::all_wheels) {
+    render::WheelView& w = t.wheels[wheel];
+    w.radius_m = vehicle::is_front(wheel) ? 0.42 : 0.775;
+    w.width_m = vehicle::is_front(wheel) ? 0.19 : 0.345;
+    w.centre_world = t.chassis_world * centre[wheel];
     w.contact_world = w.centre_world - Eigen::Vector3d(0, 0, w.radius_m);
   }
   return t;

@@ -31,43 +31,46 @@ TEST(Engine, GovernorGivesFullTorqueAtRatedAndNoneAtHighIdle) {
 TEST(Driveline, OpenDifferentialSplitsTorqueEquallyAndALockedOneTiesTheWheels) {
   DrivelineSpec spec;
   Driveline d(spec);
-  std::array<WheelCoupling, 4> w{};
+  PerWheel<WheelCoupling> w{};
   for (auto& c : w) c.inertia_kg_m2 = 10.0;
-  w[2].tyre_torque_Nm = -100.0;  // one rear wheel held back harder
-  std::array<double, 4> out{};
+  w[Wheel::rear_left].tyre_torque_Nm = -100.0;  // one rear wheel held back harder
+  PerWheel<double> out{};
   DrivelineControls c;  // neutral: no engine
   d.step(c, w, 1e-3, out);
+  const double& rl = out[Wheel::rear_left];
+  const double& rr = out[Wheel::rear_right];
   // Open differential in neutral: nothing holds the carrier, so the loaded wheel turns on its
   // own inertia and the other does not move.
-  EXPECT_NEAR(out[2], 1e-3 * -100.0 / 10.0, 1e-12);
-  EXPECT_NEAR(out[3], 0.0, 1e-15);
+  EXPECT_NEAR(rl, 1e-3 * -100.0 / 10.0, 1e-12);
+  EXPECT_NEAR(rr, 0.0, 1e-15);
   // In gear the engine holds the carrier back: the torque now reaches both wheels equally,
   // the half-difference still taking the loaded wheel back on its own.
   c.gear = 1;
   d.step(c, w, 1e-3, out);
-  EXPECT_LT(out[2], 0.0);
-  EXPECT_NEAR(out[2] - out[3], 1e-3 * -100.0 / 10.0, 1e-9);  // half-difference: (I/2 + I/2) per unit
+  EXPECT_LT(rl, 0.0);
+  EXPECT_NEAR(rl - rr, 1e-3 * -100.0 / 10.0, 1e-9);  // half-difference: (I/2 + I/2) per unit
   c.gear = 0;
   c.diff_lock = true;
   d.step(c, w, 1e-3, out);
-  EXPECT_EQ(out[2], out[3]);
-  EXPECT_NEAR(out[2], 1e-3 * -100.0 / 20.0, 1e-12);  // both wheels' inertia against the torque
+  EXPECT_EQ(rl, rr);
+  EXPECT_NEAR(rl, 1e-3 * -100.0 / 20.0, 1e-12);  // both wheels' inertia against the torque
 }
 
 TEST(Driveline, ParkingBrakeHoldsUpToItsCapacityAndSlipsBeyond) {
   DrivelineSpec spec;
   Driveline d(spec);
-  std::array<WheelCoupling, 4> w{};
+  PerWheel<WheelCoupling> w{};
   for (auto& c : w) c.inertia_kg_m2 = 40.0;
   DrivelineControls c;
   c.parking_brake = true;
-  std::array<double, 4> out{};
-  w[2].tyre_torque_Nm = w[3].tyre_torque_Nm = 0.9 * spec.brakes.parking_brake_torque_Nm;
+  PerWheel<double> out{};
+  w[Wheel::rear_left].tyre_torque_Nm = w[Wheel::rear_right].tyre_torque_Nm = 0.9 * spec.brakes.parking_brake_torque_Nm;
   d.step(c, w, 1e-3, out);
-  EXPECT_LT(std::abs(out[2]), spec.brakes.lock_speed_radps);  // held
-  w[2].tyre_torque_Nm = w[3].tyre_torque_Nm = 1.5 * spec.brakes.parking_brake_torque_Nm;
+  EXPECT_LT(std::abs(out[Wheel::rear_left]), spec.brakes.lock_speed_radps);  // held
+  w[Wheel::rear_left].tyre_torque_Nm = w[Wheel::rear_right].tyre_torque_Nm = 1.5 * spec.brakes.parking_brake_torque_Nm;
   d.step(c, w, 1e-3, out);
-  EXPECT_NEAR(out[2], 1e-3 * 0.5 * spec.brakes.parking_brake_torque_Nm / 40.0, 1e-9);  // slips at capacity
+  // slips at capacity
+  EXPECT_NEAR(out[Wheel::rear_left], 1e-3 * 0.5 * spec.brakes.parking_brake_torque_Nm / 40.0, 1e-9);
 }
 
 TEST(Steering, AckermannAxesMeetAtTheTurnCentre) {

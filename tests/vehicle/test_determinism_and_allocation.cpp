@@ -87,7 +87,7 @@ std::uint64_t run_hash(const std::string& model, int steps) {
       mix(p[k]);
       mix(v[k]);
     }
-    for (int w = 0; w < 4; ++w) {
+    for (vehicle::Wheel w : vehicle::all_wheels) {
       mix(rig.tractor->wheel_speed_radps(w));
       const Eigen::Vector3d f = rig.tractor->wheel(w).forces().force_tyre_frame;
       for (int k = 0; k < 3; ++k) mix(f[k]);
@@ -149,7 +149,7 @@ TEST(Allocation, FrontDriveEngagedMidRunAllocatesNothingAndRepeatsBitForBit) {
     std::uint64_t h = 1469598103934665603ull;
     for (int i = 200; i < 5200; ++i) {
       rig.tractor->step(controls_at(i, true));
-      for (int w = 0; w < 4; ++w) {
+      for (vehicle::Wheel w : vehicle::all_wheels) {
         const double x = rig.tractor->wheel_speed_radps(w);
         unsigned char b[sizeof(double)];
         std::memcpy(b, &x, sizeof x);

@@ -35,14 +35,14 @@ void expect_pull_balance(const vehicle::TractorSpec& spec, double pull_N) {
   // The force balance along the track: the four net Fx carry the pull (0.5 %: what is left of the
   // transients after 15 s).
   double sum_fx = 0.0;
-  for (int i = 0; i < 4; ++i) sum_fx += t.wheel(i).forces().force_tyre_frame.x();
+  for (vehicle::Wheel w : vehicle::all_wheels) sum_fx += t.wheel(w).forces().force_tyre_frame.x();
   EXPECT_NEAR(sum_fx, pull_N, 0.005 * pull_N);
 
   // Towed front wheels, from the front model alone at the measured loads.
   double front_fx_expected = 0.0;
-  for (int i = 0; i < 2; ++i) {
-    const vehicle::WheelForces& f = t.wheel(i).forces();
-    const tyre::TyreModel& m = t.direct_model(0, 0);
+  for (vehicle::Wheel w : {vehicle::Wheel::front_left, vehicle::Wheel::front_right}) {
+    const vehicle::WheelForces& f = t.wheel(w).forces();
+    const tyre::TyreModel& m = t.direct_model(vehicle::Axle::front, 0);
     const double fz = f.force_tyre_frame.z();
     const double s0 = towed_slip(m, fz);
     const double fx0 = m.evaluate({s0, 0.0, fz, 1.0}).fx_N.value();
@@ -52,19 +52,20 @@ void expect_pull_balance(const vehicle::TractorSpec& spec, double pull_N) {
     // model without a carcass; tests/tyre SpokeAxleTorque.*).
     EXPECT_LT(fx0, 0.0);
     const double delta = m.evaluate({s0, 0.0, fz, 1.0}).tyre_deflection_m.value_or(0.0);
-    EXPECT_NEAR(s0, delta / (3.0 * t.wheel(i).params().unloaded_radius_m), 0.02);
+    EXPECT_NEAR(s0, delta / (3.0 * t.wheel(w).params().unloaded_radius_m), 0.02);
     // 5 % of the rolling resistance plus 2 N: the tyre map's error near free rolling.
-    EXPECT_NEAR(f.force_tyre_frame.x(), fx0, 0.05 * std::abs(fx0) + 2.0) << "wheel " << i;
+    EXPECT_NEAR(f.force_tyre_frame.x(), fx0, 0.05 * std::abs(fx0) + 2.0) << "wheel " << vehicle::name(w);
   }
   // Driven rear wheels: their share of the pull plus the front wheels' drag, at the rear model's slip.
-  for (int i = 2; i < 4; ++i) {
-    const vehicle::WheelForces& f = t.wheel(i).forces();
+  for (vehicle::Wheel w : {vehicle::Wheel::rear_left, vehicle::Wheel::rear_right}) {
+    const vehicle::WheelForces& f = t.wheel(w).forces();
     // eq. 4.8 at the unloaded radius, the models' (the vehicle's own slip is at the free-rolling one)
-    const double omega_r = t.wheel_speed_radps(i) * t.wheel(i).params().unloaded_radius_m;
+    const double omega_r = t.wheel_speed_radps(w) * t.wheel(w).params().unloaded_radius_m;
     const double slip = 1.0 - f.forward_speed_mps / omega_r;
     const double share = 0.5 * (pull_N - front_fx_expected);
-    const double expected = slip_for_net_fx(t.direct_model(1, 0), f.force_tyre_frame.z(), share);
-    EXPECT_NEAR(slip, expected, 0.03 * expected) << "wheel " << i;  // 3 %: the requirement's 2 % plus the map's error
+    const double expected = slip_for_net_fx(t.direct_model(vehicle::Axle::rear, 0), f.force_tyre_frame.z(), share);
+    // 3 %: the requirement's 2 % plus the map's error
+    EXPECT_NEAR(slip, expected, 0.03 * expected) << "wheel " << vehicle::name(w);
   }
 }
 
@@ -91,9 +92,9 @@ TEST(DrawbarPull, ATowedWheelReadsZeroSlipOnConcreteAndItsModelsOnTheLoam) {
     rig.run(10.0, constant_pull(*rig.tractor, 1.0e3));
     const vehicle::Tractor& t = *rig.tractor;
     ASSERT_FALSE(t.stopped());
-    const vehicle::WheelForces& f = t.wheel(0).forces();
-    const double s0 = towed_slip(t.direct_model(0, 0), f.force_tyre_frame.z());  // against R
-    const vehicle::WheelGroundParams& p = t.wheel(0).params();
+    const vehicle::WheelForces& f = t.wheel(vehicle::Wheel::front_left).forces();
+    const double s0 = towed_slip(t.direct_model(vehicle::Axle::front, 0), f.force_tyre_frame.z());  // against R
+    const vehicle::WheelGroundParams& p = t.wheel(vehicle::Wheel::front_left).params();
     const double expected = tyre::slip_at_radius(s0, p.unloaded_radius_m, p.rolling_radius_m);
     EXPECT_NEAR(f.slip, expected, 1e-3) << (loam ? "loam" : "concrete");
     EXPECT_NEAR(f.slip, 0.0, loam ? 0.02 : 1e-3) << (loam ? "loam" : "concrete");

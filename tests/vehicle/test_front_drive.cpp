@@ -27,6 +27,9 @@ using namespace offroad::test;
 namespace {
 
 using scenarios::SteadyPull;
+using vehicle::PerWheel;
+using vehicle::Wheel;
+constexpr Wheel kFl = Wheel::front_left, kFr = Wheel::front_right, kRl = Wheel::rear_left, kRr = Wheel::rear_right;
 
 vehicle::TractorSpec with_front_drive(vehicle::TractorSpec s, double lead) {
   s.driveline.front_drive_available = true;
@@ -61,8 +64,8 @@ Split predicted_split(const tyre::TyreModel& front, const tyre::TyreModel& rear,
     return model.evaluate({slip, 0.0, load, m.speed_mps}).fx_N.value();
   };
   auto axle_forces = [&](double k, double& f_front, double& f_rear) {
-    f_front = fx(front, slip_of_ratio(lead * k), m.wheel[0].fz_N) + fx(front, slip_of_ratio(lead * k), m.wheel[1].fz_N);
-    f_rear = fx(rear, slip_of_ratio(k), m.wheel[2].fz_N) + fx(rear, slip_of_ratio(k), m.wheel[3].fz_N);
+    f_front = fx(front, slip_of_ratio(lead * k), m.wheel[kFl].fz_N) + fx(front, slip_of_ratio(lead * k), m.wheel[kFr].fz_N);
+    f_rear = fx(rear, slip_of_ratio(k), m.wheel[kRl].fz_N) + fx(rear, slip_of_ratio(k), m.wheel[kRr].fz_N);
   };
   auto residual = [&](double k) {
     double f_front = 0.0, f_rear = 0.0;
@@ -92,25 +95,25 @@ TEST(FrontDrive, TheTransferTiesTheRimsAtTheLeadAndMakesNoPowerOfItsOwn) {
   spec.front_lead = 1.05;
   const double r_front = 0.4, r_rear = 0.775;
   vehicle::Driveline d(spec, r_rear / r_front);
-  std::array<vehicle::WheelCoupling, 4> w{};
+  PerWheel<vehicle::WheelCoupling> w{};
   const double rear_omega = 1.6;
-  for (int i = 0; i < 4; ++i) {
-    vehicle::WheelCoupling& c = w[static_cast<std::size_t>(i)];
-    c.inertia_kg_m2 = i < 2 ? 3.0 : 40.0;
-    c.omega_radps = i < 2 ? rear_omega * spec.front_lead * r_rear / r_front : rear_omega;
+  for (Wheel i : vehicle::all_wheels) {
+    vehicle::WheelCoupling& c = w[i];
+    c.inertia_kg_m2 = is_front(i) ? 3.0 : 40.0;
+    c.omega_radps = is_front(i) ? rear_omega * spec.front_lead * r_rear / r_front : rear_omega;
   }
   // Unequal tyre torques and damping: the front wheels held back less than the rear, one side more.
-  const std::array<double, 4> torque{-900.0, -700.0, -2600.0, -3100.0};
-  const std::array<double, 4> damping{150.0, 120.0, 900.0, 1100.0};
+  const PerWheel<double> torque{{-900.0, -700.0, -2600.0, -3100.0}};
+  const PerWheel<double> damping{{150.0, 120.0, 900.0, 1100.0}};
   vehicle::DrivelineControls c;
   c.gear = 3;
   c.throttle = 1.0;
   c.front_drive = true;
   const double dt = 1e-3;
   d.set_engine_speed(rear_omega * d.overall_ratio(c.gear));
-  std::array<double, 4> out{};
+  PerWheel<double> out{};
   for (int step = 0; step < 200; ++step) {
-    for (std::size_t i = 0; i < 4; ++i) {
+    for (Wheel i : vehicle::all_wheels) {
       w[i].tyre_torque_Nm = torque[i] * (1.0 + 0.002 * step);
       w[i].tyre_damping_Nms = damping[i];
     }
@@ -118,8 +121,8 @@ TEST(FrontDrive, TheTransferTiesTheRimsAtTheLeadAndMakesNoPowerOfItsOwn) {
     double slope = 0.0;
     const double te = vehicle::engine_torque(spec.engine, c.throttle, engine_before, &slope);
     d.step(c, w, dt, out);
-    const double front_rim = 0.5 * (out[0] + out[1]) * r_front;
-    const double rear_rim = 0.5 * (out[2] + out[3]) * r_rear;
+    const double front_rim = 0.5 * (out[kFl] + out[kFr]) * r_front;
+    const double rear_rim = 0.5 * (out[kRl] + out[kRr]) * r_rear;
     // 1e-12: rounding of a 4 x 4 solve on speeds of order 1.
     ASSERT_NEAR(front_rim, spec.front_lead * rear_rim, 1e-12 * rear_rim) << "step " << step;
     // Power: the engine's torque over the step is its start torque plus the slope times the change
@@ -128,14 +131,14 @@ TEST(FrontDrive, TheTransferTiesTheRimsAtTheLeadAndMakesNoPowerOfItsOwn) {
     const double delivered = engine_after * (spec.efficiency * (te + slope * (engine_after - engine_before)) -
                                              spec.engine.inertia_kg_m2 * (engine_after - engine_before) / dt);
     double to_wheels = 0.0, largest = 0.0;
-    for (std::size_t i = 0; i < 4; ++i) {
+    for (Wheel i : vehicle::all_wheels) {
       const double p = d.state().drive_torque_Nm[i] * out[i];
       to_wheels += p;
       largest = std::max(largest, std::abs(p));
     }
     // 1e-9 of the largest wheel's power: rounding in the solve and in J dw/dt with dw ~ 1e-3 dw.
     ASSERT_NEAR(to_wheels, delivered, 1e-9 * largest) << "step " << step;
-    for (std::size_t i = 0; i < 4; ++i) w[i].omega_radps = out[i];
+    for (Wheel i : vehicle::all_wheels) w[i].omega_radps = out[i];
   }
 }
 
@@ -149,36 +152,38 @@ TEST(FrontDrive, EngagingWithMismatchedSpeedsKeepsTheWheelsMomentum) {
   spec.front_lead = 1.03;
   const double ratio = 0.775 / 0.4;
   vehicle::Driveline d(spec, ratio);
-  std::array<vehicle::WheelCoupling, 4> w{};
-  const std::array<double, 4> inertia{3.0, 3.0, 40.0, 40.0};
-  const std::array<double, 4> omega{2.0, 2.2, 1.5, 1.4};  // front too slow for the lead (needs 2.93)
-  for (std::size_t i = 0; i < 4; ++i) {
+  PerWheel<vehicle::WheelCoupling> w{};
+  const PerWheel<double> inertia{{3.0, 3.0, 40.0, 40.0}};
+  const PerWheel<double> omega{{2.0, 2.2, 1.5, 1.4}};  // front too slow for the lead (needs 2.93)
+  for (Wheel i : vehicle::all_wheels) {
     w[i].inertia_kg_m2 = inertia[i];
     w[i].omega_radps = omega[i];
   }
   vehicle::DrivelineControls c;  // neutral: nothing but the wheels' inertia
   c.front_drive = true;
-  std::array<double, 4> out{};
+  PerWheel<double> out{};
   d.step(c, w, 1e-3, out);
   const double rho = spec.front_lead * ratio;
   // The carrier's momentum, with the front carried at rho times the rear carrier.
-  const double before = rho * (inertia[0] * omega[0] + inertia[1] * omega[1]) + inertia[2] * omega[2] + inertia[3] * omega[3];
-  const double after = rho * (inertia[0] * out[0] + inertia[1] * out[1]) + inertia[2] * out[2] + inertia[3] * out[3];
+  const double before = rho * (inertia[kFl] * omega[kFl] + inertia[kFr] * omega[kFr]) + inertia[kRl] * omega[kRl] +
+                        inertia[kRr] * omega[kRr];
+  const double after =
+      rho * (inertia[kFl] * out[kFl] + inertia[kFr] * out[kFr]) + inertia[kRl] * out[kRl] + inertia[kRr] * out[kRr];
   EXPECT_NEAR(after, before, 1e-12 * before);
   // Closed form of the carrier speed: that momentum over the carrier's inertia.
-  const double carrier = before / (rho * rho * (inertia[0] + inertia[1]) + inertia[2] + inertia[3]);
-  EXPECT_NEAR(0.5 * (out[2] + out[3]), carrier, 1e-12);
-  EXPECT_NEAR(0.5 * (out[0] + out[1]), rho * carrier, 1e-12);
+  const double carrier = before / (rho * rho * (inertia[kFl] + inertia[kFr]) + inertia[kRl] + inertia[kRr]);
+  EXPECT_NEAR(0.5 * (out[kRl] + out[kRr]), carrier, 1e-12);
+  EXPECT_NEAR(0.5 * (out[kFl] + out[kFr]), rho * carrier, 1e-12);
   // The differentials' half-differences are untouched.
-  EXPECT_NEAR(out[2] - out[3], omega[2] - omega[3], 1e-12);
-  EXPECT_NEAR(out[0] - out[1], omega[0] - omega[1], 1e-12);
+  EXPECT_NEAR(out[kRl] - out[kRr], omega[kRl] - omega[kRr], 1e-12);
+  EXPECT_NEAR(out[kFl] - out[kFr], omega[kFl] - omega[kFr], 1e-12);
   // Without front_drive_available the input is ignored: the front wheels keep their own speeds.
   vehicle::DrivelineSpec two_wd = spec;
   two_wd.front_drive_available = false;
   vehicle::Driveline d2(two_wd, ratio);
   d2.step(c, w, 1e-3, out);
-  EXPECT_NEAR(out[0], omega[0], 1e-15 * omega[0]);
-  EXPECT_NEAR(out[1], omega[1], 1e-15 * omega[1]);
+  EXPECT_NEAR(out[kFl], omega[kFl], 1e-15 * omega[kFl]);
+  EXPECT_NEAR(out[kFr], omega[kFr], 1e-15 * omega[kFr]);
 }
 
 // Equal drawbar pull on the Table 4.1 loam: with the front axle pulling its share the rear tyres
@@ -234,8 +239,8 @@ TEST(FrontDrive, TheLeadShiftsTractionFromRearToFrontAsTheTyreModelsPredict) {
     predicted[k] = predicted_split(*front, *rear, m, leads[k], kPull);
     const Split& p = predicted[k];
     // The rims run at the lead (kinematics of the transfer, rounding only).
-    const double front_rim = 0.5 * (m.wheel[0].rim_speed_mps + m.wheel[1].rim_speed_mps);
-    const double rear_rim = 0.5 * (m.wheel[2].rim_speed_mps + m.wheel[3].rim_speed_mps);
+    const double front_rim = 0.5 * (m.wheel[kFl].rim_speed_mps + m.wheel[kFr].rim_speed_mps);
+    const double rear_rim = 0.5 * (m.wheel[kRl].rim_speed_mps + m.wheel[kRr].rim_speed_mps);
     EXPECT_NEAR(front_rim, leads[k] * rear_rim, 1e-9 * rear_rim) << "lead " << leads[k];
     // Slips: 2 % of the rear slip (the drawbar-pull test's requirement; what is left of the
     // transients after 15 s and the averaging window). The front slip is tied to the rear one by

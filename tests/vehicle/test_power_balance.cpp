@@ -86,9 +86,9 @@ double bekker_resistance_N(const tyre::TyreSpec& t, const tyre::Soil& s, double 
 // Strip models: slip loss F_s (omega R - U) with F_s = Fx + R_c, compaction loss R_c U.
 Balance strip_balance(const scenarios::TractorWithTyres& t, const scenarios::SteadyPull& m) {
   Balance b = vehicle_side(m);
-  for (int i = 0; i < 4; ++i) {
-    const scenarios::SteadyWheel& w = m.wheel[static_cast<std::size_t>(i)];
-    const tyre::TyreSpec& tyre = i < 2 ? t.front_tyre : t.rear_tyre;
+  for (vehicle::Wheel i : vehicle::all_wheels) {
+    const scenarios::SteadyWheel& w = m.wheel[i];
+    const tyre::TyreSpec& tyre = is_front(i) ? t.front_tyre : t.rear_tyre;
     const double rc = bekker_resistance_N(tyre, tyre::Soil{}, w.fz_N);
     b.slip_W += (w.fx_N + rc) * (w.rim_speed_mps - w.contact_speed_mps);
     b.compaction_W += rc * w.contact_speed_mps;
@@ -107,9 +107,9 @@ Balance spoke_balance(const scenarios::TractorWithTyres& t, const scenarios::Ste
   EXPECT_NE(info, nullptr);
   if (info == nullptr) return b;
   std::vector<tyre::SpokeSample> profile;
-  for (int i = 0; i < 4; ++i) {
-    const scenarios::SteadyWheel& w = m.wheel[static_cast<std::size_t>(i)];
-    const tyre::TyreSpec& tyre = i < 2 ? t.front_tyre : t.rear_tyre;
+  for (vehicle::Wheel i : vehicle::all_wheels) {
+    const scenarios::SteadyWheel& w = m.wheel[i];
+    const tyre::TyreSpec& tyre = is_front(i) ? t.front_tyre : t.rear_tyre;
     const auto model = info->make(tyre, tyre::Soil{});
     const auto* spoke = dynamic_cast<const tyre::SpokeModel*>(model.get());
     EXPECT_NE(spoke, nullptr);
@@ -130,9 +130,9 @@ Balance spoke_balance(const scenarios::TractorWithTyres& t, const scenarios::Ste
     }
     // The reading of the profile is the model's own: its tips give its axle torque, net Fx and
     // compaction resistance (1e-9: rounding of sums over about a hundred spokes).
-    EXPECT_NEAR(moment, f.axle_torque_Nm.value(), 1e-9 * std::abs(f.axle_torque_Nm.value()) + 1e-9) << "wheel " << i;
-    EXPECT_NEAR(fx, f.fx_N.value(), 1e-9 * std::abs(f.fx_N.value()) + 1e-9) << "wheel " << i;
-    EXPECT_NEAR(rc, f.rolling_resistance_N.value(), 1e-9 * f.rolling_resistance_N.value()) << "wheel " << i;
+    EXPECT_NEAR(moment, f.axle_torque_Nm.value(), 1e-9 * std::abs(f.axle_torque_Nm.value()) + 1e-9) << "wheel " << vehicle::name(i);
+    EXPECT_NEAR(fx, f.fx_N.value(), 1e-9 * std::abs(f.fx_N.value()) + 1e-9) << "wheel " << vehicle::name(i);
+    EXPECT_NEAR(rc, f.rolling_resistance_N.value(), 1e-9 * f.rolling_resistance_N.value()) << "wheel " << vehicle::name(i);
   }
   return b;
 }

@@ -9,6 +9,7 @@
 // With the default tyres (spoke, mapped) and with an analytic model (extended, direct).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -54,7 +55,7 @@ void expect_comes_to_rest(const RestCase& c) {
   // zero, and what is left is rounding (1e-12 N) or the last of the settling (< 0.1 N).
   constexpr double kZeroForce = 1.0;    // N, 1e-4 of the smaller static wheel load
   const int per_sample = static_cast<int>(std::lround(kSample / rig.world.step_s()));
-  double previous[4][2] = {};
+  vehicle::PerWheel<std::array<double, 2>> previous{};  // Fx, Fy
   bool have_previous = false;
   double worst_speed = 0.0;
   int flips = 0;
@@ -62,16 +63,16 @@ void expect_comes_to_rest(const RestCase& c) {
     ASSERT_EQ(rig.run(kSample, neutral), per_sample);
     if (n * kSample < 3.0 - 1e-9) continue;
     worst_speed = std::max(worst_speed, rig.tractor->velocity().norm());
-    for (int i = 0; i < 4; ++i)
+    for (vehicle::Wheel i : vehicle::all_wheels)
       for (int q = 0; q < 2; ++q) {
         const double f = rig.tractor->wheel(i).forces().force_tyre_frame[q];
-        const double p = previous[i][q];
+        const double p = previous[i][static_cast<std::size_t>(q)];
         if (have_previous && std::abs(f) > kZeroForce && std::abs(p) > kZeroForce && f * p < 0.0) {
           ++flips;
-          ADD_FAILURE() << "wheel " << i << (q == 0 ? " Fx" : " Fy") << " turns from " << p << " to " << f << " N at "
+          ADD_FAILURE() << "wheel " << vehicle::name(i) << (q == 0 ? " Fx" : " Fy") << " turns from " << p << " to " << f << " N at "
                         << n * kSample << " s";
         }
-        previous[i][q] = f;
+        previous[i][static_cast<std::size_t>(q)] = f;
       }
     have_previous = true;
   }
@@ -107,7 +108,7 @@ constexpr double kMoveLimit = 0.005;  // m in the first second, the requirement
 // The wheel forces of the first step (evaluated at t = 0, before anything has moved), and the
 // resultant moment of the ground forces about the whole tractor's centre of mass then.
 struct Start {
-  std::array<double, 4> load_N{};
+  vehicle::PerWheel<double> load_N{};
   Eigen::Vector3d force_sum_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment_about_cg_world = Eigen::Vector3d::Zero();
 };
@@ -118,10 +119,10 @@ Start start_of(const std::string& which, const tyre::Soil& soil, double heading_
   parked.drive.parking_brake = true;
   rig.run(rig.world.step_s(), parked);
   Start st;
-  for (int i = 0; i < 4; ++i) {
+  for (vehicle::Wheel i : vehicle::all_wheels) {
     const vehicle::WheelGround& w = rig.tractor->wheel(i);
     const Eigen::Vector3d f = sim::tyre_to_world(w.geometry().frame, w.forces().force_tyre_frame);
-    st.load_N[static_cast<std::size_t>(i)] = w.forces().force_tyre_frame.z();
+    st.load_N[i] = w.forces().force_tyre_frame.z();
     st.force_sum_world += f;
     st.moment_about_cg_world += (w.geometry().point_world - cg).cross(f) + w.forces().mz_Nm * w.geometry().frame.z_world;
   }
@@ -161,29 +162,31 @@ double weight_N() { return default_tractor().tractor.mass_kg * 9.81; }
 void expect_fore_aft_split(const std::string& which, const tyre::Soil& soil, double sign) {
   const vehicle::TractorSpec& s = default_tractor().tractor;
   const Start st = start_of(which, soil, sign > 0.0 ? 0.0 : std::numbers::pi);
-  const std::array<double, 4>& w = st.load_N;
+  const double fl = st.load_N[vehicle::Wheel::front_left], fr = st.load_N[vehicle::Wheel::front_right];
+  const double rl = st.load_N[vehicle::Wheel::rear_left], rr = st.load_N[vehicle::Wheel::rear_right];
   const double normal = weight_N() * std::cos(kSlope);
   const double front = weight_N() * (s.cg_ahead_of_rear_axle_m * std::cos(kSlope) - sign * s.cg_height_m * std::sin(kSlope)) /
                        s.wheelbase_m;
   // The sum is a force balance the start solves exactly: 1e-4 is the load table's interpolation
   // and the small tilt of each wheel's normal against the slope's.
-  EXPECT_NEAR(w[0] + w[1] + w[2] + w[3], normal, 1e-4 * normal);
-  EXPECT_NEAR(w[0] + w[1], front, kSplitTolerance * front);
-  EXPECT_NEAR(w[2] + w[3], normal - front, kSplitTolerance * (normal - front));
-  EXPECT_NEAR(w[0], w[1], 1e-6 * normal);  // facing straight up or down: left and right alike
-  EXPECT_NEAR(w[2], w[3], 1e-6 * normal);
+  EXPECT_NEAR(fl + fr + rl + rr, normal, 1e-4 * normal);
+  EXPECT_NEAR(fl + fr, front, kSplitTolerance * front);
+  EXPECT_NEAR(rl + rr, normal - front, kSplitTolerance * (normal - front));
+  EXPECT_NEAR(fl, fr, 1e-6 * normal);  // facing straight up or down: left and right alike
+  EXPECT_NEAR(rl, rr, 1e-6 * normal);
   expect_equilibrium(st);
 }
 
 void expect_across_split(const std::string& which, const tyre::Soil& soil) {
   const vehicle::TractorSpec& s = default_tractor().tractor;
   const Start st = start_of(which, soil, 0.5 * std::numbers::pi);
-  const std::array<double, 4>& w = st.load_N;
+  const double fl = st.load_N[vehicle::Wheel::front_left], fr = st.load_N[vehicle::Wheel::front_right];
+  const double rl = st.load_N[vehicle::Wheel::rear_left], rr = st.load_N[vehicle::Wheel::rear_right];
   const double normal = weight_N() * std::cos(kSlope);
-  EXPECT_NEAR(w[0] + w[1] + w[2] + w[3], normal, 1e-4 * normal);
+  EXPECT_NEAR(fl + fr + rl + rr, normal, 1e-4 * normal);
   const double front = weight_N() * s.cg_ahead_of_rear_axle_m * std::cos(kSlope) / s.wheelbase_m;
-  EXPECT_NEAR(w[0] + w[1], front, kSplitTolerance * front);
-  const double roll_moment = 0.5 * s.front.track_m * (w[0] - w[1]) + 0.5 * s.rear.track_m * (w[2] - w[3]);
+  EXPECT_NEAR(fl + fr, front, kSplitTolerance * front);
+  const double roll_moment = 0.5 * s.front.track_m * (fl - fr) + 0.5 * s.rear.track_m * (rl - rr);
   const double rigid = weight_N() * s.cg_height_m * std::sin(kSlope);
   EXPECT_GT(roll_moment, rigid);
   EXPECT_LT(roll_moment, 1.25 * rigid);  // the lean's share, 7-20 % here

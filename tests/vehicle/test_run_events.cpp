@@ -21,14 +21,14 @@ TEST(RunEvents, ReversingOnSoilGoesBackwardsWithoutTrouble) {
   EXPECT_FALSE(t.stopped());
   EXPECT_LT(t.forward_speed_mps(), -0.3);  // m/s, backwards
   EXPECT_EQ(t.events().count(sim::EventKind::numerical_trouble), 0u);
-  for (int i = 0; i < 4; ++i) {
-    const vehicle::WheelForces& f = t.wheel(i).forces();
+  for (vehicle::Wheel w : vehicle::all_wheels) {
+    const vehicle::WheelForces& f = t.wheel(w).forces();
     EXPECT_TRUE(f.force_tyre_frame.allFinite());
     EXPECT_GE(f.slip, -1.0);
     EXPECT_LE(f.slip, 1.0);
   }
   // Driving backwards the rear tyres push backwards: Fx < 0 at the driven wheels.
-  EXPECT_LT(t.wheel(vehicle::rear_left).forces().force_tyre_frame.x(), 0.0);
+  EXPECT_LT(t.wheel(vehicle::Wheel::rear_left).forces().force_tyre_frame.x(), 0.0);
 }
 
 TEST(RunEvents, AWheelInTheAirCarriesNothingAndTheRunGoesOn) {
@@ -88,7 +88,7 @@ TEST(RunEvents, NumericalTroubleIsReportedWithWheelTimeAndValue) {
   ws.slip_stiffness_N = 4e4;
   ws.cornering_stiffness_N_per_rad = 1.5e4;
   vehicle::WheelGroundParams p;
-  p.index = 3;
+  p.wheel = vehicle::Wheel::rear_right;
   vehicle::WheelGround w(p, {ws});
   sim::GroundPoint ground;
   const vehicle::ContactGeometry g = vehicle::contact_geometry({0, 0, 0.38}, {0, 1, 0}, 0.42, ground);
@@ -97,7 +97,7 @@ TEST(RunEvents, NumericalTroubleIsReportedWithWheelTimeAndValue) {
   const vehicle::WheelForces& f = w.evaluate(g, {1.0, 0, 0}, 2.0, 1.25, 1e-3, log);
   const sim::RunEvent* e = log.first(sim::EventKind::numerical_trouble);
   ASSERT_NE(e, nullptr);
-  EXPECT_EQ(e->wheel, 3);
+  EXPECT_EQ(e->wheel, vehicle::event_number(vehicle::Wheel::rear_right));
   EXPECT_EQ(e->time_s, 1.25);
   EXPECT_TRUE(std::isnan(e->value));
   EXPECT_EQ(e->what, "Fx");

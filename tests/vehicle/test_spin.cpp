@@ -26,9 +26,9 @@ TEST(Spin, StalledTractorWithTheThrottleOpenSpinsItsRearWheels) {
   ASSERT_FALSE(t.stopped());
   EXPECT_EQ(t.events().count(sim::EventKind::numerical_trouble), 0u);
   EXPECT_LT(max_speed, 0.02);  // stalled: the load holds it (m/s, a tenth of walking pace)
-  for (int i = 2; i < 4; ++i) {
+  for (vehicle::Wheel i : {vehicle::Wheel::rear_left, vehicle::Wheel::rear_right}) {
     const double s = t.wheel(i).forces().slip;
-    record("spin, wheel " + std::to_string(i), "slip %.5f, omega %.3f rad/s", s, t.wheel_speed_radps(i));
+    record(std::string("spin, wheel ") + vehicle::name(i), "slip %.5f, omega %.3f rad/s", s, t.wheel_speed_radps(i));
     EXPECT_GT(s, 0.98);
     EXPECT_LE(s, 1.0);
     EXPECT_GT(t.wheel_speed_radps(i), 1.0);  // spinning, rad/s

@@ -18,9 +18,10 @@ void check_static_split(const std::string& model, const tyre::Soil& soil) {
   const double front_each = 0.5 * weight * s.cg_ahead_of_rear_axle_m / s.wheelbase_m;
   const double rear_each = 0.5 * weight * (s.wheelbase_m - s.cg_ahead_of_rear_axle_m) / s.wheelbase_m;
   constexpr double kTolerance = 0.01;  // 1 %, the requirement
-  for (int i = 0; i < 4; ++i) {
-    const double expected = i < 2 ? front_each : rear_each;
-    EXPECT_NEAR(rig.tractor->wheel(i).forces().force_tyre_frame.z(), expected, kTolerance * expected) << "wheel " << i;
+  for (vehicle::Wheel i : vehicle::all_wheels) {
+    const double expected = is_front(i) ? front_each : rear_each;
+    EXPECT_NEAR(rig.tractor->wheel(i).forces().force_tyre_frame.z(), expected, kTolerance * expected)
+        << "wheel " << vehicle::name(i);
   }
   EXPECT_TRUE(rig.tractor->events().events().empty());
 }
@@ -47,14 +48,14 @@ TEST(StaticLoads, TheDefaultTyresStandAtTheirModelsDeflection) {
     vehicle::TractorControls parked;
     parked.drive.parking_brake = true;
     rig.run(4.0, parked);
-    for (int i = 0; i < 4; ++i) {
+    for (vehicle::Wheel i : vehicle::all_wheels) {
       const vehicle::WheelGround& w = rig.tractor->wheel(i);
       const double load = w.forces().force_tyre_frame.z();
-      const tyre::TyreForces f = rig.tractor->direct_model(i < 2 ? 0 : 1, 0).evaluate({0.0, 0.0, load, 1.0});
+      const tyre::TyreForces f = rig.tractor->direct_model(axle_of(i), 0).evaluate({0.0, 0.0, load, 1.0});
       ASSERT_TRUE(f.tyre_deflection_m.has_value());
       const double expected = *f.tyre_deflection_m + f.sinkage_m.value_or(0.0);
       // 2 %: the vehicle's table interpolates the model over 64 loads.
-      EXPECT_NEAR(w.geometry().penetration_m, expected, 0.02 * expected) << soil.name << " wheel " << i;
+      EXPECT_NEAR(w.geometry().penetration_m, expected, 0.02 * expected) << soil.name << " wheel " << vehicle::name(i);
     }
   }
 }

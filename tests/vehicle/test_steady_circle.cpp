@@ -34,8 +34,8 @@ TEST(SteadyCircle, YawRateGainMatchesTheLinearBicycleModel) {
   const double g = 9.81, l = spec.wheelbase_m;
   const double w_f = spec.mass_kg * g * spec.cg_ahead_of_rear_axle_m / l;
   const double w_r = spec.mass_kg * g - w_f;
-  const double c_af = 2.0 * vehicle::cornering_stiffness_N_per_rad(rig.tractor->direct_model(0, 0), 0.5 * w_f);
-  const double c_ar = 2.0 * vehicle::cornering_stiffness_N_per_rad(rig.tractor->direct_model(1, 0), 0.5 * w_r);
+  const double c_af = 2.0 * vehicle::cornering_stiffness_N_per_rad(rig.tractor->direct_model(vehicle::Axle::front, 0), 0.5 * w_f);
+  const double c_ar = 2.0 * vehicle::cornering_stiffness_N_per_rad(rig.tractor->direct_model(vehicle::Axle::rear, 0), 0.5 * w_r);
   const double k_us = w_f / c_af - w_r / c_ar;
   const double delta = rig.tractor->steer_angle_rad();
   const double gain_bicycle = (u / l) / (1.0 + k_us * u * u / (g * l));

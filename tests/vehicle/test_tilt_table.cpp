@@ -38,8 +38,8 @@ TiltResult tilt(double mu, double max_deg, double tyre_stiffness_factor = 1.0) {
     const double b = beta * kDeg;
     rig.world.set_gravity(Eigen::Vector3d(0.0, -9.81 * std::sin(b), -9.81 * std::cos(b)));  // downhill is -y
     if (!rig.tractor->step(parked)) break;
-    const double load = rig.tractor->wheel(vehicle::rear_left).forces().force_tyre_frame.z();
-    if (r.lift_off_deg < 0.0 && load < 0.01 * rig.tractor->static_wheel_load_N(vehicle::rear_left)) r.lift_off_deg = beta;
+    const double load = rig.tractor->wheel(vehicle::Wheel::rear_left).forces().force_tyre_frame.z();
+    if (r.lift_off_deg < 0.0 && load < 0.01 * rig.tractor->static_wheel_load_N(vehicle::Wheel::rear_left)) r.lift_off_deg = beta;
     // Sliding: the tractor moves downhill faster than the bristle deflections' slow growth
     // with the tilt (a few mm/s) could explain.
     if (r.slide_deg < 0.0 && rig.tractor->velocity().y() < -0.05) r.slide_deg = beta;
@@ -123,7 +123,7 @@ TEST(TiltTable, TippingFurtherEndsInARolloverEventWithoutNaN) {
   EXPECT_EQ(log.count(sim::EventKind::numerical_trouble), 0u);
   const sim::RunEvent* lift = log.first(sim::EventKind::wheel_lift_off);
   ASSERT_NE(lift, nullptr);
-  EXPECT_EQ(lift->wheel, vehicle::rear_left);  // the uphill rear wheel goes first
+  EXPECT_EQ(lift->wheel, vehicle::event_number(vehicle::Wheel::rear_left));  // the uphill rear wheel goes first
   EXPECT_TRUE(rig.tractor->stopped());
   EXPECT_TRUE(rig.tractor->position().allFinite());
 }
