@@ -4,14 +4,21 @@
 #include <cmath>
 #include <numbers>
 
+#include "tests/support/shipped.h"
 #include "vehicle/drawbar.h"
 #include "vehicle/driveline.h"
 #include "vehicle/steering.h"
 
 using namespace offroad::vehicle;
 
+namespace {
+// The components as the shipped default tractor has them; the expected values are written in
+// their fields, so they hold for any values the file gives.
+const TractorSpec& shipped() { return offroad::test::shipped_tractor("default-2wd").tractor; }
+}  // namespace
+
 TEST(Engine, GovernorGivesFullTorqueAtRatedAndNoneAtHighIdle) {
-  const EngineSpec e;
+  const EngineSpec& e = shipped().driveline.engine;
   const double friction_rated = e.friction_torque_Nm;
   EXPECT_NEAR(engine_torque(e, 1.0, e.rated_speed_radps), e.rated_torque_Nm - friction_rated, 1e-9);
   const double high_idle = e.rated_speed_radps * (1.0 + e.governor_droop);
@@ -29,7 +36,7 @@ TEST(Engine, GovernorGivesFullTorqueAtRatedAndNoneAtHighIdle) {
 }
 
 TEST(Driveline, OpenDifferentialSplitsTorqueEquallyAndALockedOneTiesTheWheels) {
-  DrivelineSpec spec;
+  const DrivelineSpec& spec = shipped().driveline;
   Driveline d(spec);
   PerWheel<WheelCoupling> w{};
   for (auto& c : w) c.inertia_kg_m2 = 10.0;
@@ -57,7 +64,7 @@ TEST(Driveline, OpenDifferentialSplitsTorqueEquallyAndALockedOneTiesTheWheels) {
 }
 
 TEST(Driveline, ParkingBrakeHoldsUpToItsCapacityAndSlipsBeyond) {
-  DrivelineSpec spec;
+  const DrivelineSpec& spec = shipped().driveline;
   Driveline d(spec);
   PerWheel<WheelCoupling> w{};
   for (auto& c : w) c.inertia_kg_m2 = 40.0;
@@ -85,7 +92,7 @@ TEST(Steering, AckermannAxesMeetAtTheTurnCentre) {
 }
 
 TEST(Steering, ActuatorIsRateLimited) {
-  SteeringSpec spec;
+  const SteeringSpec& spec = shipped().steering;
   Steering s(spec);
   s.update(1.0, 0.1);
   EXPECT_NEAR(s.angle_rad(), spec.max_rate_radps * 0.1, 1e-12);

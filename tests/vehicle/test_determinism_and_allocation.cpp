@@ -71,7 +71,7 @@ vehicle::TractorControls controls_at(int step, bool front_drive = false) {
 
 // FNV-1a over the bytes of the state after every step.
 std::uint64_t run_hash(const std::string& model, int steps) {
-  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model(model, vehicle::TyreMapMode::automatic),
+  Rig rig(sim::Terrain::flat({table41_soil()}), spec_with_model(model, vehicle::TyreMapMode::automatic),
           vehicle::Placement{0, 0, 0.3, 1.0});
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&](double x) {
@@ -108,7 +108,7 @@ TEST(Determinism, SameInputsGiveBitIdenticalTimeSeries) {
 
 TEST(Allocation, StepLoopAllocatesNothingOnceWarm) {
   for (const char* model : {"empirical", "jurkat-brady", "extended"}) {
-    Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model(model, vehicle::TyreMapMode::automatic),
+    Rig rig(sim::Terrain::flat({table41_soil()}), spec_with_model(model, vehicle::TyreMapMode::automatic),
             vehicle::Placement{0, 0, 0.0, 1.0});
     for (int i = 0; i < 200; ++i) rig.tractor->step(controls_at(i));  // warm: ODE reserves its step memory
     const long news = g_news.load(), ode = g_ode_allocs.load();
@@ -125,7 +125,7 @@ TEST(Allocation, StepLoopAllocatesNothingOnceWarm) {
 TEST(Allocation, TheAtRestBlendAllocatesNothingOnceWarm) {
   for (vehicle::TyreMapMode map : {vehicle::TyreMapMode::automatic, vehicle::TyreMapMode::off}) {
     for (double nudge : {0.0, 0.03}) {
-      Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model("spoke", map), vehicle::Placement{0, 0, 0.0, nudge});
+      Rig rig(sim::Terrain::flat({table41_soil()}), spec_with_model("spoke", map), vehicle::Placement{0, 0, 0.0, nudge});
       vehicle::TractorControls neutral;
       neutral.drive.parking_brake = nudge == 0.0;
       for (int i = 0; i < 200; ++i) rig.tractor->step(neutral);
@@ -143,7 +143,7 @@ TEST(Allocation, FrontDriveEngagedMidRunAllocatesNothingAndRepeatsBitForBit) {
   vehicle::TractorSpec spec = spec_with_model("extended", vehicle::TyreMapMode::automatic);
   spec.driveline.front_drive_available = true;
   auto run = [&](bool count) {
-    Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec, vehicle::Placement{0, 0, 0.0, 1.0});
+    Rig rig(sim::Terrain::flat({table41_soil()}), spec, vehicle::Placement{0, 0, 0.0, 1.0});
     for (int i = 0; i < 200; ++i) rig.tractor->step(controls_at(i, true));
     const long news = g_news.load(), ode = g_ode_allocs.load();
     std::uint64_t h = 1469598103934665603ull;

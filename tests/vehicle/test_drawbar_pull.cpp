@@ -25,7 +25,7 @@ double slip_for_net_fx(const tyre::TyreModel& m, double fz, double fx) {
 }
 
 void expect_pull_balance(const vehicle::TractorSpec& spec, double pull_N) {
-  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec, vehicle::Placement{0, 0, 0, 1.0});
+  Rig rig(sim::Terrain::flat({table41_soil()}), spec, vehicle::Placement{0, 0, 0, 1.0});
   rig.run(15.0, constant_pull(*rig.tractor, pull_N));
   ASSERT_FALSE(rig.tractor->stopped());
   const vehicle::Tractor& t = *rig.tractor;
@@ -87,7 +87,7 @@ TEST(DrawbarPull, DefaultTyresBalancePullAndRollingResistanceAtTheModelsSlip) {
 TEST(DrawbarPull, ATowedWheelReadsZeroSlipOnConcreteAndItsModelsOnTheLoam) {
   const vehicle::TractorSpec spec = default_tractor().tractor;
   for (bool loam : {false, true}) {
-    const tyre::Soil soil = loam ? tyre::Soil{} : hard_soil(0.8);
+    const tyre::Soil soil = loam ? table41_soil() : hard_soil(0.8);
     Rig rig(sim::Terrain::flat({soil}), spec, vehicle::Placement{0, 0, 0, 1.0});
     rig.run(10.0, constant_pull(*rig.tractor, 1.0e3));
     const vehicle::Tractor& t = *rig.tractor;

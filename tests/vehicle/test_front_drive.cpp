@@ -44,7 +44,7 @@ SteadyPull pull_on_loam(const vehicle::TractorSpec& spec, bool front_drive, doub
   c.pull_N = pull_N;
   c.front_drive = front_drive;
   const SteadyPull m =
-      scenarios::run_steady_pull(spec, default_tractor().front_tyre, default_tractor().rear_tyre, tyre::Soil{}, c);
+      scenarios::run_steady_pull(spec, default_tractor().front_tyre, default_tractor().rear_tyre, table41_soil(), c);
   EXPECT_TRUE(m.completed);
   return m;
 }
@@ -90,8 +90,9 @@ Split predicted_split(const tyre::TyreModel& front, const tyre::TyreModel& rear,
 // transfer and the differentials make and lose none), so power that the lead sends round the
 // loop comes back through the other axle.
 TEST(FrontDrive, TheTransferTiesTheRimsAtTheLeadAndMakesNoPowerOfItsOwn) {
-  vehicle::DrivelineSpec spec;
-  spec.front_drive_available = true;
+  // The shipped MFWD tractor's driveline, at a lead of its own (the check holds for any lead).
+  vehicle::DrivelineSpec spec = shipped_tractor("default-mfwd").tractor.driveline;
+  ASSERT_TRUE(spec.front_drive_available);
   spec.front_lead = 1.05;
   const double r_front = 0.4, r_rear = 0.775;
   vehicle::Driveline d(spec, r_rear / r_front);
@@ -147,8 +148,8 @@ TEST(FrontDrive, TheTransferTiesTheRimsAtTheLeadAndMakesNoPowerOfItsOwn) {
 // no torques, the carrier's momentum sum_i J_i omega_i G_i0 (G_i0 = rho for a front wheel, 1 for a
 // rear one) is the same before and after, and the differentials' half-differences are untouched.
 TEST(FrontDrive, EngagingWithMismatchedSpeedsKeepsTheWheelsMomentum) {
-  vehicle::DrivelineSpec spec;
-  spec.front_drive_available = true;
+  vehicle::DrivelineSpec spec = shipped_tractor("default-mfwd").tractor.driveline;
+  ASSERT_TRUE(spec.front_drive_available);
   spec.front_lead = 1.03;
   const double ratio = 0.775 / 0.4;
   vehicle::Driveline d(spec, ratio);
@@ -228,8 +229,8 @@ TEST(FrontDrive, TheLeadShiftsTractionFromRearToFrontAsTheTyreModelsPredict) {
   // The tyre models themselves, from the registry, on the same tyres and soil.
   const tyre::ModelInfo* extended = tyre::find_model("extended");
   ASSERT_NE(extended, nullptr);
-  const auto front = extended->make(default_tractor().front_tyre, tyre::Soil{});
-  const auto rear = extended->make(default_tractor().rear_tyre, tyre::Soil{});
+  const auto front = extended->make(default_tractor().front_tyre, table41_soil());
+  const auto rear = extended->make(default_tractor().rear_tyre, table41_soil());
   std::array<SteadyPull, 2> measured;
   std::array<Split, 2> predicted;
   const std::array<double, 2> leads{1.00, 1.05};

@@ -31,5 +31,5 @@ constexpr double kCreepLimit = 0.01;  // m in 10 s, the requirement
 TEST(Parking, HoldsFacingUpAFifteenDegreeSlope) { EXPECT_LT(creep_m(0.0, "jurkat-brady", hard_soil(0.8)), kCreepLimit); }
 TEST(Parking, HoldsFacingDownAFifteenDegreeSlope) { EXPECT_LT(creep_m(std::numbers::pi, "jurkat-brady", hard_soil(0.8)), kCreepLimit); }
 TEST(Parking, HoldsAcrossAFifteenDegreeSlope) { EXPECT_LT(creep_m(0.5 * std::numbers::pi, "jurkat-brady", hard_soil(0.8)), kCreepLimit); }
-TEST(Parking, HoldsAcrossTheSlopeOnTheTable41Soil) { EXPECT_LT(creep_m(-0.5 * std::numbers::pi, "extended", tyre::Soil{}), kCreepLimit); }
-TEST(Parking, HoldsFacingDownOnTheTable41Soil) { EXPECT_LT(creep_m(std::numbers::pi, "extended", tyre::Soil{}), kCreepLimit); }
+TEST(Parking, HoldsAcrossTheSlopeOnTheTable41Soil) { EXPECT_LT(creep_m(-0.5 * std::numbers::pi, "extended", table41_soil()), kCreepLimit); }
+TEST(Parking, HoldsFacingDownOnTheTable41Soil) { EXPECT_LT(creep_m(std::numbers::pi, "extended", table41_soil()), kCreepLimit); }

@@ -60,7 +60,7 @@ scenarios::SteadyPull pull(const scenarios::TractorWithTyres& t, bool front_driv
   scenarios::SteadyPullCase c;
   c.pull_N = kPull;
   c.front_drive = front_drive;
-  const scenarios::SteadyPull m = scenarios::run_steady_pull(t.tractor, t.front_tyre, t.rear_tyre, tyre::Soil{}, c);
+  const scenarios::SteadyPull m = scenarios::run_steady_pull(t.tractor, t.front_tyre, t.rear_tyre, table41_soil(), c);
   EXPECT_TRUE(m.completed);
   EXPECT_NEAR(m.pull_N, kPull, 1e-6 * kPull);  // moving well above the hold speed
   return m;
@@ -89,7 +89,7 @@ Balance strip_balance(const scenarios::TractorWithTyres& t, const scenarios::Ste
   for (vehicle::Wheel i : vehicle::all_wheels) {
     const scenarios::SteadyWheel& w = m.wheel[i];
     const tyre::TyreSpec& tyre = is_front(i) ? t.front_tyre : t.rear_tyre;
-    const double rc = bekker_resistance_N(tyre, tyre::Soil{}, w.fz_N);
+    const double rc = bekker_resistance_N(tyre, table41_soil(), w.fz_N);
     b.slip_W += (w.fx_N + rc) * (w.rim_speed_mps - w.contact_speed_mps);
     b.compaction_W += rc * w.contact_speed_mps;
   }
@@ -110,7 +110,7 @@ Balance spoke_balance(const scenarios::TractorWithTyres& t, const scenarios::Ste
   for (vehicle::Wheel i : vehicle::all_wheels) {
     const scenarios::SteadyWheel& w = m.wheel[i];
     const tyre::TyreSpec& tyre = is_front(i) ? t.front_tyre : t.rear_tyre;
-    const auto model = info->make(tyre, tyre::Soil{});
+    const auto model = info->make(tyre, table41_soil());
     const auto* spoke = dynamic_cast<const tyre::SpokeModel*>(model.get());
     EXPECT_NE(spoke, nullptr);
     if (spoke == nullptr) return b;
@@ -143,10 +143,7 @@ scenarios::TractorWithTyres with_extended(scenarios::TractorWithTyres t) {
   return t;
 }
 
-const scenarios::TractorWithTyres& mfwd_tractor() {
-  static const scenarios::TractorWithTyres t = scenarios::load_tractor_with_tyres("default-mfwd");
-  return t;
-}
+const scenarios::TractorWithTyres& mfwd_tractor() { return shipped_tractor("default-mfwd"); }
 
 void expect_balance(const Balance& b, const char* what) {
   // The terms go to the test report (--gtest_output=xml), not to the console.

@@ -11,7 +11,7 @@ using namespace offroad;
 using namespace offroad::test;
 
 TEST(RunEvents, ReversingOnSoilGoesBackwardsWithoutTrouble) {
-  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model("jurkat-brady"));
+  Rig rig(sim::Terrain::flat({table41_soil()}), spec_with_model("jurkat-brady"));
   vehicle::TractorControls c;
   c.drive.gear = -1;
   c.drive.throttle = 0.8;

@@ -11,7 +11,7 @@ using namespace offroad::test;
 
 TEST(Spin, StalledTractorWithTheThrottleOpenSpinsItsRearWheels) {
   vehicle::TractorSpec spec = default_tractor().tractor;  // default model (tabulated) on both axles
-  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec);
+  Rig rig(sim::Terrain::flat({table41_soil()}), spec);
   vehicle::DrawbarSpec d;
   d.kind = vehicle::DrawbarKind::constant;
   d.pull_N = 40.0e3;  // far above the rear tyres' gross traction (about 12 kN)

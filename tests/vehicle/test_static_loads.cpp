@@ -30,7 +30,7 @@ void check_static_split(const std::string& model, const tyre::Soil& soil) {
 
 TEST(StaticLoads, FlatHardGroundGivesTheStaticAxleSplit) { check_static_split("jurkat-brady", hard_soil(0.8)); }
 
-TEST(StaticLoads, FlatSoilGivesTheStaticAxleSplit) { check_static_split("extended", tyre::Soil{}); }
+TEST(StaticLoads, FlatSoilGivesTheStaticAxleSplit) { check_static_split("extended", table41_soil()); }
 
 TEST(StaticLoads, EachFrontTyreCarriesTheTable41Load) {
   // The default tractor was laid out so that each front tyre carries Table 4.1's 5.2 kN.
@@ -43,7 +43,7 @@ TEST(StaticLoads, EachFrontTyreCarriesTheTable41Load) {
 // deflection plus the sinkage, evaluated directly (not through the vehicle's load table); and on
 // concrete at its rated load that is the tyre file's deflection (tests/scenarios ShippedFiles.*).
 TEST(StaticLoads, TheDefaultTyresStandAtTheirModelsDeflection) {
-  for (const tyre::Soil& soil : {hard_soil(0.8), tyre::Soil{}}) {
+  for (const tyre::Soil& soil : {hard_soil(0.8), table41_soil()}) {
     Rig rig(sim::Terrain::flat({soil}), default_tractor().tractor);
     vehicle::TractorControls parked;
     parked.drive.parking_brake = true;

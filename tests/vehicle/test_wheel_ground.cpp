@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tests/support/record.h"
+#include "tests/support/shipped.h"
 #include "tyre/model_registry.h"
 
 using namespace offroad;
@@ -32,8 +33,8 @@ TEST(ContactGeometry, CamberedWheelTouchesWithTheLowerRim) {
 }
 
 TEST(VerticalLoadTable, InvertsTyreDeflectionPlusTheModelsSinkage) {
-  const tyre::Soil soil;  // Table 4.1
-  const auto model = tyre::find_model("extended")->make(tyre::TyreSpec{}, soil);
+  const tyre::Soil& soil = test::table41_soil();
+  const auto model = tyre::find_model("extended")->make(test::table41_tyre(), soil);
   const vehicle::VerticalLoadTable table(*model, soil, 0.204, 0.36, 130e3, 30e3);
   const double w = 5.2e3;
   const double z = tyre::bekker_sinkage(soil, 0.204, w / (0.204 * 0.36));  // what the extended model reports
@@ -44,12 +45,12 @@ TEST(VerticalLoadTable, InvertsTyreDeflectionPlusTheModelsSinkage) {
 }
 
 TEST(TyreMap, FollowsTheDirectModelWithinOnePercentOfTheLoad) {
-  const tyre::Soil soil;
+  const tyre::Soil& soil = test::table41_soil();
   // The models the automatic mode maps (extended, spoke: the vehicle's default) and a smooth one.
   // Jurkat-Brady is not mapped: its kink where sliding starts costs the map 1.3 % of the load, and
   // it is fast enough to call directly.
   for (const char* name : {"extended", "spoke", "empirical"}) {
-    const auto model = tyre::find_model(name)->make(tyre::TyreSpec{}, soil);
+    const auto model = tyre::find_model(name)->make(test::table41_tyre(), soil);
     vehicle::TyreMapGrid grid;
     grid.load_max_N = 20.8e3;
     const vehicle::TyreMap map(*model, grid);
@@ -69,10 +70,10 @@ TEST(TyreMap, FollowsTheDirectModelWithinOnePercentOfTheLoad) {
 }
 
 TEST(TyreMap, ModelsAreOddInSlipAngleAsTheMapAssumes) {
-  const tyre::Soil soil;
+  const tyre::Soil& soil = test::table41_soil();
   for (const tyre::ModelInfo& info : tyre::registered_models()) {
     if (info.name == "spoke" || info.name == "simple") continue;  // too slow for a unit test; planar
-    const auto model = info.make(tyre::TyreSpec{}, soil);
+    const auto model = info.make(test::table41_tyre(), soil);
     const tyre::TyreForces p = model->evaluate({0.1, 0.2, 5.2e3, 1.0});
     const tyre::TyreForces n = model->evaluate({0.1, -0.2, 5.2e3, 1.0});
     if (p.fy_N) {

@@ -19,10 +19,7 @@ namespace offroad::test {
 
 inline constexpr double kDeg = std::numbers::pi / 180.0;
 
-inline const scenarios::TractorWithTyres& default_tractor() {
-  static const scenarios::TractorWithTyres t = scenarios::load_tractor_with_tyres("default-2wd");
-  return t;
-}
+inline const scenarios::TractorWithTyres& default_tractor() { return shipped_tractor("default-2wd"); }
 
 // The default tractor with one tyre model on both axles.
 inline vehicle::TractorSpec spec_with_model(const std::string& model, vehicle::TyreMapMode map = vehicle::TyreMapMode::off) {
