@@ -11,6 +11,8 @@
 #include "tyre/model_registry.h"
 
 using namespace offroad::tyre;
+using offroad::test::table41_soil;
+using offroad::test::table41_tyre;
 
 namespace {
 
@@ -29,7 +31,7 @@ const char* const kStripModels[] = {"empirical", "grecenko", "jurkat-brady", "ex
 TEST(Compaction, StripModelsReportBekkersResistanceInsideTheirNetForce) {
   // 251.3 N at 5.2 kN (the plate sinkage 33 mm).
   for (const char* name : kStripModels) {
-    const auto m = find_model(name)->make(TyreSpec{}, Soil{});
+    const auto m = find_model(name)->make(table41_tyre(), table41_soil());
     for (double w : {3.0e3, 5.2e3, 8.0e3}) {
       const double rc = table41_compaction_resistance(w);
       for (double s : {-0.3, 0.0, 0.1, 0.4}) {
@@ -50,14 +52,14 @@ TEST(Compaction, StripModelsReportBekkersResistanceInsideTheirNetForce) {
 TEST(Compaction, NoCompactionResistanceOnAHardSurface) {
   const Soil& hard = offroad::test::shipped_soil("concrete-dry");
   for (const char* name : kStripModels) {
-    const TyreForces f = find_model(name)->make(TyreSpec{}, hard)->evaluate({0.0, 0.0, 5.2e3, 1.0});
+    const TyreForces f = find_model(name)->make(table41_tyre(), hard)->evaluate({0.0, 0.0, 5.2e3, 1.0});
     EXPECT_EQ(*f.rolling_resistance_N, 0.0) << name;
     EXPECT_EQ(*f.fx_N, 0.0) << name;
   }
 }
 
 TEST(Compaction, SchwanghartIsLateralOnlyAndDefinesNoAxleTorque) {
-  const TyreForces f = find_model("schwanghart")->make(TyreSpec{}, Soil{})->evaluate({0.1, 0.1, 5.2e3, 1.0});
+  const TyreForces f = find_model("schwanghart")->make(table41_tyre(), table41_soil())->evaluate({0.1, 0.1, 5.2e3, 1.0});
   EXPECT_FALSE(f.fx_N.has_value());
   EXPECT_FALSE(f.axle_torque_Nm.has_value());
   EXPECT_NEAR(*f.rolling_resistance_N, table41_compaction_resistance(5.2e3), 1e-6);

@@ -4,29 +4,37 @@
 #include <gtest/gtest.h>
 
 #include "shear_part.h"
+#include "tests/support/shipped.h"
 
 #include <cmath>
 #include <numbers>
 
 using namespace offroad::tyre;
 using offroad::test::shear_fx;
+using offroad::test::table41_soil;
+using offroad::test::table41_tyre;
 
 namespace {
 const double kDeg = std::numbers::pi / 180.0;
 constexpr double kRel = 1e-14;  // the same formulas evaluated twice
 
+// The shipped 7.50 x 18 tyre on the Table 4.1 loam, with the combination, the fit and the cone
+// index under test (the loam's file gives no cone index).
 EmpiricalModel make(EllipseCombination c = EllipseCombination::friction_ellipse, MobilityFit fit = MobilityFit::none,
                     double cone_index = 0.0) {
-  EmpiricalParams p;
+  EmpiricalParams p = EmpiricalModel::params_from(table41_tyre(), table41_soil());
   p.combination = c;
   p.mobility_fit = fit;
   p.cone_index_Pa = cone_index;
-  return EmpiricalModel(p, Soil{});
+  return EmpiricalModel(p, table41_soil());
 }
+
+// The constants the model is given: the tyre file's.
+const EmpiricalConstants& constants() { return table41_tyre().empirical; }
 }  // namespace
 
 TEST(Empirical, ReproducesEq22WithTheFrictionEllipseEq211) {
-  const EmpiricalConstants c;  // LFC'max 0.55, B 5.14 /rad, COTmax 0.6, B_s 12.5
+  const EmpiricalConstants& c = constants();  // LFC'max 0.55, B 5.14 /rad, COTmax 0.6, B_s 12.5
   const double w = 5200.0, s = 0.15, a = 12.0 * kDeg;
   const double cot = c.traction_coefficient_max * (1.0 - std::exp(-c.traction_shape_factor * s));
   const double lfc_max = c.lateral_force_coefficient_max * std::sqrt(1.0 - std::pow(cot / c.traction_coefficient_max, 2));
@@ -39,14 +47,14 @@ TEST(Empirical, ReproducesEq22WithTheFrictionEllipseEq211) {
 }
 
 TEST(Empirical, PureCorneringIsEq21) {
-  const EmpiricalConstants c;
+  const EmpiricalConstants& c = constants();
   const double a = 20.0 * kDeg;
   const double lfc = c.lateral_force_coefficient_max * (1.0 - std::exp(-c.lateral_shape_factor_per_rad * a));
   EXPECT_NEAR(*make().evaluate({0.0, a, 1000.0, 1.0}).fy_N, 1000.0 * lfc, 1000.0 * lfc * kRel);
 }
 
 TEST(Empirical, LockedWheelResultantIsEq212) {
-  const EmpiricalConstants c;
+  const EmpiricalConstants& c = constants();
   const double w = 5200.0;
   for (double a_deg : {0.0, 15.0, 60.0}) {
     const double a = a_deg * kDeg;
@@ -61,7 +69,7 @@ TEST(Empirical, LockedWheelResultantIsEq212) {
 }
 
 TEST(Empirical, KricksLinearLawEq210) {
-  const EmpiricalConstants c;
+  const EmpiricalConstants& c = constants();
   const double w = 5200.0, a = 3.0 * kDeg;
   const double c_alpha = c.lateral_shape_factor_per_rad * c.lateral_force_coefficient_max * w;
   const EmpiricalModel m = make(EllipseCombination::krick_linear);
@@ -88,7 +96,7 @@ TEST(Empirical, MobilityNumberEq23AndFits) {
   const double expected = 500e3 * 0.19 * 0.84 / 5200.0 * std::sqrt(0.04 / 0.19) / (1.0 + 0.19 / (2.0 * 0.84));
   EXPECT_NEAR(emob, expected, expected * kRel);
 
-  const EmpiricalConstants given;
+  const EmpiricalConstants& given = constants();
   const EmpiricalConstants gee = apply_mobility_fit(MobilityFit::gee_clough, 3.0, given);
   EXPECT_NEAR(gee.lateral_force_coefficient_max, 0.89 - 0.14 * 3.0, kRel);  // eq. 2.5
   EXPECT_NEAR(gee.lateral_shape_factor_per_rad * gee.lateral_force_coefficient_max, 2.18 + 0.38 * 3.0, 1e-12);  // eq. 2.6

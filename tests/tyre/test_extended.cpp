@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "shear_part.h"
+#include "tests/support/shipped.h"
 
 #include <cmath>
 #include <numbers>
@@ -11,12 +12,16 @@
 
 using namespace offroad::tyre;
 using offroad::test::shear_fx;
+using offroad::test::table41_soil;
+using offroad::test::table41_tyre;
 
 namespace {
 const double kDeg = std::numbers::pi / 180.0;
 
-ExtendedModel make(double cx = 2950e3, double cy = 1115e3, const Soil& soil = Soil{}, int strips = 100) {
-  ExtendedParams p;
+// The shipped 7.50 x 18 tyre (C'x 2950, C'y 1115 kN/m^3), on the Table 4.1 loam unless a test is
+// about the soil, with the tread stiffnesses and strip count under test.
+ExtendedModel make(double cx = 2950e3, double cy = 1115e3, const Soil& soil = table41_soil(), int strips = 100) {
+  ExtendedParams p = ExtendedModel::params_from(table41_tyre(), soil);
   p.longitudinal_stiffness_N_per_m3 = cx;
   p.lateral_stiffness_N_per_m3 = cy;
   p.strip_count = strips;
@@ -27,7 +32,7 @@ ExtendedModel make(double cx = 2950e3, double cy = 1115e3, const Soil& soil = So
 TEST(Extended, StiffTyreEqualsGrecenkosClosedForm) {
   // Section 4.4 / 6.3: as C'x, C'y -> infinity the model becomes Grecenko's (eq. 2.29-2.34).
   const ExtendedModel stiff = make(1e13, 1e13);
-  const GrecenkoModel grecenko(GrecenkoParams{}, Soil{});
+  const GrecenkoModel grecenko(GrecenkoModel::params_from(table41_tyre(), table41_soil()), table41_soil());
   for (double s : {-0.6, -0.2, 0.0, 0.05, 0.2, 0.5, 0.9}) {
     for (double a : {0.0, 3.0, 10.0, 25.0, 45.0}) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
@@ -44,7 +49,7 @@ TEST(Extended, StiffTyreEqualsGrecenkosClosedForm) {
 
 TEST(Extended, EachStripSatisfiesEq44To411) {
   const ExtendedModel m = make();
-  const Soil soil;
+  const Soil& soil = table41_soil();
   const double tau_max = shear_strength(soil, 5200.0 / (0.204 * 0.36));
   StripState st;
   const double dx = 0.012, dy = 0.03;
@@ -76,7 +81,7 @@ TEST(Extended, LargerDeformationModulusGivesLessForce) {
   // Fig. 4.7 / 4.8: forces fall as K grows.
   double last_fx = 1e30, last_fy = 1e30;
   for (double k : {0.01, 0.029, 0.05, 0.1}) {
-    Soil soil;
+    Soil soil = table41_soil();  // the loam with K swept through its printed 0.029 m
     soil.shear_deformation_modulus_m = k;
     const double fx = shear_fx(make(2950e3, 1115e3, soil).evaluate({0.1, 0.0, 5200.0, 1.0}));
     const double fy = *make(2950e3, 1115e3, soil).evaluate({0.0, 10.0 * kDeg, 5200.0, 1.0}).fy_N;
@@ -91,7 +96,9 @@ TEST(Extended, InitialSlopesAreHalfOfCbl2) {
   // Linear limit: the stress grows as C' x g along the patch (no soil shear yet), so
   // Fx = C'x b l^2 s / 2. The seed's eq. 4.12 writes C_s = C'x b l^2; the factor 1/2 of the
   // triangular stress is our reading (docs/models.md).
-  Soil stiff_soil;
+  // The loam made a soil that shears by nothing and never fails (K -> 0, c -> infinity): the linear
+  // limit needs both.
+  Soil stiff_soil = table41_soil();
   stiff_soil.shear_deformation_modulus_m = 1e-9;
   stiff_soil.cohesion_Pa = 1e12;
   const ExtendedModel m = make(2950e3, 1115e3, stiff_soil);
@@ -102,8 +109,8 @@ TEST(Extended, InitialSlopesAreHalfOfCbl2) {
 
 TEST(Extended, HundredStripsAreConverged) {
   const OperatingPoint op{0.1, 10.0 * kDeg, 5200.0, 1.0};
-  const TyreForces coarse = make(2950e3, 1115e3, Soil{}, 100).evaluate(op);
-  const TyreForces fine = make(2950e3, 1115e3, Soil{}, 4000).evaluate(op);
+  const TyreForces coarse = make(2950e3, 1115e3, table41_soil(), 100).evaluate(op);
+  const TyreForces fine = make(2950e3, 1115e3, table41_soil(), 4000).evaluate(op);
   EXPECT_NEAR(shear_fx(coarse), shear_fx(fine), 1e-4 * shear_fx(fine));  // midpoint rule: error ~ (1/100)^2 / 24
   EXPECT_NEAR(*coarse.fy_N, *fine.fy_N, 1e-4 * *fine.fy_N);
 }

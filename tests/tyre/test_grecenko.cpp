@@ -3,21 +3,25 @@
 #include <gtest/gtest.h>
 
 #include "shear_part.h"
+#include "tests/support/shipped.h"
 
 #include <cmath>
 #include <numbers>
 
 using namespace offroad::tyre;
 using offroad::test::shear_fx;
+using offroad::test::table41_soil;
+using offroad::test::table41_tyre;
 
 namespace {
 constexpr double kRel = 1e-12;  // closed form against closed form: rounding only
 const double kDeg = std::numbers::pi / 180.0;
 
+// The shipped 7.50 x 18 tyre on the Table 4.1 loam, with the shear law under test.
 GrecenkoModel make(ShearLaw law = ShearLaw::exponential) {
-  GrecenkoParams p;
+  GrecenkoParams p = GrecenkoModel::params_from(table41_tyre(), table41_soil());
   p.shear_law = law;
-  return GrecenkoModel(p, Soil{});
+  return GrecenkoModel(p, table41_soil());
 }
 
 // Table 4.1: tau_m = c + (W/bl) tan(phi), U_m = b l tau_m (eq. 2.30).

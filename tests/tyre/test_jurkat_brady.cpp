@@ -12,6 +12,8 @@
 
 using namespace offroad::tyre;
 using offroad::test::shear_fx;
+using offroad::test::table41_soil;
+using offroad::test::table41_tyre;
 
 namespace {
 const double kDeg = std::numbers::pi / 180.0;
@@ -47,9 +49,14 @@ std::pair<double, double> dugoff(double mu, const OperatingPoint& op, double cx 
 // The shipped dry concrete: a hard surface of mu = 0.8, K = 1 mm.
 const Soil& concrete() { return offroad::test::shipped_soil("concrete-dry"); }
 
-// A soil so strong that only rubber friction (mu sigma, eq. 2.47 via eq. 2.17) limits the stress.
+// The shipped 7.50 x 18 tyre's parameters (b, l, C'x, C'y of kB, kL, kCx, kCy above).
+JurkatBradyParams shipped_params() { return JurkatBradyModel::params_from(table41_tyre(), table41_soil()); }
+
+// A soil so strong that only rubber friction (mu sigma, eq. 2.47 via eq. 2.17) limits the stress:
+// the loam with its shear strength made unlimited and its rubber friction made pure Coulomb mu,
+// the limit in which the model must become the road model.
 Soil very_strong_soil(double mu) {
-  Soil s;
+  Soil s = table41_soil();
   s.cohesion_Pa = 1e12;
   s.shear_deformation_modulus_m = 1e-6;
   s.adhesion_Pa = 0.0;
@@ -59,7 +66,7 @@ Soil very_strong_soil(double mu) {
 }  // namespace
 
 TEST(JurkatBrady, OnAHardRoadItIsTheRoadModelOfEq250To253) {
-  const JurkatBradyModel m(JurkatBradyParams{}, concrete());
+  const JurkatBradyModel m(shipped_params(), concrete());
   for (double s : {-0.8, -0.3, -0.05, 0.0, 0.02, 0.1, 0.4, 0.95}) {
     for (double a : {0.0, 1.0, 4.0, 12.0, 30.0}) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
@@ -74,7 +81,7 @@ TEST(JurkatBrady, OnAHardRoadItIsTheRoadModelOfEq250To253) {
 TEST(JurkatBrady, WithEqualStiffnessesOnAHardRoadItIsDugoffsClosedForm) {
   // With C'x = C'y the elastic stress and the kinematic displacement point the same way, and the
   // model is Dugoff, Fancher and Segel's closed form exactly.
-  JurkatBradyParams p;
+  JurkatBradyParams p = shipped_params();
   p.lateral_stiffness_N_per_m3 = p.longitudinal_stiffness_N_per_m3;
   const JurkatBradyModel m(p, concrete());
   for (double s : {-0.8, -0.3, 0.0, 0.02, 0.1, 0.4, 0.95}) {
@@ -90,7 +97,7 @@ TEST(JurkatBrady, WithEqualStiffnessesOnAHardRoadItIsDugoffsClosedForm) {
 
 TEST(JurkatBrady, PureSlipOnAHardRoadIsDugoffsClosedForm) {
   // Along either axis the directions coincide whatever the stiffnesses.
-  const JurkatBradyModel m(JurkatBradyParams{}, concrete());
+  const JurkatBradyModel m(shipped_params(), concrete());
   for (double x : {0.01, 0.05, 0.2, 0.7}) {
     const OperatingPoint drive{x, 0.0, 5200.0, 1.0}, turn{0.0, std::atan(x), 5200.0, 1.0};
     EXPECT_NEAR(shear_fx(m.evaluate(drive)), dugoff(0.8, drive).first, 1e-9 * 5200.0);
@@ -99,7 +106,7 @@ TEST(JurkatBrady, PureSlipOnAHardRoadIsDugoffsClosedForm) {
 }
 
 TEST(JurkatBrady, OnAVeryStrongSoilItIsTheRoadModel) {
-  const JurkatBradyModel m(JurkatBradyParams{}, very_strong_soil(0.7));
+  const JurkatBradyModel m(shipped_params(), very_strong_soil(0.7));
   for (double s : {-0.5, 0.05, 0.3}) {
     for (double a : {2.0, 8.0, 20.0}) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
@@ -114,10 +121,12 @@ TEST(JurkatBrady, OnAVeryStrongSoilItIsTheRoadModel) {
 
 TEST(JurkatBrady, SoilShearIsAnExtraFailureModeThatOnlyLowersTheForce) {
   // Same rubber friction, with and without the soil's shear limit (eq. 2.49).
-  Soil soft;  // Table 4.1
+  // The Table 4.1 loam with the road's rubber friction (no adhesion, tan(delta_f) = 0.8) in place of
+  // the loader's adhesion = c and delta_f = phi, so that the road model is the same bound.
+  Soil soft = table41_soil();
   soft.adhesion_Pa = 0.0;
   soft.rubber_friction_angle_rad = std::atan(0.8);
-  const JurkatBradyModel on_soil(JurkatBradyParams{}, soft);
+  const JurkatBradyModel on_soil(shipped_params(), soft);
   for (double s : {-0.4, 0.05, 0.2, 0.6}) {
     for (double a : {0.0, 5.0, 15.0, 40.0}) {
       const OperatingPoint op{s, a * kDeg, 5200.0, 1.0};
@@ -129,7 +138,7 @@ TEST(JurkatBrady, SoilShearIsAnExtraFailureModeThatOnlyLowersTheForce) {
 }
 
 TEST(JurkatBrady, LockedWheelSlidesAtTheLimit) {
-  const JurkatBradyModel m(JurkatBradyParams{}, concrete());
+  const JurkatBradyModel m(shipped_params(), concrete());
   const TyreForces f = m.evaluate({-1.0, 10.0 * kDeg, 5200.0, 1.0});
   EXPECT_NEAR(std::hypot(shear_fx(f), *f.fy_N), 0.8 * 5200.0, 1e-9);
   EXPECT_NEAR(std::atan2(*f.fy_N, -shear_fx(f)), 10.0 * kDeg, 1e-12);

@@ -14,12 +14,14 @@
 
 using namespace offroad::tyre;
 using offroad::test::shear_fx;
+using offroad::test::table41_soil;
+using offroad::test::table41_tyre;
 
 namespace {
 const double kDeg = std::numbers::pi / 180.0;
 
-std::unique_ptr<TyreModel> make(const std::string& name, const Soil& soil = Soil{}) {
-  return find_model(name)->make(TyreSpec{}, soil);
+std::unique_ptr<TyreModel> make(const std::string& name, const Soil& soil = table41_soil()) {
+  return find_model(name)->make(table41_tyre(), soil);
 }
 
 // Models whose forces come from combined slip through the contact patch.
@@ -57,7 +59,7 @@ TEST(ModelTrends, LateralForceIsOddInSlipAngle) {
 TEST(ModelTrends, LongitudinalForceFallsAsSlipAngleGrows) {
   // Section 7.3 / Fig. 7.6 (and Krick's measurements, 2.1.1).
   for (const std::string& name : kCombinedModels) {
-    for (const Soil& soil : {Soil{}, dry_sand()}) {
+    for (const Soil& soil : {table41_soil(), dry_sand()}) {
       const auto m = make(name, soil);
       double last = 1e30;
       for (double a = 0.0; a <= 45.0; a += 5.0) {
@@ -114,7 +116,7 @@ TEST(ModelTrends, LateralForceGrowsWithSlipAngleWithoutPeakOnSoftSoil) {
 TEST(ModelTrends, FiniteOverTheWholeOperatingRange) {
   const Soil& concrete = offroad::test::shipped_soil("concrete-dry");
   for (const std::string& name : kAllModels) {
-    for (const Soil& soil : {Soil{}, dry_sand(), concrete}) {
+    for (const Soil& soil : {table41_soil(), dry_sand(), concrete}) {
       const auto m = make(name, soil);
       for (double s = -1.0; s <= 1.0; s += 0.05) {
         for (double a = 0.0; a <= 45.0; a += 5.0) {

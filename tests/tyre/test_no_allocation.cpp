@@ -106,8 +106,8 @@ TEST(NoAllocation, CounterSeesAnAllocationOnlyWhileCounting) {
 // Every registered model, on soft soil and on a hard surface, with and without a warm start:
 // no allocation in 200 evaluations after 5 warm-up evaluations.
 TEST(NoAllocation, EveryRegisteredModelEvaluatesWithoutAllocating) {
-  const TyreSpec spec;
-  for (const Soil& soil : {Soil{}, offroad::test::shipped_soil("concrete-dry")}) {
+  const TyreSpec& spec = offroad::test::table41_tyre();
+  for (const Soil& soil : {offroad::test::table41_soil(), offroad::test::shipped_soil("concrete-dry")}) {
     for (const ModelInfo& info : registered_models()) {
       const auto model = info.make(spec, soil);
       const long cold = allocations_in([&](int i) { return model->evaluate(step_point(i)).fx_N.value_or(0.0); }, 5, 200);
@@ -123,7 +123,8 @@ TEST(NoAllocation, EveryRegisteredModelEvaluatesWithoutAllocating) {
 // The spoke model tabulated (the map is built outside the count), including loads beyond the map,
 // where the forces are scaled with the load.
 TEST(NoAllocation, TabulatedSpokeModelEvaluatesWithoutAllocating) {
-  const SpokeModel direct(SpokeModel::params_from(TyreSpec{}, Soil{}), Soil{});
+  const Soil& soil = offroad::test::table41_soil();
+  const SpokeModel direct(SpokeModel::params_from(offroad::test::table41_tyre(), soil), soil);
   TyreMapGrid grid;
   grid.load_max_N = 8.0e3;
   const TyreMap m(direct, grid);

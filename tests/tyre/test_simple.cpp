@@ -11,8 +11,11 @@
 namespace offroad::tyre {
 namespace {
 
-SimpleModel model(const Soil& soil = Soil{}, double radial_stiffness = 0.0) {
-  SimpleParams p = SimpleModel::params_from(TyreSpec{}, soil);
+using test::table41_soil;
+
+// The shipped 7.50 x 18 tyre, on the Table 4.1 loam unless a test is about the soil.
+SimpleModel model(const Soil& soil = table41_soil(), double radial_stiffness = 0.0) {
+  SimpleParams p = SimpleModel::params_from(test::table41_tyre(), soil);
   if (radial_stiffness > 0.0) p.radial_stiffness_N_per_m = radial_stiffness;
   return SimpleModel(p, soil);
 }
@@ -90,7 +93,7 @@ TEST(SimpleRolling, StifferTyreLessDeflectionMoreSinkageShorterContact) {
   double last_dr = 1e300, last_z = 0.0, last_l = 1e300;
   for (double kr : {2.0e3, 4.15e3, 8.0e3, 16.0e3}) {
     std::vector<SpokeSample> p;
-    const TyreForces f = model(Soil{}, kr).evaluate_profile(rolling(), p);
+    const TyreForces f = model(table41_soil(), kr).evaluate_profile(rolling(), p);
     ASSERT_EQ(f.status, SolveStatus::ok);
     const double dr = max_of(p, &SpokeSample::radial_deflection_m);
     EXPECT_LT(dr, last_dr) << "K_r " << kr;
@@ -107,7 +110,7 @@ TEST(SimpleRolling, StifferTyreLessDeflectionMoreSinkageShorterContact) {
 TEST(SimpleRolling, StrongerSoilLessSinkageShorterContactHigherPressure) {
   double last_z = 1e300, last_l = 1e300, last_p = 0.0;
   for (double k : {0.5, 1.0, 2.0, 4.0}) {
-    Soil soil;
+    Soil soil = table41_soil();  // the loam with its two Bekker moduli scaled, the seed's sweep
     soil.cohesive_modulus *= k;
     soil.frictional_modulus *= k;
     std::vector<SpokeSample> p;

@@ -18,7 +18,13 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-SpokeModel model(const Soil& soil = Soil{}) { return SpokeModel(SpokeModel::params_from(TyreSpec{}, soil), soil); }
+using test::table41_soil;
+using test::table41_tyre;
+
+// The shipped 7.50 x 18 tyre, on the Table 4.1 loam unless a test is about the soil.
+SpokeModel model(const Soil& soil = table41_soil()) {
+  return SpokeModel(SpokeModel::params_from(table41_tyre(), soil), soil);
+}
 
 OperatingPoint point(double slip, double alpha_deg, double load_N = 5.2e3) {
   OperatingPoint op;
@@ -218,7 +224,9 @@ TEST(SpokeRolling, LateralForceZeroAtZeroAngleAndOddInAlpha) {
 // raising the strength as well (c huge) gives tips that never slide (hard model with mu large).
 TEST(SpokeHardLimit, StiffSoilApproachesHardSurfaceModelWithin2Percent) {
   const double mu = 0.8;
-  Soil stiff;
+  // The limits are synthetic soils: the Table 4.1 loam with only the properties the remark is
+  // about changed (no shipped soil is a rigid Coulomb surface on the soil side of the model).
+  Soil stiff = table41_soil();
   stiff.cohesive_modulus *= 1e6;
   stiff.frictional_modulus *= 1e6;
   stiff.cohesion_Pa = 0.0;
@@ -234,7 +242,7 @@ TEST(SpokeHardLimit, StiffSoilApproachesHardSurfaceModelWithin2Percent) {
   // At 1 deg spacing: with tips that never slide, a spoke entering the patch brings its stuck
   // tip force at once, and at the shipped 1.5 deg that step in F_z (about 1 % of the load when
   // braking at s = -0.3) is more than the load tolerance; the limit itself is the claim here.
-  TyreSpec spec;
+  TyreSpec spec = table41_tyre();
   spec.spoke.spacing_rad = 1.0 * kDeg;
   for (const auto& c : cases) {
     const SpokeModel soft(SpokeModel::params_from(spec, c.soil), c.soil);
@@ -262,7 +270,7 @@ TEST(SpokeGrid, FiniteForcesLoadMetStatusOkOnFiveSurfaces) {
     Soil soil;
     double max_load_N;
   };
-  const Case cases[] = {{Soil{}, 15e3},
+  const Case cases[] = {{table41_soil(), 15e3},
                         {test::shipped_soil("dry-sand-lll"), 15e3},
                         {test::shipped_soil("heavy-clay-25-wes"), 15e3},
                         {test::shipped_soil("snow-us"), 2e3},
@@ -312,8 +320,8 @@ TEST(SpokeWarmStart, SameAnswerAsCold) {
 // Tabulated (tyre/tyre_map.h, as the vehicle uses it): within 1 % of the peak force of the direct
 // model anywhere in the range a wheel sees.
 TEST(SpokeTable, TabulatedWithinOnePercentOfPeakForce) {
-  const SpokeParams p = SpokeModel::params_from(TyreSpec{}, Soil{});
-  const SpokeModel direct(p, Soil{});
+  const SpokeParams p = SpokeModel::params_from(table41_tyre(), table41_soil());
+  const SpokeModel direct(p, table41_soil());
   TyreMapGrid grid;
   grid.load_max_N = 16.0e3;  // 3 x the Table 4.1 load
   const TyreMap table(direct, grid);
@@ -395,8 +403,8 @@ TEST(SpokeContactOffset, RecoveredFromEverySampleAndAheadOnSoftSoil) {
 // 1.5 deg gives the forces of a 0.25 deg spacing within 0.5 % of the peak force, on soil and on a
 // hard surface, driving, braking and cornering.
 TEST(SpokeSpacing, ForcesConvergeAsTheSpacingShrinks) {
-  for (const Soil& soil : {Soil{}, test::shipped_soil("concrete-dry")}) {
-    TyreSpec fine_spec;
+  for (const Soil& soil : {table41_soil(), test::shipped_soil("concrete-dry")}) {
+    TyreSpec fine_spec = table41_tyre();
     fine_spec.spoke.spacing_rad = 0.25 * kDeg;
     const SpokeModel shipped = model(soil), fine(SpokeModel::params_from(fine_spec, soil), soil);
     const double peak = std::abs(*fine.evaluate(point(0.0, 60.0)).fy_N);
@@ -409,10 +417,10 @@ TEST(SpokeSpacing, ForcesConvergeAsTheSpacingShrinks) {
 }
 
 TEST(SpokeParams, InvalidParameterThrowsNamingField) {
-  SpokeParams p;
+  SpokeParams p = SpokeModel::params_from(table41_tyre(), table41_soil());
   p.stiffness.radial_force_max_N_per_rad = -1.0;
   try {
-    SpokeModel m(p, Soil{});
+    SpokeModel m(p, table41_soil());
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("K1"), std::string::npos);
@@ -423,7 +431,7 @@ TEST(SpokeAxleTorque, IsTheMomentOfTheTipForcesAboutTheHub) {
   // r x f over the profile's spokes: the tip lies (R - DR) cos(theta) below the hub and x_m +
   // offset ahead of it; only the tangential K4 eta_x has a moment (the radial forces pass through
   // the hub). Checked on soft soil and on a hard surface, driving and braking.
-  for (const Soil& soil : {Soil{}, test::shipped_soil("concrete-dry")}) {
+  for (const Soil& soil : {table41_soil(), test::shipped_soil("concrete-dry")}) {
     const SpokeModel m = model(soil);
     for (double s : {-0.2, 0.0, 0.15}) {
       std::vector<SpokeSample> p;
