@@ -12,7 +12,7 @@ gtest_discover_tests(test_tyre DISCOVERY_TIMEOUT 60)
 
 file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/test_*.cpp)
 add_executable(test_sim ${SIM_TESTS})
-target_link_libraries(test_sim PRIVATE offroad_sim GTest::gtest_main)
+target_link_libraries(test_sim PRIVATE offroad_sim offroad_scenarios GTest::gtest_main)
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
 file(GLOB VEHICLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/test_*.cpp)
@@ -31,7 +31,7 @@ gtest_discover_tests(test_scenarios DISCOVERY_TIMEOUT 60)
 
 file(GLOB RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/test_*.cpp)
 add_executable(test_render ${RENDER_TESTS})
-target_link_libraries(test_render PRIVATE offroad_render GTest::gtest_main)
+target_link_libraries(test_render PRIVATE offroad_render offroad_scenarios GTest::gtest_main)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 
 if(OFFROAD_BUILD_BENCHMARKS)

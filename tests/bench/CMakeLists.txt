@@ -1,7 +1,8 @@
 find_package(benchmark REQUIRED)
 file(GLOB TYRE_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_tyre*.cpp)
 add_executable(bench_tyre ${TYRE_BENCHES})
-target_link_libraries(bench_tyre PRIVATE offroad_tyre benchmark::benchmark_main)
+# The Table 4.1 tyre and soil come from the shipped files (tests/support/shipped.h).
+target_link_libraries(bench_tyre PRIVATE offroad_tyre offroad_scenarios benchmark::benchmark_main)
 
 # The vehicle run benchmark (real-time factor per tyre model); reads the shipped tractor file.
 add_executable(bench_vehicle bench_vehicle.cpp)

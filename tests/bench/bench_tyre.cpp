@@ -5,16 +5,19 @@
 
 #include <numbers>
 
+#include "tests/support/shipped.h"
 #include "tyre/model_registry.h"
 
 namespace {
 
 using namespace offroad::tyre;
+using offroad::test::table41_soil;
+using offroad::test::table41_tyre;
 
 const OperatingPoint kTable41Point{0.10, 10.0 * std::numbers::pi / 180.0, 5.2e3, 1.0};
 
 void evaluate_model(benchmark::State& state, const char* name) {
-  const auto model = find_model(name)->make(TyreSpec{}, Soil{});
+  const auto model = find_model(name)->make(table41_tyre(), table41_soil());
   for (auto _ : state) {
     OperatingPoint op = kTable41Point;
     benchmark::DoNotOptimize(op);

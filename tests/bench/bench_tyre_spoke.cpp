@@ -2,12 +2,15 @@
 // cold (no warm start), warm-started from the previous step's solution, and tabulated.
 #include <benchmark/benchmark.h>
 
+#include "tests/support/shipped.h"
 #include "tyre/spoke.h"
 #include "tyre/tyre_map.h"
 
 namespace {
 
 using namespace offroad::tyre;
+using offroad::test::table41_soil;
+using offroad::test::table41_tyre;
 
 OperatingPoint table_4_1_point() {
   OperatingPoint op;
@@ -18,7 +21,7 @@ OperatingPoint table_4_1_point() {
 }
 
 void BM_SpokeCold(benchmark::State& state) {
-  const SpokeModel m(SpokeModel::params_from(TyreSpec{}, Soil{}), Soil{});
+  const SpokeModel m(SpokeModel::params_from(table41_tyre(), table41_soil()), table41_soil());
   const OperatingPoint op = table_4_1_point();
   for (auto _ : state) benchmark::DoNotOptimize(m.evaluate(op));
 }
@@ -27,7 +30,7 @@ BENCHMARK(BM_SpokeCold);
 // A vehicle step: the operating point moves a little (slip by 1e-3, slip angle by 0.01 deg, load
 // by 5 N) and the previous solution seeds the next.
 void BM_SpokeWarm(benchmark::State& state) {
-  const SpokeModel m(SpokeModel::params_from(TyreSpec{}, Soil{}), Soil{});
+  const SpokeModel m(SpokeModel::params_from(table41_tyre(), table41_soil()), table41_soil());
   OperatingPoint op = table_4_1_point();
   WarmStart warm;
   m.evaluate(op, &warm);
@@ -43,7 +46,7 @@ void BM_SpokeWarm(benchmark::State& state) {
 BENCHMARK(BM_SpokeWarm);
 
 void BM_SpokeTabulated(benchmark::State& state) {
-  const SpokeModel direct(SpokeModel::params_from(TyreSpec{}, Soil{}), Soil{});
+  const SpokeModel direct(SpokeModel::params_from(table41_tyre(), table41_soil()), table41_soil());
   TyreMapGrid grid;
   grid.load_max_N = 20.8e3;  // as the vehicle maps the front tyre: 4 x its static load
   const TyreMap m(direct, grid);

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <memory>
 
-#include "scenarios/spec/tractor_file.h"
+#include "tests/support/shipped.h"
 #include "sim/terrain.h"
 #include "sim/world.h"
 #include "tyre/model_registry.h"
@@ -34,11 +34,11 @@ void run(benchmark::State& state, const char* model, vehicle::TyreMapMode map) {
     state.SkipWithError("model not registered");
     return;
   }
-  static const scenarios::TractorWithTyres base = scenarios::load_tractor_with_tyres("default-2wd");
+  const scenarios::TractorWithTyres& base = offroad::test::shipped_tractor("default-2wd");
   vehicle::TractorSpec spec = base.tractor;
   spec.front.tyre_model = spec.rear.tyre_model = model;
   spec.front.tyre_map = spec.rear.tyre_map = map;
-  const sim::Terrain terrain = sim::Terrain::flat({tyre::Soil{}});
+  const sim::Terrain terrain = sim::Terrain::flat({offroad::test::table41_soil()});
   using clock = std::chrono::steady_clock;
   double ode_seconds = 0.0, total_seconds = 0.0;
   for (auto _ : state) {

@@ -6,17 +6,14 @@
 #include <set>
 
 #include "render/image_io.h"
+#include "tests/support/shipped.h"
 
 using namespace offroad;
 
 namespace {
 
 sim::Terrain field() {
-  tyre::Soil loam;
-  tyre::Soil concrete;
-  concrete.is_hard = true;
-  concrete.friction_coefficient = 0.8;
-  sim::Terrain t = sim::Terrain::flat({loam, concrete});
+  sim::Terrain t = sim::Terrain::flat({test::table41_soil(), test::shipped_soil("concrete-dry")});
   t.zones().add_rectangle("road", -20, -6, 120, -2, 1);
   return t;
 }

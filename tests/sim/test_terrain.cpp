@@ -9,6 +9,8 @@
 #include <limits>
 #include <numbers>
 
+#include "tests/support/shipped.h"
+
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -20,7 +22,8 @@ using offroad::sim::Terrain;
 
 namespace {
 constexpr double kTight = 1e-12;
-const std::vector<offroad::tyre::Soil> kSoils{offroad::tyre::Soil{}};
+// The shapes do not depend on the soil; any shipped one will do.
+const std::vector<offroad::tyre::Soil> kSoils{offroad::test::table41_soil()};
 }  // namespace
 
 TEST(Terrain, PlaneRisesTowardsItsAzimuthWithTheRightNormal) {
@@ -94,9 +97,7 @@ TEST(Terrain, PngHeightfieldMapsGreyLevelsToHeights) {
 }
 
 TEST(Terrain, SoilZonesNameTheSoilUnderAPoint) {
-  offroad::tyre::Soil hard;
-  hard.name = "hard";
-  Terrain t = Terrain::flat({offroad::tyre::Soil{}, hard});
+  Terrain t = Terrain::flat({offroad::test::table41_soil(), offroad::test::shipped_soil("concrete-dry")});
   t.zones().add_rectangle("road", 0.0, -2.0, 100.0, 2.0, 1);
   EXPECT_EQ(t.query(50.0, 0.0).soil, 1);
   EXPECT_EQ(t.query(50.0, 3.0).soil, 0);

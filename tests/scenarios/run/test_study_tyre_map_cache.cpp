@@ -10,10 +10,13 @@
 
 #include "scenarios/run/runner.h"
 #include "scenarios/spec/scenario_file.h"
+#include "tests/support/shipped.h"
 #include "tyre/model_registry.h"
 #include "vehicle/wheel_ground.h"
 
 using namespace offroad;
+using test::table41_soil;
+using test::table41_tyre;
 
 namespace {
 
@@ -38,8 +41,8 @@ bool same_bits(const std::optional<double>& a, const std::optional<double>& b) {
 
 TEST(TyreMapCache, SameInputsShareOneMapBuiltOnce) {
   vehicle::clear_tyre_map_cache();
-  const auto a = vehicle::shared_tyre_map(model("empirical"), tyre::TyreSpec{}, tyre::Soil{}, small_grid());
-  const auto b = vehicle::shared_tyre_map(model("empirical"), tyre::TyreSpec{}, tyre::Soil{}, small_grid());
+  const auto a = vehicle::shared_tyre_map(model("empirical"), table41_tyre(), table41_soil(), small_grid());
+  const auto b = vehicle::shared_tyre_map(model("empirical"), table41_tyre(), table41_soil(), small_grid());
   EXPECT_EQ(a.get(), b.get());
   const vehicle::TyreMapCacheStats s = vehicle::tyre_map_cache_stats();
   EXPECT_EQ(s.builds, 1);
@@ -49,8 +52,9 @@ TEST(TyreMapCache, SameInputsShareOneMapBuiltOnce) {
 
 TEST(TyreMapCache, AnyDifferentInputGivesAnotherMap) {
   vehicle::clear_tyre_map_cache();
-  const tyre::TyreSpec tyre;
-  const tyre::Soil soil;
+  // Each variant below changes one input of the shipped pair: a map is keyed on every input.
+  const tyre::TyreSpec& tyre = table41_tyre();
+  const tyre::Soil& soil = table41_soil();
   const auto base = vehicle::shared_tyre_map(model("empirical"), tyre, soil, small_grid());
   std::vector<std::shared_ptr<const vehicle::TyreMap>> others;
   {
@@ -93,8 +97,8 @@ TEST(TyreMapCache, AnyDifferentInputGivesAnotherMap) {
 
 TEST(TyreMapCache, ACachedMapIsTheFreshBuildToTheBit) {
   vehicle::clear_tyre_map_cache();
-  const tyre::Soil soil;
-  const tyre::TyreSpec tyre;
+  const tyre::Soil& soil = table41_soil();
+  const tyre::TyreSpec& tyre = table41_tyre();
   vehicle::TyreMapGrid grid;  // the tractor's grid for the front axle
   grid.load_max_N = 20.8e3;
   vehicle::shared_tyre_map(model("extended"), tyre, soil, grid);  // built ...
@@ -115,10 +119,12 @@ TEST(TyreMapCache, ACachedMapIsTheFreshBuildToTheBit) {
 TEST(TyreMapCache, ThreadsAskingAtOnceGetOneMapBuiltOnce) {
   vehicle::clear_tyre_map_cache();
   vehicle::TyreMapGrid grid;  // the full grid of extended: a build of about 0.1 s, so that the threads overlap
+  const tyre::TyreSpec& tyre = table41_tyre();  // loaded before the threads start
+  const tyre::Soil& soil = table41_soil();
   std::vector<std::shared_ptr<const vehicle::TyreMap>> got(4);
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < got.size(); ++i)
-    threads.emplace_back([&, i] { got[i] = vehicle::shared_tyre_map(model("extended"), tyre::TyreSpec{}, tyre::Soil{}, grid); });
+    threads.emplace_back([&, i] { got[i] = vehicle::shared_tyre_map(model("extended"), tyre, soil, grid); });
   for (std::thread& t : threads) t.join();
   for (const auto& m : got) EXPECT_EQ(m.get(), got[0].get());
   EXPECT_EQ(vehicle::tyre_map_cache_stats().builds, 1);
@@ -128,15 +134,17 @@ TEST(TyreMapCache, ThreadsAskingAtOnceGetOneMapBuiltOnce) {
 TEST(TyreMapCache, KeepsTheMostRecentlyUsedAndEvictedMapsStayUsable) {
   vehicle::clear_tyre_map_cache();
   std::vector<std::shared_ptr<const vehicle::TyreMap>> held;
-  tyre::Soil soil;
+  // One more distinct soil than the store holds: the shipped loam with only its cohesion changed,
+  // each a different key.
+  tyre::Soil soil = table41_soil();
   for (std::size_t i = 0; i <= vehicle::kTyreMapCacheCapacity; ++i) {
     soil.cohesion_Pa = 1000.0 + static_cast<double>(i);
-    held.push_back(vehicle::shared_tyre_map(model("empirical"), tyre::TyreSpec{}, soil, small_grid()));
+    held.push_back(vehicle::shared_tyre_map(model("empirical"), table41_tyre(), soil, small_grid()));
   }
   EXPECT_EQ(vehicle::tyre_map_cache_stats().entries, vehicle::kTyreMapCacheCapacity);
   // The first was evicted: asking again builds it anew; the old one still evaluates.
   soil.cohesion_Pa = 1000.0;
-  const auto again = vehicle::shared_tyre_map(model("empirical"), tyre::TyreSpec{}, soil, small_grid());
+  const auto again = vehicle::shared_tyre_map(model("empirical"), table41_tyre(), soil, small_grid());
   EXPECT_NE(again.get(), held[0].get());
   EXPECT_EQ(vehicle::tyre_map_cache_stats().builds, static_cast<long>(vehicle::kTyreMapCacheCapacity) + 2);
   const tyre::OperatingPoint op{0.1, 0.1, 5e3, 1.0};
