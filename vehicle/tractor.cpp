@@ -1,6 +1,7 @@
 #include "vehicle/tractor.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
