@@ -16,9 +16,9 @@ void MetricsObserver::after_step(const StepState& st, RunSummary&, StopRequest&)
   last_position_ = t.position();
   // Load transfer ratio (left - right) / (left + right) of the wheels' vertical loads.
   double fz_left = 0.0, fz_right = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    const double fz = t.wheel(i).in_contact() ? t.wheel(i).forces().force_tyre_frame.z() : 0.0;
-    (i % 2 == 0 ? fz_left : fz_right) += fz;
+  for (vehicle::Wheel w : vehicle::all_wheels) {
+    const double fz = t.wheel(w).in_contact() ? t.wheel(w).forces().force_tyre_frame.z() : 0.0;
+    (vehicle::is_left(w) ? fz_left : fz_right) += fz;
     min_wheel_load_ = std::min(min_wheel_load_, fz);
   }
   const double ltr = (fz_left + fz_right) > 0.0 ? (fz_left - fz_right) / (fz_left + fz_right) : 0.0;

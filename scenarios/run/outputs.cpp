@@ -11,8 +11,6 @@ namespace offroad::scenarios {
 
 namespace {
 
-constexpr const char* kWheelNames[4] = {"fl", "fr", "rl", "rr"};
-
 // Time-series cells, as "%.9g": the first of a row, and the others with their comma.
 void put_first(std::string& row, double v) {
   char buf[32];
@@ -31,10 +29,10 @@ std::string timeseries_header() {
   std::string h =
       "time_s,x_m,y_m,z_m,heading_rad,forward_speed_mps,lateral_speed_mps,yaw_rate_radps,lateral_acceleration_mps2,"
       "roll_rad,pitch_rad,steer_rad,engine_speed_radps,throttle,gear,drawbar_N,path_deviation_m";
-  for (const char* w : kWheelNames) {
+  for (vehicle::Wheel w : vehicle::all_wheels) {
     for (const char* q : {"slip", "slip_angle_rad", "Fx_N", "Fy_N", "Fz_N", "Mz_Nm", "sinkage_m"}) {
       h += ",";
-      h += w;
+      h += vehicle::name(w);
       h += "_";
       h += q;
     }
@@ -59,9 +57,9 @@ void TimeSeriesWriter::on_row(const StepState& st) {
                    t.driveline().state().engine_speed_radps, c.drive.throttle, static_cast<double>(c.drive.gear),
                    t.drawbar_force_N(), st.path_deviation_m})
     put(row_, q);
-  for (int i = 0; i < 4; ++i) {
-    const vehicle::WheelForces& f = t.wheel(i).forces();
-    const bool contact = t.wheel(i).in_contact();
+  for (vehicle::Wheel w : vehicle::all_wheels) {
+    const vehicle::WheelForces& f = t.wheel(w).forces();
+    const bool contact = t.wheel(w).in_contact();
     for (double q : {f.slip, f.slip_angle_rad, contact ? f.force_tyre_frame.x() : 0.0, contact ? f.force_tyre_frame.y() : 0.0,
                      contact ? f.force_tyre_frame.z() : 0.0, contact ? f.mz_Nm : 0.0, f.sinkage_m})
       put(row_, q);
@@ -112,7 +110,7 @@ std::string summary_yaml(const RunSummary& s) {
   for (const SummaryEvent& e : s.events) {
     std::snprintf(buf, sizeof buf, "%.6g", e.time_s);
     y << "  - {kind: " << e.kind << ", time_s: " << buf;
-    if (e.wheel >= 0) y << ", wheel: " << kWheelNames[e.wheel];
+    if (e.wheel) y << ", wheel: " << vehicle::name(*e.wheel);
     std::snprintf(buf, sizeof buf, "%.9g", e.value);
     y << ", value: " << (std::isfinite(e.value) ? buf : ".nan") << ", what: \"" << e.what << "\"}\n";
   }

@@ -6,6 +6,8 @@
 
 namespace offroad::scenarios {
 
+using vehicle::Wheel;
+
 namespace {
 
 // The lowest forward gear whose speed at the engine's rated speed is at least 1.25 times `speed`.
@@ -29,7 +31,7 @@ void measure(StepState& st, const vehicle::Tractor& tractor, std::optional<PathF
   st.yaw_rate_radps = tractor.yaw_rate_radps();
   st.forward_mps = st.velocity.dot(st.rotation.col(0));
   st.lateral_mps = st.velocity.dot(st.rotation.col(1));
-  st.rear_slip = 0.5 * (tractor.wheel(2).forces().slip + tractor.wheel(3).forces().slip);
+  st.rear_slip = 0.5 * (tractor.wheel(Wheel::rear_left).forces().slip + tractor.wheel(Wheel::rear_right).forces().slip);
   st.has_course = course_line.has_value();
   st.path_deviation_m = 0.0;
   if (course_line) {
@@ -41,7 +43,8 @@ void measure(StepState& st, const vehicle::Tractor& tractor, std::optional<PathF
 }  // namespace
 
 Eigen::Vector2d rear_axle_xy(const vehicle::Tractor& tractor) {
-  const Eigen::Vector3d c = 0.5 * (tractor.wheel(2).geometry().centre_world + tractor.wheel(3).geometry().centre_world);
+  const Eigen::Vector3d c = 0.5 * (tractor.wheel(Wheel::rear_left).geometry().centre_world +
+                                   tractor.wheel(Wheel::rear_right).geometry().centre_world);
   return {c.x(), c.y()};
 }
 
@@ -164,7 +167,8 @@ RunSummary run_loop(Simulation& simulation, const std::vector<RunObserver*>& obs
   for (RunObserver* o : observers) o->finish(st, summary);
 
   for (const sim::RunEvent& e : tractor.events().events())
-    summary.events.push_back({std::string(sim::to_string(e.kind)), e.time_s, e.wheel, e.value, std::string(e.what)});
+    summary.events.push_back({std::string(sim::to_string(e.kind)), e.time_s, vehicle::event_wheel(e.wheel), e.value,
+                              std::string(e.what)});
   std::stable_sort(summary.events.begin(), summary.events.end(),
                    [](const SummaryEvent& a, const SummaryEvent& b) { return a.time_s < b.time_s; });
   for (RunObserver* o : observers) o->close(summary);

@@ -1,16 +1,19 @@
 // What a run reports: why and when it ended, its events and its metrics (summary.yaml).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "vehicle/wheel.h"
 
 namespace offroad::scenarios {
 
 struct SummaryEvent {
   std::string kind;   // stall, rollover, cone hit, off course, wheel lift-off, ...
   double time_s = 0.0;
-  int wheel = -1;
+  std::optional<vehicle::Wheel> wheel;  // the wheel it concerns, if one
   double value = 0.0;
   std::string what;
 };

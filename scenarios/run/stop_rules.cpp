@@ -8,6 +8,8 @@
 
 namespace offroad::scenarios {
 
+using vehicle::Wheel;
+
 ConeObserver::ConeObserver(const Simulation& simulation)
     : sim_(simulation), hit_(simulation.scenario().course.cones.size(), false) {}
 
@@ -16,13 +18,13 @@ void ConeObserver::after_step(const StepState& st, RunSummary& summary, StopRequ
   const CompiledScenario& c = sim_.compiled();
   for (std::size_t k = 0; k < cones.size(); ++k) {
     if (hit_[k]) continue;
-    for (int i = 0; i < 4; ++i) {
-      const Eigen::Vector3d p = sim_.tractor().wheel(i).geometry().point_world;
-      const double half_width = 0.5 * (i < 2 ? c.front_tyre.section_width_m : c.rear_tyre.section_width_m);
+    for (Wheel w : vehicle::all_wheels) {
+      const Eigen::Vector3d p = sim_.tractor().wheel(w).geometry().point_world;
+      const double half_width = 0.5 * (is_front(w) ? c.front_tyre.section_width_m : c.rear_tyre.section_width_m);
       if ((Eigen::Vector2d(p.x(), p.y()) - cones[k].position).norm() < half_width + kConeBaseRadiusM) {
         hit_[k] = true;
         ++hits_;
-        summary.events.push_back({"cone hit", st.time_s, i, static_cast<double>(k), "cone index"});
+        summary.events.push_back({"cone hit", st.time_s, w, static_cast<double>(k), "cone index"});
         break;
       }
     }
@@ -35,10 +37,10 @@ StopRules::StopRules(const Simulation& simulation, const ConeObserver& cones)
 void StopRules::after_step(const StepState& st, RunSummary& summary, StopRequest& stop) {
   const vehicle::Tractor& t = tractor_;
   const double now = st.time_s;
-  const bool left_unloaded = !t.wheel(0).in_contact() && !t.wheel(2).in_contact();
-  const bool right_unloaded = !t.wheel(1).in_contact() && !t.wheel(3).in_contact();
+  const bool left_unloaded = !t.wheel(Wheel::front_left).in_contact() && !t.wheel(Wheel::rear_left).in_contact();
+  const bool right_unloaded = !t.wheel(Wheel::front_right).in_contact() && !t.wheel(Wheel::rear_right).in_contact();
   if (!stop.stop && (std::abs(st.roll_rad) > rules_.rollover_roll_rad || left_unloaded || right_unloaded)) {
-    summary.events.push_back({"rollover", now, -1, st.roll_rad, "roll angle, rad"});
+    summary.events.push_back({"rollover", now, std::nullopt, st.roll_rad, "roll angle, rad"});
     summary.stop_reason = "rollover";
     stop.stop = true;
   }
@@ -47,11 +49,11 @@ void StopRules::after_step(const StepState& st, RunSummary& summary, StopRequest
       if (stall_since_ < 0.0) stall_since_ = now;
       if (now - stall_since_ >= rules_.stall_hold_s) {
         stalled_ = true;
-        summary.events.push_back({"stall", stall_since_, -1, t.steer_angle_rad(), "steer angle, rad"});
+        summary.events.push_back({"stall", stall_since_, std::nullopt, t.steer_angle_rad(), "steer angle, rad"});
         // In the order of kStallMetrics.
         const double values[kStallMetrics.size()] = {stall_since_, t.steer_angle_rad(),
-                                                     t.wheel(0).forces().slip_angle_rad,
-                                                     t.wheel(1).forces().slip_angle_rad, st.rear_slip};
+                                                     t.wheel(Wheel::front_left).forces().slip_angle_rad,
+                                                     t.wheel(Wheel::front_right).forces().slip_angle_rad, st.rear_slip};
         for (std::size_t i = 0; i < kStallMetrics.size(); ++i)
           summary.metrics.emplace_back(std::string(kStallMetrics[i]), values[i]);
         if (rules_.stop_on_stall) {
@@ -64,7 +66,7 @@ void StopRules::after_step(const StepState& st, RunSummary& summary, StopRequest
     }
   }
   if (!stop.stop && st.has_course && rules_.off_course && std::abs(st.path_deviation_m) > rules_.off_course_m) {
-    summary.events.push_back({"off course", now, -1, st.path_deviation_m, "path deviation, m"});
+    summary.events.push_back({"off course", now, std::nullopt, st.path_deviation_m, "path deviation, m"});
     summary.stop_reason = "off course";
     stop.stop = true;
   }

@@ -9,10 +9,11 @@
 
 namespace offroad::scenarios {
 
+using vehicle::Wheel;
+
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr const char* kWheelNames[4] = {"fl", "fr", "rl", "rr"};
 
 // Terrain detail around the start and the course, and far enough ahead for the distance the
 // tractor can cover in the run; the renderer's apron does the rest.
@@ -71,7 +72,7 @@ void VideoObserver::before_step(const StepState& st, const RunSummary& summary) 
 }
 
 void VideoObserver::after_step(const StepState& st, RunSummary&, StopRequest&) {
-  for (int i = 0; i < 4; ++i) spin_angle_[static_cast<std::size_t>(i)] += sim_.tractor().wheel_speed_radps(i) * st.dt_s;
+  for (Wheel w : vehicle::all_wheels) spin_angle_[w] += sim_.tractor().wheel_speed_radps(w) * st.dt_s;
 }
 
 void VideoObserver::finish(const StepState&, RunSummary& summary) { summary.frames = frames_; }
@@ -86,14 +87,14 @@ std::array<std::string, 3> VideoObserver::hud_text(const StepState& st) const {
   std::snprintf(l0, sizeof l0, "%s   t = %5.2f s   v = %5.1f km/h   steer = %5.1f deg   gear %d   engine %4.0f rpm",
                 sim_.scenario().name.c_str(), st.time_s, t.forward_speed_mps() * 3.6, t.steer_angle_rad() / kDeg,
                 st.controls->drive.gear, t.driveline().state().engine_speed_radps * 60.0 / (2 * std::numbers::pi));
-  auto wheel_text = [&](int i) {
+  auto wheel_text = [&](Wheel w) {
     char b[64];
-    std::snprintf(b, sizeof b, "%s s=%+5.2f a=%+5.1f deg", kWheelNames[i], t.wheel(i).forces().slip,
-                  t.wheel(i).forces().slip_angle_rad / kDeg);
+    std::snprintf(b, sizeof b, "%s s=%+5.2f a=%+5.1f deg", vehicle::name(w), t.wheel(w).forces().slip,
+                  t.wheel(w).forces().slip_angle_rad / kDeg);
     return std::string(b);
   };
-  std::snprintf(l1, sizeof l1, "%s   %s", wheel_text(0).c_str(), wheel_text(1).c_str());
-  std::snprintf(l2, sizeof l2, "%s   %s", wheel_text(2).c_str(), wheel_text(3).c_str());
+  std::snprintf(l1, sizeof l1, "%s   %s", wheel_text(Wheel::front_left).c_str(), wheel_text(Wheel::front_right).c_str());
+  std::snprintf(l2, sizeof l2, "%s   %s", wheel_text(Wheel::rear_left).c_str(), wheel_text(Wheel::rear_right).c_str());
   return {l0, l1, l2};
 }
 
@@ -103,23 +104,23 @@ void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
   render::TractorView& tv = view_.tractor;
   const Eigen::Matrix3d rot = tractor.rotation();
   tv.chassis_world.linear() = rot;
-  tv.chassis_world.translation() =
-      0.5 * (tractor.wheel(2).geometry().centre_world + tractor.wheel(3).geometry().centre_world);
+  tv.chassis_world.translation() = 0.5 * (tractor.wheel(Wheel::rear_left).geometry().centre_world +
+                                          tractor.wheel(Wheel::rear_right).geometry().centre_world);
   tv.wheelbase_m = c.tractor.wheelbase_m;
   tv.front_axle_roll_rad = tractor.front_axle_angle_rad();
   tv.front_pivot_height_m = c.tractor.front_axle.pivot_height_m - c.rear_tyre.unloaded_radius_m;
   const vehicle::WheelSteer steer = tractor.wheel_steer();
-  for (int i = 0; i < 4; ++i) {
+  for (Wheel i : vehicle::all_wheels) {
     const vehicle::WheelGround& w = tractor.wheel(i);
     render::WheelView& wv = tv.wheels[i];
-    const double angle = i == 0 ? steer.left_rad : i == 1 ? steer.right_rad : 0.0;
+    const double angle = vehicle::wheel_angle_rad(steer, i);
     const Eigen::Matrix3d turned = rot * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     wv.centre_world = w.geometry().centre_world;
     wv.forward_world = turned.col(0);
     wv.axle_left_world = turned.col(1);
-    wv.radius_m = i < 2 ? c.front_tyre.unloaded_radius_m : c.rear_tyre.unloaded_radius_m;
-    wv.width_m = i < 2 ? c.front_tyre.section_width_m : c.rear_tyre.section_width_m;
-    wv.spin_angle_rad = spin_angle_[static_cast<std::size_t>(i)];
+    wv.radius_m = is_front(i) ? c.front_tyre.unloaded_radius_m : c.rear_tyre.unloaded_radius_m;
+    wv.width_m = is_front(i) ? c.front_tyre.section_width_m : c.rear_tyre.section_width_m;
+    wv.spin_angle_rad = spin_angle_[i];
     wv.in_contact = w.in_contact();
     wv.contact_world = w.geometry().point_world;
     wv.force_world = sim::tyre_to_world(w.geometry().frame, w.forces().force_tyre_frame);

@@ -46,7 +46,7 @@ class VideoObserver : public RunObserver {
   std::optional<render::CameraRig> rig_;
   render::Frame frame_;
   render::SceneView view_;
-  std::array<double, 4> spin_angle_{};
+  vehicle::PerWheel<double> spin_angle_{};
   double frame_dt_ = 1.0 / 30.0;
   double next_frame_t_ = 0.0;
   int frames_ = 0;

@@ -71,7 +71,7 @@ vehicle::TractorControls controls_at(int step, bool front_drive = false) {
 
 // FNV-1a over the bytes of the state after every step.
 std::uint64_t run_hash(const std::string& model, int steps) {
-  Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model(model, vehicle::TyreMapMode::automatic),
+  Rig rig(sim::Terrain::flat({table41_soil()}), spec_with_model(model, vehicle::TyreMapMode::automatic),
           vehicle::Placement{0, 0, 0.3, 1.0});
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&](double x) {
@@ -87,7 +87,7 @@ std::uint64_t run_hash(const std::string& model, int steps) {
       mix(p[k]);
       mix(v[k]);
     }
-    for (int w = 0; w < 4; ++w) {
+    for (vehicle::Wheel w : vehicle::all_wheels) {
       mix(rig.tractor->wheel_speed_radps(w));
       const Eigen::Vector3d f = rig.tractor->wheel(w).forces().force_tyre_frame;
       for (int k = 0; k < 3; ++k) mix(f[k]);
@@ -108,7 +108,7 @@ TEST(Determinism, SameInputsGiveBitIdenticalTimeSeries) {
 
 TEST(Allocation, StepLoopAllocatesNothingOnceWarm) {
   for (const char* model : {"empirical", "jurkat-brady", "extended"}) {
-    Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model(model, vehicle::TyreMapMode::automatic),
+    Rig rig(sim::Terrain::flat({table41_soil()}), spec_with_model(model, vehicle::TyreMapMode::automatic),
             vehicle::Placement{0, 0, 0.0, 1.0});
     for (int i = 0; i < 200; ++i) rig.tractor->step(controls_at(i));  // warm: ODE reserves its step memory
     const long news = g_news.load(), ode = g_ode_allocs.load();
@@ -125,7 +125,7 @@ TEST(Allocation, StepLoopAllocatesNothingOnceWarm) {
 TEST(Allocation, TheAtRestBlendAllocatesNothingOnceWarm) {
   for (vehicle::TyreMapMode map : {vehicle::TyreMapMode::automatic, vehicle::TyreMapMode::off}) {
     for (double nudge : {0.0, 0.03}) {
-      Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec_with_model("spoke", map), vehicle::Placement{0, 0, 0.0, nudge});
+      Rig rig(sim::Terrain::flat({table41_soil()}), spec_with_model("spoke", map), vehicle::Placement{0, 0, 0.0, nudge});
       vehicle::TractorControls neutral;
       neutral.drive.parking_brake = nudge == 0.0;
       for (int i = 0; i < 200; ++i) rig.tractor->step(neutral);
@@ -143,13 +143,13 @@ TEST(Allocation, FrontDriveEngagedMidRunAllocatesNothingAndRepeatsBitForBit) {
   vehicle::TractorSpec spec = spec_with_model("extended", vehicle::TyreMapMode::automatic);
   spec.driveline.front_drive_available = true;
   auto run = [&](bool count) {
-    Rig rig(sim::Terrain::flat({tyre::Soil{}}), spec, vehicle::Placement{0, 0, 0.0, 1.0});
+    Rig rig(sim::Terrain::flat({table41_soil()}), spec, vehicle::Placement{0, 0, 0.0, 1.0});
     for (int i = 0; i < 200; ++i) rig.tractor->step(controls_at(i, true));
     const long news = g_news.load(), ode = g_ode_allocs.load();
     std::uint64_t h = 1469598103934665603ull;
     for (int i = 200; i < 5200; ++i) {
       rig.tractor->step(controls_at(i, true));
-      for (int w = 0; w < 4; ++w) {
+      for (vehicle::Wheel w : vehicle::all_wheels) {
         const double x = rig.tractor->wheel_speed_radps(w);
         unsigned char b[sizeof(double)];
         std::memcpy(b, &x, sizeof x);
