@@ -1,5 +1,6 @@
 # tyre/ is the leaf layer: soil mechanics and the seed's tyre models. Eigen only.
 add_library(offroad_tyre STATIC
+  field.cpp
   soil.cpp
   compaction.cpp
   slip_kinematics.cpp

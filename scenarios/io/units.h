@@ -7,38 +7,13 @@
 #include <string>
 #include <string_view>
 
+#include "tyre/field.h"
+
 namespace offroad::scenarios {
 
-// Exponents of the base dimensions. Angle is kept as a dimension of its own (SI calls it
-// dimensionless) so that "29 m" for an angle is caught. Exponents may be fractional (m^2.9).
-struct Dimension {
-  double mass = 0.0;
-  double length = 0.0;
-  double time = 0.0;
-  double angle = 0.0;
-  bool operator==(const Dimension&) const = default;
-};
-
-namespace dim {
-inline constexpr Dimension none{};
-inline constexpr Dimension length{0, 1, 0, 0};
-inline constexpr Dimension angle{0, 0, 0, 1};
-inline constexpr Dimension time{0, 0, 1, 0};
-inline constexpr Dimension mass{1, 0, 0, 0};
-inline constexpr Dimension force{1, 1, -2, 0};
-inline constexpr Dimension pressure{1, -1, -2, 0};
-inline constexpr Dimension speed{0, 1, -1, 0};
-inline constexpr Dimension per_length{0, -1, 0, 0};
-inline constexpr Dimension per_angle{0, 0, 0, -1};
-inline constexpr Dimension per_force{-1, -1, 2, 0};
-inline constexpr Dimension force_per_length{1, 0, -2, 0};
-inline constexpr Dimension force_per_angle{1, 1, -2, -1};           // N/rad: spoke K1 per radian of arc
-inline constexpr Dimension force_per_length_per_angle{1, 0, -2, -1};  // N/m/rad: spoke K4, K5
-inline constexpr Dimension stress_per_length{1, -2, -2, 0};  // N/m^3: C'x, C'y
-inline constexpr Dimension weight_density{1, -2, -2, 0};     // N/m^3: unit weight
-// Bekker moduli: K_c in N/m^(n+1), K_phi in N/m^(n+2).
-inline Dimension force_per_length_pow(double p) { return {1, 1 - p, -2, 0}; }
-}  // namespace dim
+// Dimensions and their constants are tyre/field.h's (the field lists below scenarios/ need them).
+using Dimension = tyre::Dimension;
+namespace dim = tyre::dim;
 
 struct Quantity {
   double value = 0.0;      // in SI

@@ -238,17 +238,6 @@ void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
   }
 }
 
-bool Rule::holds(double v) const {
-  switch (kind) {
-    case Kind::any: return true;
-    case Kind::positive: return v > 0.0;
-    case Kind::non_negative: return v >= 0.0;
-    case Kind::range:
-      return (lo_inclusive ? v >= lo : v > lo) && (hi_inclusive ? v <= hi : v < hi);
-  }
-  return false;
-}
-
 std::string Rule::text(const Dimension& d) const {
   switch (kind) {
     case Kind::any: return "";

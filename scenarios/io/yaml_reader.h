@@ -55,19 +55,11 @@ std::pair<std::string, Override> split_override(std::string_view text);
 // the option instead of a file position.
 void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides);
 
-// A value's acceptable range.
-struct Rule {
-  enum class Kind { any, positive, non_negative, range } kind = Kind::any;
-  double lo = 0.0, hi = 0.0;
-  bool lo_inclusive = true, hi_inclusive = true;
-
-  static Rule any() { return {}; }
-  static Rule positive() { return {Kind::positive}; }
-  static Rule non_negative() { return {Kind::non_negative}; }
-  static Rule between(double lo, double hi, bool lo_inclusive = true, bool hi_inclusive = true) {
-    return {Kind::range, lo, hi, lo_inclusive, hi_inclusive};
-  }
-  bool holds(double v) const;
+// A value's acceptable range: tyre::Range (the field lists' rules), worded for people here.
+struct Rule : tyre::Range {
+  constexpr Rule() = default;
+  // Implicit, so that a field list's Range is taken wherever a rule is.
+  constexpr Rule(const tyre::Range& range) : tyre::Range(range) {}
   std::string text(const Dimension& d) const;  // "must be > 0 Pa", "must be in [0 deg, 90 deg)"
 };
 
