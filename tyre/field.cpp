@@ -8,7 +8,7 @@ namespace offroad::tyre {
 namespace {
 std::string number_text(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
+  std::snprintf(buf, sizeof buf, "%.9g", v);  // enough to tell a value from a bound it is just outside
   return buf;
 }
 }  // namespace

@@ -282,11 +282,17 @@ bool reads(const SpecFields<Spec>& all, const Field<Spec>& f, const Spec& spec) 
 // Throws std::invalid_argument "WHO: KEY = VALUE: RULE" (SI numbers).
 [[noreturn]] void throw_invalid(std::string_view who, std::string_view key, double value, std::string_view rule);
 
+// "spoke.radial_force_max (K1)": a field as a constructor's message names it, with the seed's symbol.
+template <class Spec>
+std::string label_of(const Field<Spec>& f) {
+  return f.symbol.empty() ? f.dotted() : f.dotted() + " (" + std::string(f.symbol) + ")";
+}
+
 // Throws std::invalid_argument naming `who` and the key when `value` is outside the field's own
 // range (a field whose bound is another field's value is checked by check_fields).
 template <class Spec>
 void require(const Field<Spec>& f, double value, std::string_view who) {
-  if (!f.range.holds(value)) throw_invalid(who, f.dotted(), value, range_text_si(f.range));
+  if (!f.range.holds(value)) throw_invalid(who, label_of(f), value, range_text_si(f.range));
 }
 
 // Every field the spec's variant reads, and every constraint, on a spec made in code: what the
@@ -298,17 +304,17 @@ void check_fields(const SpecFields<Spec>& all, const Spec& spec, std::string_vie
     const Range r = range_of(all, f, spec);
     if (f.at.type == FieldType::quantity || f.at.type == FieldType::integer) {
       const double v = f.at.number(spec);
-      if (!r.holds(v)) throw_invalid(who, f.dotted(), v, range_text_si(r));
+      if (!r.holds(v)) throw_invalid(who, label_of(f), v, range_text_si(r));
     } else if (f.at.type == FieldType::list) {
       for (double v : f.at.list(spec))
-        if (!r.holds(v)) throw_invalid(who, f.dotted(), v, "every value " + range_text_si(r));
+        if (!r.holds(v)) throw_invalid(who, label_of(f), v, "every value " + range_text_si(r));
     }
   }
   for (const Constraint<Spec>& c : all.constraints)
     if (!c.holds(spec)) {
       const Field<Spec>* f = find_field(all.fields, c.key);
       const double shown = f->at.number != nullptr ? f->at.number(spec) : std::numeric_limits<double>::quiet_NaN();
-      throw_invalid(who, c.key, shown, c.rule);
+      throw_invalid(who, label_of(*f), shown, c.rule);
     }
 }
 

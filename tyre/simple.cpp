@@ -4,16 +4,13 @@
 #include <string>
 
 #include "tyre/spoke.h"
+#include "tyre/soil_fields.h"
 #include "tyre/spoke_hard.h"
+#include "tyre/tyre_spec_fields.h"
 
 namespace offroad::tyre {
 
 namespace {
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok)
-    throw std::invalid_argument(std::string("simple model: ") + field + " = " + std::to_string(value) +
-                                ": must be " + rule);
-}
 constexpr double kOneDegree = M_PI / 180.0;
 }  // namespace
 
@@ -30,16 +27,18 @@ SimpleParams SimpleModel::params_from(const TyreSpec& spec, const Soil&) {
 }
 
 SimpleModel::SimpleModel(Params params, Soil soil) : params_(params), soil_(std::move(soil)) {
-  require(params_.radius_m > 0.0, "radius_m", params_.radius_m, "> 0");
-  require(params_.contact_width_m > 0.0, "contact_width_m", params_.contact_width_m, "> 0");
-  require(params_.spacing_rad >= SpokeStiffness::min_spacing_rad &&
-              params_.spacing_rad <= SpokeStiffness::max_spacing_rad,
-          "spacing_rad", params_.spacing_rad, "in [0.18 deg, 10 deg]");
-  require(params_.radial_stiffness_N_per_m > 0.0, "radial_stiffness_N_per_m", params_.radial_stiffness_N_per_m, "> 0");
-  require(params_.circumferential_stiffness_N_per_m > 0.0, "circumferential_stiffness_N_per_m",
-          params_.circumferential_stiffness_N_per_m, "> 0");
-  if (soil_.is_hard)
-    require(soil_.friction_coefficient > 0.0, "soil friction_coefficient", soil_.friction_coefficient, "> 0 (hard)");
+  // The tyre and soil files' rules (tyre/tyre_spec_fields.h, tyre/soil_fields.h), one copy.
+  constexpr std::string_view who = "simple model";
+  require(tyre_spec_field("unloaded_radius"), params_.radius_m, who);
+  require(tyre_spec_field("contact_width"), params_.contact_width_m, who);
+  require(tyre_spec_field("spoke.spacing"), params_.spacing_rad, who);
+  if (soil_.is_hard) require(soil_field("friction_coefficient"), soil_.friction_coefficient, who);
+  // The two spring rates are derived in params_from, not read from a file: their rule is here.
+  if (!(params_.radial_stiffness_N_per_m > 0.0))
+    throw_invalid(who, "radial_stiffness_N_per_m", params_.radial_stiffness_N_per_m, range_text_si(Range::positive()));
+  if (!(params_.circumferential_stiffness_N_per_m > 0.0))
+    throw_invalid(who, "circumferential_stiffness_N_per_m", params_.circumferential_stiffness_N_per_m,
+                  range_text_si(Range::positive()));
   tyre_.radius_m = params_.radius_m;
   tyre_.width_m = params_.contact_width_m;
   tyre_.spacing_rad = params_.spacing_rad;

@@ -20,7 +20,7 @@ namespace offroad::tyre {
 struct SimpleParams {
   double radius_m = 0.42;          // R, undeformed tyre radius (eq. 3.11); > 0
   double contact_width_m = 0.204;  // b, Table 4.1 (eq. 3.2); > 0
-  double spacing_rad = 0.017453292519943295;  // d theta, 1 deg (eq. 3.19); in SpokeStiffness's [min, max]_spacing_rad
+  double spacing_rad = 0.017453292519943295;  // d theta, 1 deg (eq. 3.19); the tyre file's spoke.spacing rule
   // K_r, eq. 3.6, per spoke at this spacing. 4.15 kN/m is the value at which the seed's predicted
   // hard-surface load-deflection curve met Plackett's data (3.4 remark 4); read per 1 deg spoke it
   // gives 38 mm deflection and a 0.35 m contact at 5.2 kN on hard ground, close to Table 4.1's

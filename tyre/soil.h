@@ -10,7 +10,8 @@ namespace offroad::tyre {
 
 // A deformable soil or a hard surface. For a hard surface (is_hard) only friction_coefficient and
 // shear_deformation_modulus_m matter: the soil-shear models then use the Coulomb strength
-// tau_max = mu * sigma (see docs/models.md, "Hard surfaces").
+// tau_max = mu * sigma (see docs/models.md, "Hard surfaces"). A soil file's keys, defaults and rules
+// are those of tyre/soil_fields.h.
 struct Soil {
   std::string name = "sandy-loam-table-4.1";
   bool is_hard = false;

@@ -84,7 +84,7 @@ constexpr std::string_view variant(const Soil& s) { return s.is_hard ? "hard" : 
 
 inline constexpr SpecFields<Soil> kSoilFields{soil_fields::kList, soil_fields::kConstraints, &soil_fields::variant};
 
-// The field of a dotted key of a soil file; a key not listed does not compile where it is a constant.
-constexpr const Field<Soil>& soil_field(std::string_view key) { return field_of(kSoilFields.fields, key); }
+// The field of a dotted key of a soil file; a key that is not listed does not compile.
+consteval const Field<Soil>& soil_field(std::string_view key) { return field_of(kSoilFields.fields, key); }
 
 }  // namespace offroad::tyre

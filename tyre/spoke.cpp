@@ -7,7 +7,9 @@
 #include <string>
 
 #include "tyre/slip_kinematics.h"
+#include "tyre/soil_fields.h"
 #include "tyre/spoke_hard.h"
+#include "tyre/tyre_spec_fields.h"
 
 namespace offroad::tyre {
 
@@ -674,17 +676,6 @@ TyreForces soft_soil_spoke_forces(const SpokeTyre& t, const Soil& soil, const Op
 
 }  // namespace detail
 
-namespace {
-
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok)
-    throw std::invalid_argument(std::string("spoke model: ") + field + " = " + std::to_string(value) + ": must be " +
-                                rule);
-}
-
-
-}  // namespace
-
 SpokeParams SpokeModel::params_from(const TyreSpec& spec, const Soil&) {
   SpokeParams p;
   p.radius_m = spec.unloaded_radius_m;
@@ -695,18 +686,13 @@ SpokeParams SpokeModel::params_from(const TyreSpec& spec, const Soil&) {
 
 SpokeModel::SpokeModel(Params params, Soil soil) : params_(params), soil_(std::move(soil)) {
   const SpokeStiffness& k = params_.stiffness;
-  require(params_.radius_m > 0.0, "radius_m", params_.radius_m, "> 0");
-  require(params_.contact_width_m > 0.0, "contact_width_m", params_.contact_width_m, "> 0");
-  require(k.radial_force_max_N_per_rad > 0.0, "K1 radial_force_max_N_per_rad", k.radial_force_max_N_per_rad, "> 0");
-  require(k.radial_shape_per_m > 0.0, "K2 radial_shape_per_m", k.radial_shape_per_m, "> 0");
-  require(k.circumferential_N_per_m_per_rad > 0.0, "K4 circumferential_N_per_m_per_rad", k.circumferential_N_per_m_per_rad, "> 0");
-  require(k.lateral_N_per_m_per_rad > 0.0, "K5 lateral_N_per_m_per_rad", k.lateral_N_per_m_per_rad, "> 0");
-  require(k.lateral_softening >= 0.0, "K6 lateral_softening", k.lateral_softening, ">= 0");
-  require(k.lateral_softening_exponent > 0.0, "K7 lateral_softening_exponent", k.lateral_softening_exponent, "> 0");
-  require(k.spacing_rad >= SpokeStiffness::min_spacing_rad && k.spacing_rad <= SpokeStiffness::max_spacing_rad,
-          "spacing_rad", k.spacing_rad, "in [0.18 deg, 10 deg]");
-  if (soil_.is_hard)
-    require(soil_.friction_coefficient > 0.0, "soil friction_coefficient", soil_.friction_coefficient, "> 0 (hard)");
+  // The tyre and soil files' rules (tyre/tyre_spec_fields.h, tyre/soil_fields.h): the loader
+  // refuses the same values, so a spec that loads makes a model.
+  constexpr std::string_view who = "spoke model";
+  require(tyre_spec_field("unloaded_radius"), params_.radius_m, who);
+  require(tyre_spec_field("contact_width"), params_.contact_width_m, who);
+  require_spoke_stiffness(k, who);
+  if (soil_.is_hard) require(soil_field("friction_coefficient"), soil_.friction_coefficient, who);
   tyre_.radius_m = params_.radius_m;
   tyre_.width_m = params_.contact_width_m;
   tyre_.spacing_rad = k.spacing_rad;

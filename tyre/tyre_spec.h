@@ -1,5 +1,7 @@
 // The description of one tyre: everything any model of tyre/ may need, in SI units. Shipped tyres
-// live in scenarios/tyres/*.yaml; the loader (scenarios/) fills this struct and validates it once.
+// live in scenarios/tyres/*.yaml; the loader (scenarios/) fills this struct through its field list,
+// tyre/tyre_spec_fields.h, which holds every key's default, rule and seed symbol once. The defaults
+// here are the ones a file that omits a key gets.
 // Defaults are the seed's 7.50 x 18 tractor front tyre (Table 4.1 and section 5.3).
 #pragma once
 
@@ -36,8 +38,8 @@ struct SpokeStiffness {
   // d theta between spokes: 1.5 deg, a numerical choice (the magnitudes are per radian), forces
   // within 0.3 % of a 0.25 deg spacing (docs/models.md 10.6); in [min_spacing_rad, max_spacing_rad].
   double spacing_rad = 0.026179938779914945;
-  // The one rule for the spacing, which the spoke models check and the tyre file's loader uses:
-  // 0.18 deg (pi/1000) keeps the spokes in contact below spoke_hard.h's kMaxSpokesInContact loop
+  // The bounds of the spacing's rule (spoke.spacing in tyre/tyre_spec_fields.h, which the loader
+  // and the spoke models both check): 0.18 deg (pi/1000) keeps the spokes in contact below spoke_hard.h's kMaxSpokesInContact loop
   // guard; above 10 deg a spoke stands for too much arc for the patch to be resolved.
   static constexpr double min_spacing_rad = 3.141592653589793 / 1000.0;
   static constexpr double max_spacing_rad = 10.0 * 3.141592653589793 / 180.0;

@@ -146,7 +146,16 @@ inline constexpr Constraint<TyreSpec> kConstraints[] = {
 
 inline constexpr SpecFields<TyreSpec> kTyreSpecFields{tyre_spec_fields::kList, tyre_spec_fields::kConstraints, nullptr};
 
-// The field of a dotted key of a tyre file; a key not listed does not compile where it is a constant.
-constexpr const Field<TyreSpec>& tyre_spec_field(std::string_view key) { return field_of(kTyreSpecFields.fields, key); }
+// The field of a dotted key of a tyre file; a key that is not listed does not compile.
+consteval const Field<TyreSpec>& tyre_spec_field(std::string_view key) { return field_of(kTyreSpecFields.fields, key); }
+
+// Every spoke.* rule of the list on a spoke set (the spoke models' own parameters). Throws
+// std::invalid_argument naming `who` and the key.
+inline void require_spoke_stiffness(const SpokeStiffness& stiffness, std::string_view who) {
+  TyreSpec probe;
+  probe.spoke = stiffness;
+  for (const Field<TyreSpec>& f : kTyreSpecFields.fields)
+    if (f.section == "spoke") require(f, f.at.number(probe), who);
+}
 
 }  // namespace offroad::tyre

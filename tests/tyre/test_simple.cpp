@@ -6,7 +6,10 @@
 #include <cmath>
 #include <vector>
 
+#include "tests/support/field_probes.h"
 #include "tests/support/shipped.h"
+#include "tyre/soil_fields.h"
+#include "tyre/tyre_spec_fields.h"
 
 namespace offroad::tyre {
 namespace {
@@ -171,6 +174,47 @@ TEST(SimpleContactOffset, RecoveredFromEverySampleAndZeroForStaticTyreOnHardSurf
   const TyreForces f = model(test::shipped_soil("concrete-dry")).evaluate_static_profile(5.2e3, p);
   ASSERT_EQ(f.status, SolveStatus::ok);
   EXPECT_NEAR(*f.contact_offset_m, 0.0, 1e-15);  // mirror spokes: 0 to the rounding of the tips
+}
+
+// The simple model refuses what the tyre and soil files' rules refuse, at the same bounds
+// (tyre/tyre_spec_fields.h): the radius, the contact width and the spoke spacing it takes from the
+// tyre file, and a hard surface's friction coefficient.
+TEST(SimpleParams, RefusesWhatTheFilesRefuseAtTheSameBounds) {
+  const Soil& loam = test::shipped_soil("sandy-loam-table-4.1");
+  int probes = 0;
+  for (const char* key : {"unloaded_radius", "contact_width", "spoke.spacing"}) {
+    const Field<TyreSpec>& f = *find_field(kTyreSpecFields.fields, key);
+    for (const test::BoundProbe& p : test::bound_probes(f.range)) {
+      TyreSpec spec = test::shipped_tyre("7.50x18-table-4.1");
+      f.at.set_number(spec, p.value);
+      const std::string what = f.dotted() + " = " + test::exact_text(p.value);
+      ++probes;
+      if (p.allowed) {
+        EXPECT_NO_THROW(SimpleModel(SimpleModel::params_from(spec, loam), loam)) << what;
+        continue;
+      }
+      try {
+        SimpleModel(SimpleModel::params_from(spec, loam), loam);
+        ADD_FAILURE() << what << ": allowed";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("simple model: " + label_of(f) + " = "), std::string::npos) << e.what();
+      }
+    }
+  }
+  EXPECT_EQ(probes, 2 + 2 + 4);
+  SimpleParams p;
+  p.radius_m = 0.0;
+  try {
+    SimpleModel m(p, loam);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "simple model: unloaded_radius (R) = 0: must be > 0");
+  }
+  for (const test::BoundProbe& b : test::bound_probes(soil_field("friction_coefficient").range)) {
+    const Soil hard = test::hard_soil(b.value);
+    if (b.allowed) EXPECT_NO_THROW(SimpleModel(SimpleParams{}, hard)) << b.value;
+    else EXPECT_THROW(SimpleModel(SimpleParams{}, hard), std::invalid_argument) << b.value;
+  }
 }
 
 }  // namespace

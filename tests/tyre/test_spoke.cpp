@@ -2,9 +2,13 @@
 // of the seed (section cited) or a property of the formulation; tolerances say why they are so.
 #include "tyre/root_find.h"
 #include "tyre/spoke.h"
+#include "tyre/spoke_hard.h"
 #include "tyre/tyre_map.h"
 
+#include "tests/support/field_probes.h"
 #include "tests/support/shipped.h"
+#include "tyre/soil_fields.h"
+#include "tyre/tyre_spec_fields.h"
 #include "tests/support/towed.h"
 
 #include <gtest/gtest.h>
@@ -238,10 +242,13 @@ TEST(SpokeHardLimit, StiffSoilApproachesHardSurfaceModelWithin2Percent) {
   spec.spoke.spacing_rad = 1.0 * kDeg;
   for (const auto& c : cases) {
     const SpokeModel soft(SpokeModel::params_from(spec, c.soil), c.soil);
-    const SpokeModel hard(SpokeModel::params_from(spec, test::hard_soil(c.mu)), test::hard_soil(c.mu));
     for (double s : {-0.3, 0.05, 0.2}) {
       for (double a : {2.0, 10.0}) {
-        const TyreForces fs = soft.evaluate(point(s, a)), fh = hard.evaluate(point(s, a));
+        // The hard-surface model of the same spokes, as SpokeModel calls it on a hard soil, called
+        // directly: mu = 1e6 (tips that never slide) is beyond the soil files' (0, 3], which a
+        // SpokeModel checks its soil against.
+        const TyreForces fs = soft.evaluate(point(s, a));
+        const TyreForces fh = hard_surface_spoke_forces(soft.tyre(), c.mu, point(s, a), nullptr, nullptr);
         ASSERT_EQ(fs.status, SolveStatus::ok);
         ASSERT_EQ(fh.status, SolveStatus::ok);
         const double scale = std::max(std::abs(*fh.fx_N), std::abs(*fh.fy_N));
@@ -416,6 +423,50 @@ TEST(SpokeParams, InvalidParameterThrowsNamingField) {
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("K1"), std::string::npos);
+  }
+}
+
+// The spoke model refuses what the tyre and soil files' rules refuse, at the same bounds (one
+// copy of each rule, tyre/tyre_spec_fields.h): for every field it takes, the nearest value outside
+// each bound throws naming the field, and the nearest value inside builds a model.
+TEST(SpokeParams, RefusesWhatTheFilesRefuseAtTheSameBounds) {
+  const Soil& loam = test::shipped_soil("sandy-loam-table-4.1");
+  int probes = 0;
+  for (const Field<TyreSpec>& f : kTyreSpecFields.fields) {
+    if (!(f.section == "spoke" || f.is("unloaded_radius") || f.is("contact_width"))) continue;
+    for (const test::BoundProbe& p : test::bound_probes(f.range)) {
+      TyreSpec spec = test::shipped_tyre("7.50x18-table-4.1");
+      f.at.set_number(spec, p.value);
+      const std::string what = f.dotted() + " = " + test::exact_text(p.value);
+      ++probes;
+      if (p.allowed) {
+        EXPECT_NO_THROW(SpokeModel(SpokeModel::params_from(spec, loam), loam)) << what;
+        continue;
+      }
+      try {
+        SpokeModel(SpokeModel::params_from(spec, loam), loam);
+        ADD_FAILURE() << what << ": allowed";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("spoke model: " + label_of(f) + " = "), std::string::npos) << e.what();
+      }
+    }
+  }
+  EXPECT_EQ(probes, 2 * 8 + 4);  // radius, width and K1, K2, K4, K5, K6, K7 one bound each; the spacing two
+  // The message, from the rule as written: [pi/1000, 10 deg] in SI, the value 1e-9 rad below it.
+  SpokeParams p;
+  p.stiffness.spacing_rad = M_PI / 1000.0 - 1e-9;
+  try {
+    SpokeModel m(p, loam);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "spoke model: spoke.spacing (d theta) = 0.00314159165: must be in [0.00314159265, 0.174532925]");
+  }
+  // A hard surface's friction coefficient, (0, 3] in the soil file.
+  for (const test::BoundProbe& b : test::bound_probes(soil_field("friction_coefficient").range)) {
+    const Soil hard = test::hard_soil(b.value);
+    if (b.allowed) EXPECT_NO_THROW(SpokeModel(SpokeParams{}, hard)) << b.value;
+    else EXPECT_THROW(SpokeModel(SpokeParams{}, hard), std::invalid_argument) << b.value;
   }
 }
 
