@@ -15,6 +15,9 @@ struct ModelInfo {
   std::string_view name;
   std::string_view summary;  // one line: what the model is and where the seed gives it
   std::unique_ptr<TyreModel> (*make)(const TyreSpec&, const Soil&);
+  // Too slow to call at each wheel every step (strips or spokes solved per call): a vehicle
+  // tabulates it unless told otherwise (vehicle::TyreMapMode::automatic).
+  bool slow = false;
 };
 
 std::span<const ModelInfo> registered_models();

@@ -6,6 +6,7 @@ add_library(offroad_vehicle STATIC
   drawbar.cpp
   wheel_ground.cpp
   tractor.cpp
+  tractor_spec_fields.cpp
 )
 target_include_directories(offroad_vehicle PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offroad_vehicle PUBLIC offroad_sim offroad_tyre PkgConfig::ODE)

@@ -6,6 +6,8 @@
 #include <string_view>
 
 #include "tyre/model_registry.h"
+#include "tyre/tyre_spec_fields.h"
+#include "vehicle/tractor_spec_fields.h"
 
 namespace offroad::vehicle {
 
@@ -38,27 +40,37 @@ void set_body_mass(dBodyID body, double mass, const Eigen::Matrix3d& inertia) {
   dBodySetMass(body, &m);
 }
 
-bool slow_model(std::string_view name) {
-  return name == "extended" || name == "schwanghart" || name == "spoke" || name == "simple";
+// The spec and its tyres within their files' rules (one copy of each rule: the field lists), checked
+// before any member that depends on them is made.
+const TractorSpec& checked(const TractorSpec& spec, const tyre::TyreSpec& front_tyre, const tyre::TyreSpec& rear_tyre) {
+  tyre::check_fields(kTractorSpecFields, spec, "Tractor");
+  tyre::check_fields(tyre::kTyreSpecFields, front_tyre, "Tractor: front tyre");
+  tyre::check_fields(tyre::kTyreSpecFields, rear_tyre, "Tractor: rear tyre");
+  return spec;
 }
 
 }  // namespace
 
-std::string default_tyre_model() { return tyre::find_model("spoke") != nullptr ? "spoke" : "extended"; }
+const tyre::ModelInfo& default_tyre_model() {
+  const tyre::ModelInfo* spoke = tyre::find_model("spoke");
+  return spoke != nullptr ? *spoke : *tyre::find_model("extended");
+}
+
+const tyre::ModelInfo& tyre_model_of(const AxleSpec& axle) {
+  return axle.tyre_model != nullptr ? *axle.tyre_model : default_tyre_model();
+}
 
 Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec,
                  const tyre::TyreSpec& front_tyre, const tyre::TyreSpec& rear_tyre, const Placement& placement)
     : world_(world),
       terrain_(terrain),
-      spec_(spec),
+      spec_(checked(spec, front_tyre, rear_tyre)),
       driveline_(spec.driveline),  // its radius ratio is set once the tyres' free-rolling radii are known
       steering_(spec.steering),
       events_(4096) {
   const double g = world.gravity().norm();
   const double big_l = spec.wheelbase_m;
   const double b = spec.cg_ahead_of_rear_axle_m;
-  if (!(big_l > 0.0 && b > 0.0 && b < big_l && spec.mass_kg > spec.front_axle.mass_kg && spec.front_axle.mass_kg > 0.0))
-    throw std::invalid_argument("Tractor: wheelbase, centre of mass or masses out of range");
   soil_count_ = static_cast<int>(terrain.soils().size());
   for (const sim::SoilZone& z : terrain.zones().zones())
     if (z.soil >= soil_count_) throw std::invalid_argument("Tractor: soil zone '" + z.name + "' names a soil the terrain lacks");
@@ -76,12 +88,10 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   maps_.resize(direct_models_.size());
   std::array<double, 2> free_rolling_radius{};  // per axle: the reference of the wheels' slip
   for (int a = 0; a < 2; ++a) {
-    const std::string name = axles[a]->tyre_model.empty() ? default_tyre_model() : axles[a]->tyre_model;
-    const tyre::ModelInfo* info = tyre::find_model(name);
-    if (info == nullptr) throw std::invalid_argument("Tractor: unknown tyre model '" + name + "'");
+    const tyre::ModelInfo* info = &tyre_model_of(*axles[a]);
     free_rolling_radius[static_cast<std::size_t>(a)] = free_rolling_radius_m(*info, *tyres[a], static_load_[a == 0 ? 0 : 2]);
     if (a == 1) driveline_ = Driveline(spec.driveline, free_rolling_radius[1] / free_rolling_radius[0]);
-    const bool map = axles[a]->tyre_map == TyreMapMode::on || (axles[a]->tyre_map == TyreMapMode::automatic && slow_model(name));
+    const bool map = axles[a]->tyre_map == TyreMapMode::on || (axles[a]->tyre_map == TyreMapMode::automatic && info->slow);
     for (int s = 0; s < soil_count_; ++s) {
       const std::size_t k = static_cast<std::size_t>(a * soil_count_ + s);
       direct_models_[k] = info->make(*tyres[a], terrain.soils()[static_cast<std::size_t>(s)]);
@@ -102,10 +112,6 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     const int a = i < 2 ? 0 : 1;
     const AxleSpec& ax = *axles[a];
     const tyre::TyreSpec& ts = *tyres[a];
-    if (!(ax.track_m > 0.0 && ax.wheel_inertia_kg_m2 > 0.0))
-      throw std::invalid_argument("Tractor: axle track and wheel inertia must be > 0");
-    if (!(ts.deflection_m > 0.0 && ts.rated_load_N > 0.0))
-      throw std::invalid_argument("Tractor: the tyre's deflection and rated load must be > 0");
     // The carcass's vertical stiffness for the models that have none of their own (the strip
     // models; the spoke models' own deflection wins in the table): the tyre file's.
     const double k_tyre = ts.rated_load_N / ts.deflection_m;

@@ -43,14 +43,17 @@ struct TractorControls {
 };
 
 // The model chosen for an axle when its spec leaves it open: spoke once registered, else extended.
-std::string default_tyre_model();
+const tyre::ModelInfo& default_tyre_model();
+// The axle's tyre model: its own, or the default.
+const tyre::ModelInfo& tyre_model_of(const AxleSpec& axle);
 
 class Tractor {
  public:
   // Builds bodies, joint, tyre models (one per axle and soil of the terrain), maps and tables,
   // and places the tractor in static equilibrium on the terrain at the placement (loads,
   // penetrations, attitude and, at rest, the tread springs' pre-load; see the .cpp).
-  // Throws std::invalid_argument for an unknown tyre model or an inconsistent spec.
+  // Throws std::invalid_argument for a spec or tyre outside the rules of its file
+  // (vehicle/tractor_spec_fields.h, tyre/tyre_spec_fields.h), or a terrain whose zones name no soil.
   Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec, const tyre::TyreSpec& front_tyre,
           const tyre::TyreSpec& rear_tyre, const Placement& placement = {});
   ~Tractor();

@@ -1,4 +1,5 @@
-// The description of a tractor: plain data, SI units. Defaults are the project's default 2WD
+// The description of a tractor: plain data, SI units; a tractor file's keys, defaults and rules are
+// those of vehicle/tractor_spec_fields.h. Defaults are the project's default 2WD
 // tractor of about 50 kW (facts.md section 5), the same values as the shipped
 // scenarios/tractors/default-2wd.yaml (a test checks that the two agree). Where facts.md gives no
 // published figure the value is an estimate, and says so.
@@ -12,6 +13,10 @@
 #include "vehicle/driveline.h"
 #include "vehicle/steering.h"
 
+namespace offroad::tyre {
+struct ModelInfo;
+}
+
 namespace offroad::vehicle {
 
 enum class TyreMapMode {
@@ -22,7 +27,9 @@ enum class TyreMapMode {
 
 struct AxleSpec {
   std::string tyre;            // tyre file name (scenarios/tyres) or path
-  std::string tyre_model;      // model of tyre/model_registry.h; "" = spoke when registered, else extended
+  // A model of tyre/model_registry.h, parsed from its name when the file is read; nullptr = the
+  // default (vehicle::default_tyre_model: spoke when registered, else extended).
+  const tyre::ModelInfo* tyre_model = nullptr;
   TyreMapMode tyre_map = TyreMapMode::automatic;
   double track_m = 1.5;        // wheel centre to wheel centre; > 0
   double wheel_inertia_kg_m2 = 3.0;  // spin inertia of one wheel and tyre; > 0
@@ -68,8 +75,8 @@ struct TractorSpec {
   double pitch_inertia_kg_m2 = 3800.0;  // > 0
   double yaw_inertia_kg_m2 = 3500.0;    // > 0
 
-  AxleSpec front{"7.50x18-table-4.1", "", TyreMapMode::automatic, 1.50, 3.0, 0.15};
-  AxleSpec rear{"13.6-38-estimate", "", TyreMapMode::automatic, 1.60, 40.0, 0.15};
+  AxleSpec front{"7.50x18-table-4.1", nullptr, TyreMapMode::automatic, 1.50, 3.0, 0.15};
+  AxleSpec rear{"13.6-38-estimate", nullptr, TyreMapMode::automatic, 1.60, 40.0, 0.15};
   FrontAxleSpec front_axle;
 
   DrivelineSpec driveline;

@@ -1249,7 +1249,7 @@ const PullSweep& pull_sweep() {
 }
 
 std::unique_ptr<tyre::TyreModel> axle_model(const vehicle::AxleSpec& axle, const tyre::TyreSpec& tyre) {
-  return make_model(axle.tyre_model.empty() ? vehicle::default_tyre_model() : axle.tyre_model, tyre, loam());
+  return make_model(vehicle::tyre_model_of(axle).name, tyre, loam());
 }
 
 double axle_torque_of(const tyre::TyreModel& m, double s, double w) {

@@ -1,6 +1,6 @@
 // Tractor description files (kind: tractor): read strictly with units into vehicle::TractorSpec.
 // Every key is optional and defaults to the TractorSpec default, except kind and name; unknown keys
-// are errors. The keys are those of vehicle/tractor_spec.h without the unit suffixes.
+// are errors. The keys, rules and defaults are the field list's, vehicle/tractor_spec_fields.h.
 #pragma once
 
 #include <string_view>

@@ -36,7 +36,7 @@ void run(benchmark::State& state, const char* model, vehicle::TyreMapMode map) {
   }
   static const scenarios::TractorWithTyres base = scenarios::load_tractor_with_tyres("default-2wd");
   vehicle::TractorSpec spec = base.tractor;
-  spec.front.tyre_model = spec.rear.tyre_model = model;
+  spec.front.tyre_model = spec.rear.tyre_model = tyre::find_model(model);
   spec.front.tyre_map = spec.rear.tyre_map = map;
   const sim::Terrain terrain = sim::Terrain::flat({tyre::Soil{}});
   using clock = std::chrono::steady_clock;

@@ -102,7 +102,7 @@ Balance spoke_balance(const scenarios::TractorWithTyres& t, const scenarios::Ste
   Balance b = vehicle_side(m);
   // The default tyres are the spoke model at both axles.
   for (const vehicle::AxleSpec* a : {&t.tractor.front, &t.tractor.rear})
-    EXPECT_EQ(a->tyre_model.empty() ? vehicle::default_tyre_model() : a->tyre_model, "spoke");
+    EXPECT_EQ(vehicle::tyre_model_of(*a).name, "spoke");
   const tyre::ModelInfo* info = tyre::find_model("spoke");
   EXPECT_NE(info, nullptr);
   if (info == nullptr) return b;
@@ -138,7 +138,7 @@ Balance spoke_balance(const scenarios::TractorWithTyres& t, const scenarios::Ste
 }
 
 scenarios::TractorWithTyres with_extended(scenarios::TractorWithTyres t) {
-  t.tractor.front.tyre_model = t.tractor.rear.tyre_model = "extended";
+  t.tractor.front.tyre_model = t.tractor.rear.tyre_model = tyre::find_model("extended");
   t.tractor.front.tyre_map = t.tractor.rear.tyre_map = vehicle::TyreMapMode::off;
   return t;
 }

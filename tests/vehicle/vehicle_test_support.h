@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 
 #include "scenarios/run/steady_pull.h"
 #include "scenarios/spec/tractor_file.h"
@@ -13,6 +14,7 @@
 #include "sim/world.h"
 #include "tests/support/record.h"
 #include "tests/support/shipped.h"
+#include "tyre/model_registry.h"
 #include "vehicle/tractor.h"
 
 namespace offroad::test {
@@ -27,7 +29,9 @@ inline const scenarios::TractorWithTyres& default_tractor() {
 // The default tractor with one tyre model on both axles.
 inline vehicle::TractorSpec spec_with_model(const std::string& model, vehicle::TyreMapMode map = vehicle::TyreMapMode::off) {
   vehicle::TractorSpec s = default_tractor().tractor;
-  s.front.tyre_model = s.rear.tyre_model = model;
+  const tyre::ModelInfo* info = tyre::find_model(model);
+  if (info == nullptr) throw std::invalid_argument("no tyre model named '" + model + "'");
+  s.front.tyre_model = s.rear.tyre_model = info;
   s.front.tyre_map = s.rear.tyre_map = map;
   return s;
 }
