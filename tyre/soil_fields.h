@@ -82,6 +82,13 @@ constexpr std::string_view variant(const Soil& s) { return s.is_hard ? "hard" : 
 
 }  // namespace soil_fields
 
+#if defined(__GLIBCXX__) && defined(__x86_64__)
+// Tripwire: a member added to Soil must be listed above, or the loader, the models' checks, the
+// tyre-map cache key (two soils would share a map) and the docs would not know it. (Size on x86-64
+// with libstdc++.)
+static_assert(sizeof(Soil) == 136, "Soil changed: list the new member in tyre/soil_fields.h");
+#endif
+
 inline constexpr SpecFields<Soil> kSoilFields{soil_fields::kList, soil_fields::kConstraints, &soil_fields::variant};
 
 // The field of a dotted key of a soil file; a key that is not listed does not compile.

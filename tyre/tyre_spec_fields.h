@@ -144,6 +144,16 @@ inline constexpr Constraint<TyreSpec> kConstraints[] = {
 
 }  // namespace tyre_spec_fields
 
+#if defined(__GLIBCXX__) && defined(__x86_64__)
+// Tripwires: a member added to TyreSpec or one of its sections must be listed above, or the loader,
+// the models' checks, the tyre-map cache key (two tyres would share a map) and the docs would not
+// know it. (Sizes on x86-64 with libstdc++.)
+static_assert(sizeof(TyreSpec) == 256, "TyreSpec changed: list the new member in tyre/tyre_spec_fields.h");
+static_assert(sizeof(EmpiricalConstants) == 40, "EmpiricalConstants changed: list the new member in tyre/tyre_spec_fields.h");
+static_assert(sizeof(SpokeStiffness) == 56, "SpokeStiffness changed: list the new member in tyre/tyre_spec_fields.h");
+static_assert(sizeof(ModelOptions) == 32, "ModelOptions changed: list the new member in tyre/tyre_spec_fields.h");
+#endif
+
 inline constexpr SpecFields<TyreSpec> kTyreSpecFields{tyre_spec_fields::kList, tyre_spec_fields::kConstraints, nullptr};
 
 // The field of a dotted key of a tyre file; a key that is not listed does not compile.

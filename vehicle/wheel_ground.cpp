@@ -12,6 +12,8 @@
 
 #include "tyre/root_find.h"
 #include "tyre/slip_kinematics.h"
+#include "tyre/soil_fields.h"
+#include "tyre/tyre_spec_fields.h"
 
 namespace offroad::vehicle {
 
@@ -92,49 +94,13 @@ class KeyBytes {
   std::string bytes_;
 };
 
-std::string map_key(std::string_view model, const tyre::TyreSpec& t, const tyre::Soil& s, const TyreMapGrid& g) {
-#if defined(__GLIBCXX__) && defined(__x86_64__)
-  // Tripwires: a field added to one of these structs must be added to the key below, or two
-  // different inputs would share a map. (Sizes of x86-64 with libstdc++.)
-  static_assert(sizeof(tyre::TyreSpec) == 256, "TyreSpec changed: add the new field to map_key");
-  static_assert(sizeof(tyre::EmpiricalConstants) == 40, "EmpiricalConstants changed: add the new field to map_key");
-  static_assert(sizeof(tyre::SpokeStiffness) == 56, "SpokeStiffness changed: add the new field to map_key");
-  static_assert(sizeof(tyre::ModelOptions) == 32, "ModelOptions changed: add the new field to map_key");
-  static_assert(sizeof(tyre::Soil) == 136, "Soil changed: add the new field to map_key");
-  static_assert(sizeof(TyreMapGrid) == 32, "TyreMapGrid changed: add the new field to map_key");
-#endif
-  KeyBytes k;
-  k.add(model);
-  k.add(t.name);
-  for (double v : {t.unloaded_radius_m, t.section_width_m, t.section_height_m, t.contact_width_m, t.contact_length_m,
-                   t.longitudinal_stiffness_N_per_m3, t.lateral_stiffness_N_per_m3, t.tread_stiffness_N_per_m3,
-                   t.deflection_m, t.rated_load_N, t.relaxation_length_m, t.longitudinal_relaxation_length_m})
-    k.add(v);
-  const tyre::EmpiricalConstants& e = t.empirical;
-  for (double v : {e.lateral_force_coefficient_max, e.lateral_shape_factor_per_rad, e.traction_coefficient_max,
-                   e.traction_shape_factor, e.krick_coefficient_per_N})
-    k.add(v);
-  const tyre::SpokeStiffness& sp = t.spoke;
-  for (double v : {sp.radial_force_max_N_per_rad, sp.radial_shape_per_m, sp.circumferential_N_per_m_per_rad, sp.lateral_N_per_m_per_rad,
-                   sp.lateral_softening, sp.lateral_softening_exponent, sp.spacing_rad})
-    k.add(v);
-  const tyre::ModelOptions& o = t.models;
-  for (long long v : {static_cast<long long>(o.grecenko_shear_law), static_cast<long long>(o.schwanghart_pressure),
-                      static_cast<long long>(o.schwanghart_shear_law), static_cast<long long>(o.schwanghart_sidewall),
-                      static_cast<long long>(o.schwanghart_strip_count), static_cast<long long>(o.extended_strip_count),
-                      static_cast<long long>(o.empirical_combination), static_cast<long long>(o.empirical_mobility_fit)})
-    k.add(v);
-  k.add(s.name);
-  k.add(static_cast<long long>(s.is_hard));
-  for (double v : {s.cohesion_Pa, s.friction_angle_rad, s.shear_deformation_modulus_m, s.sinkage_exponent,
-                   s.cohesive_modulus, s.frictional_modulus, s.adhesion_Pa, s.rubber_friction_angle_rad,
-                   s.unit_weight_N_per_m3, s.surcharge_Pa, s.cone_index_Pa, s.friction_coefficient})
-    k.add(v);
-  for (long long v : {static_cast<long long>(g.slips), static_cast<long long>(g.slip_angles), static_cast<long long>(g.loads)})
-    k.add(v);
-  k.add(g.slip_angle_max_rad);
-  k.add(g.load_max_N);
-  return k.take();
+// Every kept field of a list, in list order: numbers by bit pattern, text with its length.
+template <class Spec>
+void add_fields(KeyBytes& k, const tyre::SpecFields<Spec>& all, const Spec& spec) {
+  for (const tyre::Field<Spec>& f : all.fields) {
+    if (f.at.number != nullptr) k.add(f.at.number(spec));
+    else if (f.at.text != nullptr) k.add(std::string_view(f.at.text(spec)));
+  }
 }
 
 struct MapCacheEntry {
@@ -157,10 +123,28 @@ MapCache& map_cache() {
 
 }  // namespace
 
+std::string tyre_map_key(std::string_view model, const tyre::TyreSpec& t, const tyre::Soil& s, const TyreMapGrid& g) {
+#if defined(__GLIBCXX__) && defined(__x86_64__)
+  // Tripwire: a field added to the grid must be added to the key below, or two different grids
+  // would share a map (size of x86-64 with libstdc++). The tyre's and the soil's members are the
+  // field lists' (their own tripwires are there).
+  static_assert(sizeof(TyreMapGrid) == 32, "TyreMapGrid changed: add the new field to tyre_map_key");
+#endif
+  KeyBytes k;
+  k.add(model);
+  add_fields(k, tyre::kTyreSpecFields, t);
+  add_fields(k, tyre::kSoilFields, s);
+  for (long long v : {static_cast<long long>(g.slips), static_cast<long long>(g.slip_angles), static_cast<long long>(g.loads)})
+    k.add(v);
+  k.add(g.slip_angle_max_rad);
+  k.add(g.load_max_N);
+  return k.take();
+}
+
 std::shared_ptr<const TyreMap> shared_tyre_map(const tyre::ModelInfo& model, const tyre::TyreSpec& tyre,
                                                const tyre::Soil& soil, const TyreMapGrid& grid) {
   MapCache& cache = map_cache();
-  std::string key = map_key(model.name, tyre, soil, grid);
+  std::string key = tyre_map_key(model.name, tyre, soil, grid);
   std::shared_ptr<MapCacheEntry> entry;
   {
     std::lock_guard<std::mutex> lock(cache.mutex);

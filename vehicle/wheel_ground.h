@@ -12,6 +12,8 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -35,7 +37,8 @@ using tyre::TyreMapGrid;
 // A process-wide store of built maps, for sweeps: every case of a study builds the same tractor on
 // the same few soils, and a map costs thousands of model evaluations (about 0.1 s for extended,
 // more for spoke) where the run itself may take less. A map is a pure function of the model, the
-// tyre, the soil and the grid, so the key is all of them, field by field (the names too); a cached
+// tyre, the soil and the grid, so the key is all of them: every field of the tyre's and the soil's
+// field lists (tyre/tyre_spec_fields.h, tyre/soil_fields.h; the names too) and the grid; a cached
 // map is the very table a fresh build would give, and results do not change. Maps are immutable
 // once built and shared between threads without locks in evaluate(); one built by a thread while
 // others ask for the same key is built once, the others wait for it. The store keeps the
@@ -44,6 +47,11 @@ using tyre::TyreMapGrid;
 inline constexpr std::size_t kTyreMapCacheCapacity = 64;
 std::shared_ptr<const TyreMap> shared_tyre_map(const tyre::ModelInfo& model, const tyre::TyreSpec& tyre,
                                                const tyre::Soil& soil, const TyreMapGrid& grid);
+
+// The store's key of a map: the bytes of the model's name, every listed tyre and soil field and the
+// grid. Two inputs that differ in any of them have different keys.
+std::string tyre_map_key(std::string_view model, const tyre::TyreSpec& tyre, const tyre::Soil& soil,
+                         const TyreMapGrid& grid);
 
 struct TyreMapCacheStats {
   long builds = 0;          // maps built since the last clear

@@ -7,7 +7,11 @@
 #include <numbers>
 #include <string>
 
+#include "tests/support/field_checks.h"
 #include "tests/support/record.h"
+#include "tests/support/shipped.h"
+#include "tyre/soil_fields.h"
+#include "tyre/tyre_spec_fields.h"
 #include "tyre/model_registry.h"
 
 using namespace offroad;
@@ -82,4 +86,32 @@ TEST(TyreMap, ModelsAreOddInSlipAngleAsTheMapAssumes) {
       EXPECT_NEAR(*p.fx_N, *n.fx_N, 1e-9 * std::abs(*p.fx_N) + 1e-9) << info.name;
     }
   }
+}
+
+// The tyre-map cache key is made from the tyre's and the soil's field lists: a tyre or soil that
+// differs from another in any one listed field (a number, a choice, a flag, a name) gets a key of
+// its own, so that two different inputs never share a map; the same inputs get the same key.
+TEST(TyreMapKey, ChangesWithAnyOneListedFieldOfTheTyreOrTheSoil) {
+  const tyre::TyreSpec& t = test::shipped_tyre("7.50x18-table-4.1");
+  const tyre::TyreMapGrid g;
+  int fields = 0;
+  for (const tyre::Soil& s : {test::shipped_soil("sandy-loam-table-4.1"), test::shipped_soil("concrete-dry")}) {
+    const std::string key = vehicle::tyre_map_key("spoke", t, s, g);
+    EXPECT_EQ(vehicle::tyre_map_key("spoke", tyre::TyreSpec(t), tyre::Soil(s), g), key);
+    EXPECT_NE(vehicle::tyre_map_key("extended", t, s, g), key);
+    for (const tyre::Field<tyre::TyreSpec>& f : tyre::kTyreSpecFields.fields) {
+      if (f.at.number == nullptr && f.at.text == nullptr) continue;  // free text, not kept
+      EXPECT_NE(vehicle::tyre_map_key("spoke", test::with_changed(f, t), s, g), key) << f.dotted();
+      ++fields;
+    }
+    for (const tyre::Field<tyre::Soil>& f : tyre::kSoilFields.fields) {
+      if (f.at.number == nullptr && f.at.text == nullptr) continue;
+      EXPECT_NE(vehicle::tyre_map_key("spoke", t, test::with_changed(f, s), g), key) << f.dotted();
+      ++fields;
+    }
+    tyre::TyreMapGrid other = g;
+    other.load_max_N *= 2.0;
+    EXPECT_NE(vehicle::tyre_map_key("spoke", t, s, other), key);
+  }
+  EXPECT_EQ(fields, 2 * (33 + 14));  // every kept member of TyreSpec and Soil, on two soils
 }
