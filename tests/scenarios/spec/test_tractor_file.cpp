@@ -59,6 +59,21 @@ TEST(TractorFile, UnknownKeysAndBadValuesAreOneLineErrors) {
   std::remove(path.c_str());
 }
 
+// The tyre model is parsed when the file is read: an unknown one is refused at its place in the
+// file, not when a run builds the tractor.
+TEST(TractorFile, AnUnknownTyreModelIsRefusedAtItsPosition) {
+  const std::string path = ::testing::TempDir() + "bad-model-tractor.yaml";
+  std::ofstream(path) << "kind: tractor\nname: x\nrear:\n  tyre_model: spok\n";
+  try {
+    scenarios::load_tractor(path);
+    ADD_FAILURE() << "loaded";
+  } catch (const scenarios::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":4:15: error: rear.tyre_model = 'spok': must be one of empirical, grecenko, "
+                                            "schwanghart, jurkat-brady, extended, simple, spoke, \"\"");
+  }
+  std::remove(path.c_str());
+}
+
 // default-mfwd.yaml is default-2wd.yaml with the front drive: the two documents, read as YAML, are
 // the same tree once the name, the description and the two front-drive keys are set aside, so the
 // copy cannot drift from the default it stands beside.
