@@ -198,6 +198,9 @@ std::string si_unit(const Dimension& d) {
   if (std::abs(d.mass - 1.0) < 1e-9 && std::abs(d.time + 2.0) < 1e-9) {
     num.assign(1, 'N');
     rest = added(d, scaled(dim::force, -1.0));
+  } else if (std::abs(d.mass + 1.0) < 1e-9 && std::abs(d.time - 2.0) < 1e-9) {
+    den.assign(1, 'N');  // per force: 1/N (Krick's C_T), not s^2/kg*m
+    rest = added(d, dim::force);
   }
   put(rest.mass, "kg");
   put(rest.length, "m");

@@ -92,3 +92,12 @@ TEST(Units, EchoIsBounded) {
   // Never inside a UTF-8 character: 76 ASCII bytes, then a two-byte character across byte 77.
   EXPECT_EQ(echo(std::string(76, 'a') + "\xc3\xa9" + std::string(100, 'b')), std::string(76, 'a') + "...");
 }
+
+TEST(Units, SiUnitsReadAsPeopleWriteThem) {
+  EXPECT_EQ(si_unit(dim::pressure), "Pa");
+  EXPECT_EQ(si_unit(dim::stress_per_length), "N/m^3");
+  EXPECT_EQ(si_unit(dim::force_per_length_pow(1.9)), "N/m^1.9");
+  EXPECT_EQ(si_unit(dim::per_force), "1/N");  // Krick's C_T
+  EXPECT_EQ(si_unit(dim::inertia), "kg*m^2");
+  EXPECT_EQ(si_unit(dim::angular_speed), "rad/s");
+}
