@@ -22,6 +22,7 @@ add_library(offroad_spec STATIC
   spec/course.cpp
   spec/scenario_file.cpp
   spec/study_file.cpp
+  spec/key_tables.cpp
 )
 target_link_libraries(offroad_spec PUBLIC offroad_io offroad_vehicle offroad_sim offroad_tyre)
 target_compile_definitions(offroad_spec PRIVATE OFFROAD_DEFAULT_DATA_DIR="${OFFROAD_DATA_DIR}")
@@ -55,3 +56,7 @@ target_link_libraries(offroad_scenarios INTERFACE offroad_commands)
 
 add_executable(offroad cli/offroad.cpp)
 target_link_libraries(offroad PRIVATE offroad_commands CLI11::CLI11)
+
+# Rewrites the key tables of docs/scenarios.md from the field lists (scenarios/spec/key_tables.h).
+add_executable(offroad-key-tables cli/key_tables.cpp)
+target_link_libraries(offroad-key-tables PRIVATE offroad_spec)
