@@ -30,4 +30,8 @@ void throw_invalid(std::string_view who, std::string_view key, double value, std
                               std::string(rule));
 }
 
+void throw_invalid(std::string_view who, std::string_view key, std::string_view rule) {
+  throw std::invalid_argument(std::string(who) + ": " + std::string(key) + ": " + std::string(rule));
+}
+
 }  // namespace offroad::tyre

@@ -9,9 +9,7 @@
 // scenarios/io's). This is the lowest layer, so that tyre/ and vehicle/ can hold their own lists.
 #pragma once
 
-#include <cmath>
 #include <cstddef>
-#include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -281,6 +279,8 @@ bool reads(const SpecFields<Spec>& all, const Field<Spec>& f, const Spec& spec) 
 
 // Throws std::invalid_argument "WHO: KEY = VALUE: RULE" (SI numbers).
 [[noreturn]] void throw_invalid(std::string_view who, std::string_view key, double value, std::string_view rule);
+// Throws std::invalid_argument "WHO: KEY: RULE".
+[[noreturn]] void throw_invalid(std::string_view who, std::string_view key, std::string_view rule);
 
 // "spoke.radial_force_max (K1)": a field as a constructor's message names it, with the seed's symbol.
 template <class Spec>
@@ -295,12 +295,20 @@ void require(const Field<Spec>& f, double value, std::string_view who) {
   if (!f.range.holds(value)) throw_invalid(who, label_of(f), value, range_text_si(f.range));
 }
 
-// Every field the spec's variant reads, and every constraint, on a spec made in code: what the
-// loader checks of a file, with the same rules. Throws std::invalid_argument naming `who`.
+// Whether a dotted key lies in `section` ("" holds every key; "driveline" holds "driveline.x" and
+// "driveline.engine.y").
+constexpr bool in_section(std::string_view dotted_key, std::string_view section) {
+  return section.empty() || (dotted_key.size() > section.size() && dotted_key.substr(0, section.size()) == section &&
+                             dotted_key[section.size()] == '.');
+}
+
+// Every field the spec's variant reads, and every constraint, on a spec made in code (of `section`
+// only, when one is given): what the loader checks of a file, with the same rules. Throws
+// std::invalid_argument naming `who`.
 template <class Spec>
-void check_fields(const SpecFields<Spec>& all, const Spec& spec, std::string_view who) {
+void check_fields(const SpecFields<Spec>& all, const Spec& spec, std::string_view who, std::string_view section = {}) {
   for (const Field<Spec>& f : all.fields) {
-    if (!reads(all, f, spec)) continue;
+    if (!reads(all, f, spec) || !in_section(f.dotted(), section)) continue;
     const Range r = range_of(all, f, spec);
     if (f.at.type == FieldType::quantity || f.at.type == FieldType::integer) {
       const double v = f.at.number(spec);
@@ -311,10 +319,10 @@ void check_fields(const SpecFields<Spec>& all, const Spec& spec, std::string_vie
     }
   }
   for (const Constraint<Spec>& c : all.constraints)
-    if (!c.holds(spec)) {
+    if (in_section(c.key, section) && !c.holds(spec)) {
       const Field<Spec>* f = find_field(all.fields, c.key);
-      const double shown = f->at.number != nullptr ? f->at.number(spec) : std::numeric_limits<double>::quiet_NaN();
-      throw_invalid(who, label_of(*f), shown, c.rule);
+      if (f->at.number == nullptr) throw_invalid(who, label_of(*f), c.rule);  // a list: no one value to show
+      throw_invalid(who, label_of(*f), f->at.number(spec), c.rule);
     }
 }
 

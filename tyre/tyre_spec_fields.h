@@ -164,8 +164,7 @@ consteval const Field<TyreSpec>& tyre_spec_field(std::string_view key) { return 
 inline void require_spoke_stiffness(const SpokeStiffness& stiffness, std::string_view who) {
   TyreSpec probe;
   probe.spoke = stiffness;
-  for (const Field<TyreSpec>& f : kTyreSpecFields.fields)
-    if (f.section == "spoke") require(f, f.at.number(probe), who);
+  check_fields(kTyreSpecFields, probe, who, "spoke");
 }
 
 }  // namespace offroad::tyre

@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "vehicle/tractor_spec_fields.h"
+
 namespace offroad::vehicle {
 
 double engine_torque(const EngineSpec& e, double throttle, double speed_radps, double* slope) {
@@ -40,7 +42,7 @@ double engine_torque(const EngineSpec& e, double throttle, double speed_radps, d
 
 Driveline::Driveline(DrivelineSpec spec, double rear_over_front_radius)
     : spec_(std::move(spec)), rear_over_front_radius_(rear_over_front_radius) {
-  if (spec_.forward_ratios.empty()) throw std::invalid_argument("Driveline: at least one forward gear is needed");
+  check_driveline(spec_, "Driveline");  // the tractor file's rules (vehicle/tractor_spec_fields.h)
   state_.engine_speed_radps = spec_.engine.idle_speed_radps;
 }
 

@@ -89,6 +89,7 @@ class Driveline {
   // rear_over_front_radius: free-rolling radius of the rear tyre over the front's, the radii slip
   // is measured with (sets the front carrier's ratio under front drive, so that the fronts' rolling
   // circumference runs at front_lead times the rears', the lead as it is measured on a tractor).
+  // Throws std::invalid_argument for a spec outside the tractor file's driveline rules.
   explicit Driveline(DrivelineSpec spec, double rear_over_front_radius = 1.0);
 
   // Advances the wheel speeds over dt; returns them in omega_out.

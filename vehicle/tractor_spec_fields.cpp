@@ -27,4 +27,10 @@ const tyre::ModelInfo* tyre_model_at(int index) {
 
 }  // namespace tractor_spec_fields
 
+void check_driveline(const DrivelineSpec& driveline, std::string_view who) {
+  TractorSpec probe;
+  probe.driveline = driveline;
+  tyre::check_fields(kTractorSpecFields, probe, who, "driveline");
+}
+
 }  // namespace offroad::vehicle

@@ -206,6 +206,10 @@ inline constexpr tyre::Constraint<TractorSpec> kConstraints[] = {
 inline constexpr tyre::SpecFields<TractorSpec> kTractorSpecFields{tractor_spec_fields::kList,
                                                                   tractor_spec_fields::kConstraints, nullptr};
 
+// Every driveline.* rule of the list on a driveline (the Driveline's own parameters). Throws
+// std::invalid_argument naming `who` and the key.
+void check_driveline(const DrivelineSpec& driveline, std::string_view who);
+
 // The field of a dotted key of a tractor file; a key that is not listed does not compile.
 consteval const tyre::Field<TractorSpec>& tractor_spec_field(std::string_view key) {
   return tyre::field_of(kTractorSpecFields.fields, key);

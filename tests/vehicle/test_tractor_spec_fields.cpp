@@ -61,3 +61,23 @@ TEST(TractorSpecFields, TheTractorRefusesWhatTheFileRefuses) {
   bad_tyre.rated_load_N = 0.0;
   refused(base.tractor, bad_tyre, "Tractor: front tyre: rated_load (W) = 0: must be > 0");
 }
+
+// The Driveline, made from a DrivelineSpec alone, checks it with the tractor file's driveline.*
+// rules: no forward gear, and the nearest efficiency outside (0, 1], are refused naming the key.
+TEST(TractorSpecFields, TheDrivelineChecksItsSpecWithTheDrivelineRules) {
+  EXPECT_NO_THROW(vehicle::Driveline(vehicle::DrivelineSpec{}));
+  vehicle::DrivelineSpec no_gears;
+  no_gears.forward_ratios.clear();
+  try {
+    vehicle::Driveline d(no_gears);
+    ADD_FAILURE() << "built";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "Driveline: driveline.forward_ratios: at least one forward gear is needed");
+  }
+  for (const test::BoundProbe& p : test::bound_probes(vehicle::tractor_spec_field("driveline.efficiency").range)) {
+    vehicle::DrivelineSpec spec;
+    spec.efficiency = p.value;
+    if (p.allowed) EXPECT_NO_THROW(vehicle::Driveline{spec}) << p.value;
+    else EXPECT_THROW(vehicle::Driveline{spec}, std::invalid_argument) << p.value;
+  }
+}
