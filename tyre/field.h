@@ -99,7 +99,7 @@ struct Access {
 
 // One name of a choice and the value it stands for (an enumerator, or an index).
 struct Choice {
-  std::string_view name;
+  std::string_view name{};
   int value = 0;
 };
 
@@ -126,9 +126,9 @@ constexpr Absent required_but_in(std::string_view variant, double value) {
 
 template <class Spec>
 struct Field {
-  std::string_view section;     // the nested mapping the key is in: "" (top level), "spoke", "driveline.engine"
-  std::string_view key;         // the key within it
-  Access<Spec> at;              // the member
+  std::string_view section{};   // the nested mapping the key is in: "" (top level), "spoke", "driveline.engine"
+  std::string_view key{};       // the key within it
+  Access<Spec> at{};            // the member
   Dimension dimension{};        // of a quantity, or of each number of a list
   Absent absent{};
   Range range{};                // of a quantity, a whole number, or each number of a list
@@ -152,8 +152,8 @@ struct Field {
 // the field `key` names, and checked right after that field is read.
 template <class Spec>
 struct Constraint {
-  std::string_view key;   // dotted
-  std::string_view rule;  // as a message ends: "must be shorter than the diameter"
+  std::string_view key{};   // dotted
+  std::string_view rule{};  // as a message ends: "must be shorter than the diameter"
   bool (*holds)(const Spec&) = nullptr;
 };
 
@@ -161,8 +161,8 @@ struct Constraint {
 // value of it is (which decides the fields it reads; null when it has one variant only).
 template <class Spec>
 struct SpecFields {
-  std::span<const Field<Spec>> fields;
-  std::span<const Constraint<Spec>> constraints;
+  std::span<const Field<Spec>> fields{};
+  std::span<const Constraint<Spec>> constraints{};
   std::string_view (*variant)(const Spec&) = nullptr;
 };
 

@@ -67,9 +67,15 @@ void expect_well_formed(const tyre::SpecFields<Spec>& all, const Spec& defaults)
     const std::string key = f.dotted();
     EXPECT_TRUE(seen.insert(key).second) << key << ": listed twice";
     EXPECT_FALSE(f.meaning.empty()) << key;
-    if (f.absent.kind == tyre::Absent::Kind::same_as) EXPECT_TRUE(listed_before(f.absent.field)) << key;
-    if (!f.upper_bound.empty()) EXPECT_TRUE(listed_before(f.upper_bound)) << key;
-    if (!f.exponent_from.empty()) EXPECT_TRUE(listed_before(f.exponent_from)) << key;
+    if (f.absent.kind == tyre::Absent::Kind::same_as) {
+      EXPECT_TRUE(listed_before(f.absent.field)) << key;
+    }
+    if (!f.upper_bound.empty()) {
+      EXPECT_TRUE(listed_before(f.upper_bound)) << key;
+    }
+    if (!f.exponent_from.empty()) {
+      EXPECT_TRUE(listed_before(f.exponent_from)) << key;
+    }
     if (f.at.type == tyre::FieldType::integer) {
       EXPECT_EQ(f.range.kind, tyre::Range::Kind::range) << key;
       EXPECT_TRUE(f.range.lo_inclusive && f.range.hi_inclusive) << key;
@@ -99,8 +105,11 @@ void expect_well_formed(const tyre::SpecFields<Spec>& all, const Spec& defaults)
     if (f.at.number == nullptr && f.at.text == nullptr && f.at.list == nullptr) continue;  // not kept
     const Spec changed = with_changed(f, defaults);
     EXPECT_NE(value_text(f, changed), value_text(f, defaults)) << f.dotted();
-    for (const tyre::Field<Spec>& g : all.fields)
-      if (&g != &f) EXPECT_EQ(value_text(g, changed), value_text(g, defaults)) << f.dotted() << " changed " << g.dotted();
+    for (const tyre::Field<Spec>& g : all.fields) {
+      if (&g != &f) {
+        EXPECT_EQ(value_text(g, changed), value_text(g, defaults)) << f.dotted() << " changed " << g.dotted();
+      }
+    }
   }
 }
 

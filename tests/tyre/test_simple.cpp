@@ -212,8 +212,11 @@ TEST(SimpleParams, RefusesWhatTheFilesRefuseAtTheSameBounds) {
   }
   for (const test::BoundProbe& b : test::bound_probes(soil_field("friction_coefficient").range)) {
     const Soil hard = test::hard_soil(b.value);
-    if (b.allowed) EXPECT_NO_THROW(SimpleModel(SimpleParams{}, hard)) << b.value;
-    else EXPECT_THROW(SimpleModel(SimpleParams{}, hard), std::invalid_argument) << b.value;
+    if (b.allowed) {
+      EXPECT_NO_THROW(SimpleModel(SimpleParams{}, hard)) << b.value;
+    } else {
+      EXPECT_THROW(SimpleModel(SimpleParams{}, hard), std::invalid_argument) << b.value;
+    }
   }
 }
 

@@ -465,8 +465,11 @@ TEST(SpokeParams, RefusesWhatTheFilesRefuseAtTheSameBounds) {
   // A hard surface's friction coefficient, (0, 3] in the soil file.
   for (const test::BoundProbe& b : test::bound_probes(soil_field("friction_coefficient").range)) {
     const Soil hard = test::hard_soil(b.value);
-    if (b.allowed) EXPECT_NO_THROW(SpokeModel(SpokeParams{}, hard)) << b.value;
-    else EXPECT_THROW(SpokeModel(SpokeParams{}, hard), std::invalid_argument) << b.value;
+    if (b.allowed) {
+      EXPECT_NO_THROW(SpokeModel(SpokeParams{}, hard)) << b.value;
+    } else {
+      EXPECT_THROW(SpokeModel(SpokeParams{}, hard), std::invalid_argument) << b.value;
+    }
   }
 }
 

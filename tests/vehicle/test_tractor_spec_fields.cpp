@@ -77,7 +77,10 @@ TEST(TractorSpecFields, TheDrivelineChecksItsSpecWithTheDrivelineRules) {
   for (const test::BoundProbe& p : test::bound_probes(vehicle::tractor_spec_field("driveline.efficiency").range)) {
     vehicle::DrivelineSpec spec;
     spec.efficiency = p.value;
-    if (p.allowed) EXPECT_NO_THROW(vehicle::Driveline{spec}) << p.value;
-    else EXPECT_THROW(vehicle::Driveline{spec}, std::invalid_argument) << p.value;
+    if (p.allowed) {
+      EXPECT_NO_THROW(vehicle::Driveline{spec}) << p.value;
+    } else {
+      EXPECT_THROW(vehicle::Driveline{spec}, std::invalid_argument) << p.value;
+    }
   }
 }
