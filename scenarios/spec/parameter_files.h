@@ -1,6 +1,7 @@
 // Soil and tyre parameter files (kind: soil, kind: tyre), found by name in the shipped catalogue
 // (scenarios/soils, scenarios/tyres) or given as a path. The keys are documented in
-// docs/scenarios.md; this is the only code that reads them.
+// docs/scenarios.md (generated from their field lists, tyre/soil_fields.h and tyre/tyre_spec_fields.h,
+// which this code reads them through).
 #pragma once
 
 #include <string>

@@ -101,6 +101,11 @@ TEST(Corpus, TheLoaderHoldsTheModelsRules) {
   expect_bad_input({"check FILE", "no_rated_load.yaml", "FILE:1:1: error: rated_load = '(missing)': required key, a force (N)"}, dir);
   expect_bad_input({"tyre --model spoke --set \"tyre.spoke.spacing=0.1 deg\" --out OUT", "",
                     "--set tyre.spoke.spacing: error: spoke.spacing = '0.1 deg': must be in [0.18 deg, 10 deg]"}, dir);
+  // The tyre model is parsed when the tractor file is read (was: "Tractor: unknown tyre model" from run, exit 1).
+  const std::string models = "must be one of empirical, grecenko, schwanghart, jurkat-brady, extended, simple, spoke, \"\"";
+  expect_bad_input({"check FILE", "unknown_tyre_model.yaml", "FILE:4:15: error: front.tyre_model = 'spokes': " + models}, dir);
+  expect_bad_input({"run " + std::string(OFFROAD_SOURCE_DIR) + "/scenarios/step_steer.yaml --set tractor.rear.tyre_model=spokes --out OUT --quiet --no-plots",
+                    "", "--set tractor.rear.tyre_model: error: rear.tyre_model = 'spokes': " + models}, dir);
   // us is a unit now: 5 us is read, and refused by the time step's rule, not as an unknown unit.
   expect_check_and_run("time_step_us.yaml", "FILE:6:12: error: time_step = '5 us': must be in [1e-05 s, 0.01 s]", dir);
   expect_bad_input({"run " + std::string(OFFROAD_SOURCE_DIR) + "/scenarios/step_steer.yaml --fps 0 --out OUT --quiet --no-plots", "",

@@ -1,0 +1,4 @@
+kind: tractor
+name: unknown-tyre-model
+front:
+  tyre_model: spokes
