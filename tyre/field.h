@@ -77,7 +77,7 @@ struct Range {
   }
 };
 
-// "must be > 0", "must be in [0.00314159, 0.174533]": the rule in SI numbers, for the messages of
+// "must be > 0", "must be in [0.00314159265, 0.174532925]": the rule in SI numbers, for the messages of
 // the models' and the vehicle's constructors (the loader words it for people, in scenarios/io).
 std::string range_text_si(const Range& range);
 
