@@ -7,6 +7,8 @@
 #include <string_view>
 
 #include "tyre/model_registry.h"
+#include "tyre/tyre_spec_fields.h"
+#include "vehicle/tractor_spec_fields.h"
 
 namespace offroad::vehicle {
 
@@ -39,28 +41,38 @@ void set_body_mass(dBodyID body, double mass, const Eigen::Matrix3d& inertia) {
   dBodySetMass(body, &m);
 }
 
-bool slow_model(std::string_view name) {
-  return name == "extended" || name == "schwanghart" || name == "spoke" || name == "simple";
+// The spec and its tyres within their files' rules (one copy of each rule: the field lists), checked
+// before any member that depends on them is made.
+const TractorSpec& checked(const TractorSpec& spec, const tyre::TyreSpec& front_tyre, const tyre::TyreSpec& rear_tyre) {
+  tyre::check_fields(kTractorSpecFields, spec, "Tractor");
+  tyre::check_fields(tyre::kTyreSpecFields, front_tyre, "Tractor: front tyre");
+  tyre::check_fields(tyre::kTyreSpecFields, rear_tyre, "Tractor: rear tyre");
+  return spec;
 }
 
 }  // namespace
 
-std::string default_tyre_model() { return tyre::find_model("spoke") != nullptr ? "spoke" : "extended"; }
+const tyre::ModelInfo& default_tyre_model() {
+  const tyre::ModelInfo* spoke = tyre::find_model("spoke");
+  return spoke != nullptr ? *spoke : *tyre::find_model("extended");
+}
+
+const tyre::ModelInfo& tyre_model_of(const AxleSpec& axle) {
+  return axle.tyre_model != nullptr ? *axle.tyre_model : default_tyre_model();
+}
 
 Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec,
                  const tyre::TyreSpec& front_tyre, const tyre::TyreSpec& rear_tyre, const Placement& placement,
                  TyreMapCache* maps)
     : world_(world),
       terrain_(terrain),
-      spec_(spec),
+      spec_(checked(spec, front_tyre, rear_tyre)),
       driveline_(spec.driveline),  // its radius ratio is set once the tyres' free-rolling radii are known
       steering_(spec.steering),
       events_(4096) {
   const double g = world.gravity().norm();
   const double big_l = spec.wheelbase_m;
   const double b = spec.cg_ahead_of_rear_axle_m;
-  if (!(big_l > 0.0 && b > 0.0 && b < big_l && spec.mass_kg > spec.front_axle.mass_kg && spec.front_axle.mass_kg > 0.0))
-    throw std::invalid_argument("Tractor: wheelbase, centre of mass or masses out of range");
   soil_count_ = static_cast<int>(terrain.soils().size());
   for (const sim::SoilZone& z : terrain.zones().zones())
     if (z.soil >= soil_count_) throw std::invalid_argument("Tractor: soil zone '" + z.name + "' names a soil the terrain lacks");
@@ -81,13 +93,11 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     const AxleSpec& ax = axle_spec(a);
     // An axle's static wheel load: its left wheel's (the two are equal on level ground).
     const double w_static = static_load_[left_wheel(a)];
-    const std::string name = ax.tyre_model.empty() ? default_tyre_model() : ax.tyre_model;
-    const tyre::ModelInfo* info = tyre::find_model(name);
-    if (info == nullptr) throw std::invalid_argument("Tractor: unknown tyre model '" + name + "'");
+    const tyre::ModelInfo* info = &tyre_model_of(ax);
     free_rolling_radius[index(a)] = free_rolling_radius_m(*info, axle_tyre(a), w_static);
     if (a == Axle::rear)
       driveline_ = Driveline(spec.driveline, free_rolling_radius[index(Axle::rear)] / free_rolling_radius[index(Axle::front)]);
-    const bool map = ax.tyre_map == TyreMapMode::on || (ax.tyre_map == TyreMapMode::automatic && slow_model(name));
+    const bool map = ax.tyre_map == TyreMapMode::on || (ax.tyre_map == TyreMapMode::automatic && info->slow);
     for (int s = 0; s < soil_count_; ++s) {
       const std::size_t k = model_slot(a, s);
       direct_models_[k] = info->make(axle_tyre(a), terrain.soils()[static_cast<std::size_t>(s)]);
@@ -110,10 +120,6 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     const Axle a = axle_of(wheel);
     const AxleSpec& ax = axle_spec(a);
     const tyre::TyreSpec& ts = axle_tyre(a);
-    if (!(ax.track_m > 0.0 && ax.wheel_inertia_kg_m2 > 0.0))
-      throw std::invalid_argument("Tractor: axle track and wheel inertia must be > 0");
-    if (!(ts.deflection_m > 0.0 && ts.rated_load_N > 0.0))
-      throw std::invalid_argument("Tractor: the tyre's deflection and rated load must be > 0");
     // The carcass's vertical stiffness for the models that have none of their own (the strip
     // models; the spoke models' own deflection wins in the table): the tyre file's.
     const double k_tyre = ts.rated_load_N / ts.deflection_m;

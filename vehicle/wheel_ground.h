@@ -12,6 +12,8 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -33,6 +35,12 @@ namespace offroad::vehicle {
 using tyre::TyreMap;
 using tyre::TyreMapGrid;
 
+// The store's key of a map: the bytes of the model's name, every listed tyre and soil field
+// (tyre/tyre_spec_fields.h, tyre/soil_fields.h; the names too) and the grid. Two inputs that differ
+// in any of them have different keys.
+std::string tyre_map_key(std::string_view model, const tyre::TyreSpec& tyre, const tyre::Soil& soil,
+                         const TyreMapGrid& grid);
+
 struct TyreMapCacheStats {
   long builds = 0;          // maps built since the last clear
   long hits = 0;            // requests answered by a map already built (or being built)
@@ -43,7 +51,7 @@ struct TyreMapCacheStats {
 // cases, so that every case builds the same tractor on the same few soils from maps built once): a
 // map costs thousands of model evaluations (about 0.1 s for extended, more for spoke) where the run
 // itself may take less. A map is a pure function of the model, the tyre, the soil and the grid, so
-// the key is all of them, field by field (the names too); a cached map is the very table a fresh
+// the key is all of them (tyre_map_key); a cached map is the very table a fresh
 // build would give, and results do not change. Maps are immutable once built and shared between
 // threads without locks in evaluate(); one built by a thread while others ask for the same key is
 // built once, the others wait for it. The store keeps the kTyreMapCacheCapacity most recently used

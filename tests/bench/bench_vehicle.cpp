@@ -36,7 +36,7 @@ void run(benchmark::State& state, const char* model, vehicle::TyreMapMode map) {
   }
   const scenarios::TractorWithTyres& base = offroad::test::shipped_tractor("default-2wd");
   vehicle::TractorSpec spec = base.tractor;
-  spec.front.tyre_model = spec.rear.tyre_model = model;
+  spec.front.tyre_model = spec.rear.tyre_model = tyre::find_model(model);
   spec.front.tyre_map = spec.rear.tyre_map = map;
   const sim::Terrain terrain = sim::Terrain::flat({offroad::test::table41_soil()});
   using clock = std::chrono::steady_clock;
