@@ -1,5 +1,6 @@
 #include "scenarios/spec/compiled_scenario.h"
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -7,6 +8,8 @@
 #include "scenarios/spec/parameter_files.h"
 #include "scenarios/spec/scenario_file.h"
 #include "sim/world.h"
+#include "tyre/model_registry.h"
+#include "tyre/tyre_map.h"
 #include "vehicle/tractor.h"
 
 namespace offroad::scenarios {
@@ -85,6 +88,45 @@ std::shared_ptr<const sim::Heightfield> heightfield_of(const TerrainSpec& t, Com
   }
 }
 
+// Each axle's tyre model on each soil at the extremes of the range a run's tyre map spans (slip -1
+// and 1, slip angle 0 and 89 deg, 4 x the static load): a value out of any physical range (a
+// cohesion of 1e300 Pa) overflows there first, and is refused here rather than when the map is built.
+// Where the soil of index `i` was named, and the name as written there: the terrain's soil, or the
+// first zone that names it.
+std::pair<const Origin&, const std::string&> soil_origin(const CompiledScenario& c, std::size_t i) {
+  for (std::size_t z = 0; z < c.zone_soils.size(); ++z)
+    if (i > 0 && c.zone_soils[z] == static_cast<int>(i))
+      return {c.scenario.terrain.zones[z].soil_origin, c.scenario.terrain.zones[z].soil};
+  return {c.scenario.terrain.soil_origin, c.scenario.terrain.soil};
+}
+
+void probe_extremes(const CompiledScenario& c, const vehicle::Tractor& tractor) {
+  const tyre::TyreMapGrid grid;
+  for (vehicle::Axle a : vehicle::all_axles) {
+    const tyre::ModelInfo& info = vehicle::tyre_model_of(a == vehicle::Axle::front ? c.tractor.front : c.tractor.rear);
+    const tyre::TyreSpec& tyre = a == vehicle::Axle::front ? c.front_tyre : c.rear_tyre;
+    const double load = 4.0 * tractor.static_wheel_load_N(vehicle::left_wheel(a));
+    for (std::size_t i = 0; i < c.soils.size(); ++i) {
+      const tyre::Soil& soil = c.soils[i];
+      const std::unique_ptr<tyre::TyreModel> model = info.make(tyre, soil);
+      for (double slip : {-1.0, 1.0})
+        for (double angle : {0.0, grid.slip_angle_max_rad}) {
+          const tyre::TyreForces f = model->evaluate(tyre::OperatingPoint{slip, angle, load, 1.0});
+          for (const std::optional<double>& q : {f.fx_N, f.fy_N, f.mz_Nm, f.sinkage_m, f.axle_torque_Nm})
+            if (q && !std::isfinite(*q)) {
+              char at[160];
+              std::snprintf(at, sizeof at, "at slip %g, slip angle %.0f deg, load %.0f N", slip, angle * 180.0 / M_PI, load);
+              const auto [o, written] = soil_origin(c, i);
+              throw InputError(o.where, o.key, written,
+                               "the tyre model '" + std::string(info.name) + "' of tyre '" + tyre.name +
+                                   "' gives a non-finite force on this soil " + at +
+                                   ": a value of the soil or the tyre is beyond any physical range");
+            }
+        }
+    }
+  }
+}
+
 // Builds the tractor on the terrain in a scratch world, tyre maps off (the models evaluated
 // directly: no table is built, the checks are the same), so that what the constructor refuses is
 // refused here, at the tractor's key.
@@ -115,6 +157,9 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
     sim::World world(wp);
     const vehicle::Placement at{s.initial.x_m, s.initial.y_m, s.initial.heading_rad, s.initial.speed_mps};
     const vehicle::Tractor tractor(world, ground, spec, c.front_tyre, c.rear_tyre, at);
+    probe_extremes(c, tractor);
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     std::string why = e.what();
     if (why.rfind("Tractor: ", 0) == 0) why = why.substr(9);

@@ -213,6 +213,16 @@ TEST(Corpus, WhatOnlyARunFoundIsFoundByCheck) {
                     "--set tractor: error: tractor = 'FILE': " + inertia +
                         " (tyres '7.50x18-table-4.1' and '13.6-38-estimate' on soil 'concrete-dry')"},
                    dir);
+  // A soil value beyond any physical range that its file's rule lets through (cohesion 1e300 kPa is
+  // finite in SI): the tyre model overflows at the extremes of the tyre map's range, which the
+  // compiler probes, so it is refused at the scenario's soil key (by check as by run) instead of the
+  // run failing once its tyre map is built.
+  const std::string beyond = "--set terrain.soil: error: terrain.soil = 'FILE': the tyre model 'spoke' of tyre "
+                             "'7.50x18-table-4.1' gives a non-finite force on this soil at slip -1, slip angle 0 deg, "
+                             "load 20801 N: a value of the soil or the tyre is beyond any physical range";
+  expect_bad_input({"run " + step_steer + " --set terrain.soil=FILE --out OUT --quiet --no-plots", "soil_beyond_physical.yaml",
+                    beyond},
+                   dir);
   // A zone whose edges cross has no inside.
   expect_check_and_run("bow_tie_zone.yaml",
                        "FILE:6:47: error: terrain.zones[0].polygon = '(a polygon)': edges 1 and 3 cross: a zone must be a "
