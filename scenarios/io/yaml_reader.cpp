@@ -238,6 +238,16 @@ void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
   }
 }
 
+InputError at_override_origin(const InputError& e, const std::vector<Override>& overrides, std::string_view prefix,
+                              std::string_view section) {
+  for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {
+    if (e.where() != "--set " + std::string(prefix) + "." + o->path) continue;
+    if (o->where.empty()) return e;  // the command line's, in force over the file's
+    return e.moved_to(o->where, std::string(section) + "." + o->path);
+  }
+  return e;
+}
+
 std::string Rule::text(const Dimension& d) const {
   switch (kind) {
     case Kind::any: return "";

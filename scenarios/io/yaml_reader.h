@@ -42,10 +42,17 @@ YAML::Node load_yaml_file(const std::string& path);
 struct Override {
   std::string path;   // key path below the prefix, dotted ("spoke.radial_force_max")
   std::string value;  // text as given
+  std::string where = "";  // a file position when a file gave it (a scenario's tractor_set); "" for --set
 };
 
 // Splits "tyre.contact_width=0.2 m" into prefix "tyre" and {path, value}. Throws InputError.
 std::pair<std::string, Override> split_override(std::string_view text);
+
+// An error that names the option "--set PREFIX.PATH" of an override that a file gave (its `where`)
+// moves to that file position, its key named as the file wrote it (SECTION.PATH); any other error
+// is returned as it is. The last override of a path is the one in force.
+InputError at_override_origin(const InputError& e, const std::vector<Override>& overrides, std::string_view prefix,
+                              std::string_view section);
 
 // Writes the overrides into the document; their paths are remembered so that errors in them name
 // the option instead of a file position.

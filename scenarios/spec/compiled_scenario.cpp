@@ -223,8 +223,13 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
 
   const std::string tractor_key = override_key(s.tractor, s.tractor_overrides);
   auto t = cache.tractors.find(tractor_key);
-  if (t == cache.tractors.end())
-    t = cache.tractors.emplace(tractor_key, load_tractor_with_tyres(s.tractor, s.tractor_overrides, &s.tractor_origin)).first;
+  if (t == cache.tractors.end()) {
+    try {
+      t = cache.tractors.emplace(tractor_key, load_tractor_with_tyres(s.tractor, s.tractor_overrides, &s.tractor_origin)).first;
+    } catch (const InputError& e) {
+      throw at_override_origin(e, s.tractor_overrides, "tractor", "tractor_set");
+    }
+  }
   c.tractor = t->second.tractor;
   c.front_tyre = t->second.front_tyre;
   c.rear_tyre = t->second.rear_tyre;

@@ -285,7 +285,11 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   std::vector<Override> from_file;
   if (r.is_mapping("tractor_set")) {
     const YAML::Node& const_root = root;
-    for (const auto& kv : const_root["tractor_set"]) from_file.push_back({kv.first.Scalar(), kv.second.Scalar()});
+    for (const auto& kv : const_root["tractor_set"]) {
+      const YAML::Mark m = kv.second.Mark();
+      from_file.push_back({kv.first.Scalar(), kv.second.Scalar(),
+                           path + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1)});
+    }
   }
   Scenario s = read_scenario(r, std::filesystem::path(path).parent_path().string());
   s.tractor_overrides = from_file;
@@ -293,7 +297,12 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   // Front drive engaged on a tractor that has none: caught here, where the input's place is known.
   double engaged_at = 0.0;
   if (s.inputs.front_drive.exceeds(0.5, &engaged_at)) {
-    const vehicle::TractorSpec spec = load_tractor(s.tractor, s.tractor_overrides, &s.tractor_origin);
+    vehicle::TractorSpec spec;
+    try {
+      spec = load_tractor(s.tractor, s.tractor_overrides, &s.tractor_origin);
+    } catch (const InputError& e) {
+      throw at_override_origin(e, s.tractor_overrides, "tractor", "tractor_set");
+    }
     if (!spec.driveline.front_drive_available) {
       MapReader in = r.section("inputs");
       const std::string value = in.is_mapping("front_drive")

@@ -234,3 +234,13 @@ TEST(Corpus, WhatOnlyARunFoundIsFoundByCheck) {
   expect_bad_input({"check FILE", "study_unknown_soil.yaml", marsh}, dir);
   expect_bad_input({"sweep FILE --out OUT --quiet", "study_unknown_soil.yaml", marsh}, dir);
 }
+
+// A tractor value that a scenario's tractor_set gives is reported at its place in the scenario
+// file; the same key given by --set is reported against the option, which is in force over it.
+TEST(Corpus, TractorSetValuesAreReportedWhereTheScenarioWritesThem) {
+  const fs::path dir = scratch_dir("corpus-tractor-set");
+  expect_check_and_run("tractor_set_mass.yaml", "FILE:6:9: error: tractor_set.mass = '-1 kg': must be > 0 kg", dir);
+  expect_bad_input({"run FILE --set tractor.mass=-2kg --out OUT --quiet --no-plots", "tractor_set_mass.yaml",
+                    "--set tractor.mass: error: mass = '-2kg': must be > 0 kg"},
+                   dir);
+}
