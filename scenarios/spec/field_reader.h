@@ -4,6 +4,7 @@
 #pragma once
 
 #include <span>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -155,6 +156,16 @@ void read_fields(MapReader& root, const tyre::SpecFields<Spec>& all, Spec& spec)
     }
   }
   sections.close_all();
+}
+
+// Reads one listed field (its dotted key) from `section`, the reader of the mapping it is in: for
+// a spec whose reader also reads keys the list cannot describe (the scenario's timelines and
+// zones), in its own order. Throws std::logic_error for a key that is not listed.
+template <class Spec>
+void read_listed_field(MapReader& section, const tyre::SpecFields<Spec>& all, std::string_view dotted, Spec& spec) {
+  const tyre::Field<Spec>* f = tyre::find_field(all.fields, dotted);
+  if (f == nullptr) throw std::logic_error("no listed field '" + std::string(dotted) + "'");
+  field_reader_detail::read_field(section, all, *f, spec);
 }
 
 }  // namespace offroad::scenarios

@@ -6,6 +6,7 @@
 
 #include "scenarios/io/units.h"
 #include "scenarios/io/yaml_reader.h"
+#include "scenarios/spec/scenario_fields.h"
 #include "tyre/soil_fields.h"
 #include "tyre/tyre_spec_fields.h"
 #include "vehicle/tractor_spec_fields.h"
@@ -147,7 +148,8 @@ struct Kind {
 
 const Kind kKinds[] = {{"soil", "tyre/soil_fields.h", &soil_key_table},
                        {"tyre", "tyre/tyre_spec_fields.h", &tyre_key_table},
-                       {"tractor", "vehicle/tractor_spec_fields.h", &tractor_key_table}};
+                       {"tractor", "vehicle/tractor_spec_fields.h", &tractor_key_table},
+                       {"scenario", "scenarios/spec/scenario_fields.h", &scenario_key_table}};
 
 }  // namespace
 
@@ -170,6 +172,8 @@ std::string soil_key_table() {
 std::string tyre_key_table() { return table(tyre::kTyreSpecFields, tyre::TyreSpec{}); }
 
 std::string tractor_key_table() { return table(vehicle::kTractorSpecFields, vehicle::TractorSpec{}); }
+
+std::string scenario_key_table() { return table(kScenarioFields, Scenario{}); }
 
 std::string key_table_begin(std::string_view kind) {
   for (const Kind& k : kKinds)

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "scenarios/spec/course.h"
+#include "scenarios/spec/field_reader.h"
+#include "scenarios/spec/scenario_fields.h"
 #include "scenarios/io/output_file.h"
 #include "scenarios/spec/parameter_files.h"
 #include "scenarios/spec/tractor_file.h"
@@ -16,7 +18,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const Dimension kPerSecond{0, 0, -1, 0};
-const Dimension kSecondPerMetre{0, -1, 1, 0};
 
 // A timeline: a single value (constant), or {interpolation: step|linear, keys: [[t, v], ...]}.
 Timeline read_timeline(MapReader& r, std::string_view key, const Dimension& d, const Rule& rule) {
@@ -45,22 +46,24 @@ Timeline read_timeline(MapReader& r, std::string_view key, const Dimension& d, c
   return Timeline(std::move(frames), linear ? Timeline::Interpolation::linear : Timeline::Interpolation::step);
 }
 
+// One field of kScenarioFields (its key, default and rule are the list's), from the reader of its
+// section.
+void read_listed(MapReader& r, std::string_view dotted, Scenario& s) { read_listed_field(r, kScenarioFields, dotted, s); }
+
 std::vector<Eigen::Vector2d> read_points(MapReader& r, std::string_view key) {
   std::vector<Eigen::Vector2d> pts;
   for (const auto& row : r.rows(key, {dim::length, dim::length})) pts.push_back({row[0], row[1]});
   return pts;
 }
 
-void read_terrain(MapReader r, TerrainSpec& t, const std::string& folder) {
-  const std::string shape = r.choice("shape", {"flat", "plane", "heightfield"}, "flat");
-  t.shape = shape == "plane" ? TerrainSpec::Shape::plane
-            : shape == "heightfield" ? TerrainSpec::Shape::heightfield
-                                     : TerrainSpec::Shape::flat;
-  t.slope_rad = r.quantity("slope", dim::angle, 0.0, Rule::between(0.0, 60.0 * kDeg));
-  t.uphill_azimuth_rad = r.quantity("uphill_azimuth", dim::angle, t.uphill_azimuth_rad, Rule::any());
+void read_terrain(MapReader r, Scenario& s, const std::string& folder) {
+  TerrainSpec& t = s.terrain;
+  read_listed(r, "terrain.shape", s);
+  read_listed(r, "terrain.slope", s);
+  read_listed(r, "terrain.uphill_azimuth", s);
   if (t.shape == TerrainSpec::Shape::heightfield) {
-    const std::string file = r.required_text("file");
-    t.heightfield_file = file;
+    read_listed(r, "terrain.file", s);
+    const std::string file = t.heightfield_file;
     if (!t.heightfield_file.empty() && t.heightfield_file.front() != '/')
       t.heightfield_file = (std::filesystem::path(folder) / t.heightfield_file).string();
     try {
@@ -68,16 +71,14 @@ void read_terrain(MapReader r, TerrainSpec& t, const std::string& folder) {
     } catch (const std::runtime_error& e) {
       r.fail("file", file, e.what());
     }
-    t.heightfield_spacing_m = r.quantity("spacing", dim::length, 1.0, Rule::positive());
-    t.heightfield_z_min_m = r.quantity("z_min", dim::length, 0.0, Rule::any());
-    t.heightfield_z_max_m = r.quantity("z_max", dim::length, 1.0, Rule::any());
+    read_listed(r, "terrain.spacing", s);
+    read_listed(r, "terrain.z_min", s);
+    read_listed(r, "terrain.z_max", s);
   } else {
-    r.text("file", "");
-    r.quantity("spacing", dim::length, 1.0, Rule::any());
-    r.quantity("z_min", dim::length, 0.0, Rule::any());
-    r.quantity("z_max", dim::length, 1.0, Rule::any());
+    // The heightfield's keys are known on the other shapes too, and unused there.
+    for (const char* key : {"file", "spacing", "z_min", "z_max"}) r.text(key, "");
   }
-  t.soil = r.text("soil", t.soil);
+  read_listed(r, "terrain.soil", s);
   t.soil_origin = {r.where("soil"), r.key_name("soil")};
   t.file_origin = {r.where("file"), r.key_name("file")};
   for (MapReader z : r.sections("zones")) {
@@ -105,42 +106,26 @@ void read_terrain(MapReader r, TerrainSpec& t, const std::string& folder) {
   r.finish();
 }
 
-void read_drawbar(MapReader r, vehicle::DrawbarSpec& d) {
-  const std::string kind = r.choice("kind", {"none", "constant", "speed-dependent", "asabe-d497"}, "none");
-  d.kind = kind == "constant"          ? vehicle::DrawbarKind::constant
-           : kind == "speed-dependent" ? vehicle::DrawbarKind::speed_dependent
-           : kind == "asabe-d497"      ? vehicle::DrawbarKind::asabe_d497
-                                       : vehicle::DrawbarKind::none;
-  d.pull_N = r.quantity("pull", dim::force, 0.0, Rule::non_negative());
-  d.f0_N = r.quantity("f0", dim::force, 0.0, Rule::non_negative());
-  d.f1_N_s_per_m = r.quantity("f1", Dimension{1, 0, -1, 0}, 0.0, Rule::non_negative());
-  d.f2_N_s2_per_m2 = r.quantity("f2", Dimension{1, -1, 0, 0}, 0.0, Rule::non_negative());
-  d.texture_factor = r.quantity("texture_factor", dim::none, 1.0, Rule::positive());
-  d.a_N_per_m2 = r.quantity("a", dim::pressure, 0.0, Rule::non_negative());
-  d.b_N_s_per_m3 = r.quantity("b", Dimension{1, -2, -1, 0}, 0.0, Rule::non_negative());
-  d.c_N_s2_per_m4 = r.quantity("c", Dimension{1, -3, 0, 0}, 0.0, Rule::non_negative());
-  d.width_m = r.quantity("width", dim::length, 0.0, Rule::non_negative());
-  d.depth_m = r.quantity("depth", dim::length, 0.0, Rule::non_negative());
+void read_drawbar(MapReader r, Scenario& s) {
+  for (const char* key : {"kind", "pull", "f0", "f1", "f2", "texture_factor", "a", "b", "c", "width", "depth"})
+    read_listed(r, std::string("drawbar.") + key, s);
   r.finish();
 }
 
-void read_course(MapReader r, CourseSpec& c) {
-  const std::string kind = r.choice("kind", {"none", "iso3888-1", "cones", "circle"}, "none");
-  c.kind = kind == "iso3888-1" ? CourseSpec::Kind::iso3888_1
-           : kind == "cones"   ? CourseSpec::Kind::cones
-           : kind == "circle"  ? CourseSpec::Kind::circle
-                               : CourseSpec::Kind::none;
+void read_course(MapReader r, Scenario& s) {
+  CourseSpec& c = s.course;
+  read_listed(r, "course.kind", s);
   const std::vector<double> start = r.row("start", {dim::length, dim::length});
   if (!start.empty()) {
     c.start_x_m = start[0];
     c.start_y_m = start[1];
   }
-  c.vehicle_width_m = r.quantity("vehicle_width", dim::length, c.vehicle_width_m, Rule::positive());
-  c.offset_m = r.quantity("offset", dim::length, c.offset_m, Rule::any());
-  c.radius_m = r.quantity("radius", dim::length, c.radius_m, Rule::any());
+  read_listed(r, "course.vehicle_width", s);
+  read_listed(r, "course.offset", s);
+  read_listed(r, "course.radius", s);
   if (c.kind == CourseSpec::Kind::circle && std::abs(c.radius_m) < 5.0)
     r.fail("radius", format_for_humans(c.radius_m, dim::length), "|radius| must be at least 5 m");
-  c.laps = r.integer("laps", c.laps, 1, 100);
+  read_listed(r, "course.laps", s);
   for (const Eigen::Vector2d& p : read_points(r, "cones")) c.cones.push_back({p});
   c.centreline = read_points(r, "centreline");
   r.finish();
@@ -148,32 +133,23 @@ void read_course(MapReader r, CourseSpec& c) {
   if (c.kind == CourseSpec::Kind::circle) build_circle(c);
 }
 
-void read_stop(MapReader r, StopSpec& s) {
-  MapReader stall = r.section("stall");
-  s.stall = stall.boolean("enabled", r.has("stall"));
-  s.stall_speed_mps = stall.quantity("speed_below", dim::speed, s.stall_speed_mps, Rule::positive());
-  s.stall_slip = stall.quantity("slip_above", dim::none, s.stall_slip, Rule::between(0.0, 1.0, false, false));
-  s.stall_hold_s = stall.quantity("hold", dim::time, s.stall_hold_s, Rule::non_negative());
-  s.stop_on_stall = stall.boolean("stop", true);
-  stall.finish();
-  s.rollover_roll_rad = r.quantity("rollover_roll", dim::angle, s.rollover_roll_rad, Rule::between(0.0, 90.0 * kDeg, false, true));
-  s.off_course = r.has("off_course");
-  s.off_course_m = r.quantity("off_course", dim::length, s.off_course_m, Rule::positive());
-  s.stop_on_cone_hit = r.choice("cone_hit", {"continue", "stop"}, "continue") == "stop";
+void read_stop(MapReader r, Scenario& s) {
+  MapReader st = r.section("stall");
+  s.stop.stall = r.has("stall");  // the section given turns the rule on unless it says enabled: false
+  for (const char* key : {"enabled", "speed_below", "slip_above", "hold", "stop"}) read_listed(st, std::string("stop.stall.") + key, s);
+  st.finish();
+  read_listed(r, "stop.rollover_roll", s);
+  s.stop.off_course = r.has("off_course");
+  read_listed(r, "stop.off_course", s);
+  read_listed(r, "stop.cone_hit", s);
   r.finish();
 }
 
-void read_video(MapReader r, VideoSpec& v) {
-  v.fps = r.integer("fps", v.fps, 1, 240);
+void read_video(MapReader r, Scenario& s) {
+  read_listed(r, "video.fps", s);
   const std::string size = r.text("size", "1280x720");
-  if (!parse_frame_size(size, v.width, v.height)) r.fail("size", size, "must be WIDTHxHEIGHT, each in [16, 7680]");
-  render::parse_camera_mode(r.choice("camera", {"chase", "side", "top", "fixed"}, "chase"), v.camera);
-  v.force_arrows = r.boolean("force_arrows", false);
-  const std::string aa = r.choice("antialiasing", {"edge-filter", "multisample", "none"}, "edge-filter");
-  v.antialiasing = aa == "multisample" ? render::Antialiasing::multisample
-                   : aa == "none"      ? render::Antialiasing::none
-                                       : render::Antialiasing::edge_filter;
-  v.samples = r.integer("samples", v.samples, 2, 8);
+  if (!parse_frame_size(size, s.video.width, s.video.height)) r.fail("size", size, "must be WIDTHxHEIGHT, each in [16, 7680]");
+  for (const char* key : {"camera", "force_arrows", "antialiasing", "samples"}) read_listed(r, std::string("video.") + key, s);
   r.finish();
 }
 
@@ -197,24 +173,19 @@ bool parse_frame_size(std::string_view text, int& width, int& height) {
 
 Scenario read_scenario(MapReader& r, const std::string& folder) {
   Scenario s;
-  s.name = r.required_text("name");
+  read_listed(r, "name", s);
   if (!is_file_name(s.name)) r.fail("name", s.name, std::string(kFileNameRule) + " (it names the output folder)");
-  s.description = r.text("description", "");
-  s.tractor = r.text("tractor", s.tractor);
+  read_listed(r, "description", s);
+  read_listed(r, "tractor", s);
   s.tractor_origin = {r.where("tractor"), "tractor"};
   r.section("tractor_set");  // its keys go to the tractor file (load_scenario), checked there
-  read_terrain(r.section("terrain"), s.terrain, folder);
+  read_terrain(r.section("terrain"), s, folder);
 
   MapReader init = r.section("initial");
-  s.initial.x_m = init.quantity("x", dim::length, 0.0, Rule::any());
-  s.initial.y_m = init.quantity("y", dim::length, 0.0, Rule::any());
-  s.initial.heading_rad = init.quantity("heading", dim::angle, 0.0, Rule::any());
-  s.initial.speed_mps = init.quantity("speed", dim::speed, 0.0, Rule::between(0.0, 20.0));
+  for (const char* key : {"x", "y", "heading", "speed"}) read_listed(init, std::string("initial.") + key, s);
   init.finish();
 
-  s.duration_s = r.required_quantity("duration", dim::time, Rule::between(0.0, 3600.0, false, true));
-  s.time_step_s = r.quantity("time_step", dim::time, s.time_step_s, Rule::between(1e-5, 0.01));
-  s.output_rate_hz = r.quantity("output_rate", kPerSecond, s.output_rate_hz, Rule::between(0.1, 10000.0));
+  for (const char* key : {"duration", "time_step", "output_rate"}) read_listed(r, key, s);
   if (s.output_rate_hz * s.time_step_s > 1.0 + 1e-9)
     r.fail("output_rate", format_for_humans(s.output_rate_hz, kPerSecond), "must not exceed one row a time step");
 
@@ -237,8 +208,8 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
     s.speed_driver.enabled = true;
     s.speed_driver.target_mps = read_timeline(sp, "target", dim::speed, Rule::between(0.0, 20.0));
     if (s.speed_driver.target_mps.empty()) sp.fail("target", "(missing)", "required key, a speed");
-    s.speed_driver.proportional_per_mps = sp.quantity("proportional", kSecondPerMetre, 0.4, Rule::non_negative());
-    s.speed_driver.integral_per_m = sp.quantity("integral", dim::per_length, 0.15, Rule::non_negative());
+    read_listed(sp, "drivers.speed.proportional", s);
+    read_listed(sp, "drivers.speed.integral", s);
     sp.finish();
   } else {
     drivers.section("speed").finish();
@@ -246,9 +217,7 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
   if (drivers.has("path")) {
     MapReader pa = drivers.section("path");
     s.path_driver.enabled = true;
-    s.path_driver.preview_m = pa.quantity("preview", dim::length, 6.0, Rule::positive());
-    s.path_driver.stanley = pa.choice("law", {"pure-pursuit", "stanley"}, "pure-pursuit") == "stanley";
-    s.path_driver.stanley_gain = pa.quantity("gain", kPerSecond, 1.5, Rule::positive());
+    for (const char* key : {"preview", "law", "gain"}) read_listed(pa, std::string("drivers.path.") + key, s);
     s.path_driver.waypoints = read_points(pa, "waypoints");
     pa.finish();
   } else {
@@ -256,16 +225,16 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
   }
   drivers.finish();
 
-  read_drawbar(r.section("drawbar"), s.drawbar);
-  read_course(r.section("course"), s.course);
+  read_drawbar(r.section("drawbar"), s);
+  read_course(r.section("course"), s);
   if (s.path_driver.enabled && s.path_driver.waypoints.empty()) s.path_driver.waypoints = s.course.centreline;
   if (s.path_driver.enabled && s.path_driver.waypoints.size() < 2)
     r.fail("drivers", "path", "the path driver needs waypoints, or a course with a centreline");
   for (std::size_t i = 1; i < s.path_driver.waypoints.size(); ++i)
     if ((s.path_driver.waypoints[i] - s.path_driver.waypoints[i - 1]).norm() == 0.0)
       r.fail("drivers", "path", "waypoints must be distinct from their neighbours");
-  read_stop(r.section("stop"), s.stop);
-  read_video(r.section("video"), s.video);
+  read_stop(r.section("stop"), s);
+  read_video(r.section("video"), s);
   r.finish();
   return s;
 }

@@ -1,0 +1,172 @@
+// The scenario file's fields of a single value (scenarios/spec/scenario.h), described once: key,
+// dimension, default (the Scenario struct's), rule and meaning. The scenario reader
+// (scenario_file.cpp) reads each through this list, and the scenario table of docs/scenarios.md is
+// generated from it. The structured keys (timelines of `inputs`, `terrain.zones`, points and
+// `video.size`, `tractor_set`) are read by the reader itself and listed in the docs beside the table.
+#pragma once
+
+#include <array>
+#include <numbers>
+
+#include "scenarios/spec/scenario.h"
+#include "tyre/field.h"
+
+namespace offroad::scenarios {
+
+namespace scenario_fields_detail {
+using tyre::Choice;
+using tyre::Field;
+using tyre::Range;
+namespace dim = tyre::dim;
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+inline constexpr tyre::Dimension kPerSecond{0, 0, -1, 0};
+inline constexpr tyre::Dimension kSecondPerMetre{0, -1, 1, 0};
+
+constexpr std::array kShapes{Choice{"flat", static_cast<int>(TerrainSpec::Shape::flat)},
+                             Choice{"plane", static_cast<int>(TerrainSpec::Shape::plane)},
+                             Choice{"heightfield", static_cast<int>(TerrainSpec::Shape::heightfield)}};
+constexpr std::array kLaws{Choice{"pure-pursuit", 0}, Choice{"stanley", 1}};
+constexpr std::array kDrawbars{Choice{"none", static_cast<int>(vehicle::DrawbarKind::none)},
+                               Choice{"constant", static_cast<int>(vehicle::DrawbarKind::constant)},
+                               Choice{"speed-dependent", static_cast<int>(vehicle::DrawbarKind::speed_dependent)},
+                               Choice{"asabe-d497", static_cast<int>(vehicle::DrawbarKind::asabe_d497)}};
+constexpr std::array kCourses{Choice{"none", static_cast<int>(CourseSpec::Kind::none)},
+                              Choice{"iso3888-1", static_cast<int>(CourseSpec::Kind::iso3888_1)},
+                              Choice{"cones", static_cast<int>(CourseSpec::Kind::cones)},
+                              Choice{"circle", static_cast<int>(CourseSpec::Kind::circle)}};
+constexpr std::array kConeHit{Choice{"continue", 0}, Choice{"stop", 1}};
+constexpr std::array kCameras{Choice{"chase", static_cast<int>(render::CameraMode::chase)},
+                              Choice{"side", static_cast<int>(render::CameraMode::side)},
+                              Choice{"top", static_cast<int>(render::CameraMode::top)},
+                              Choice{"fixed", static_cast<int>(render::CameraMode::fixed)}};
+constexpr std::array kAntialiasing{Choice{"edge-filter", static_cast<int>(render::Antialiasing::edge_filter)},
+                                   Choice{"multisample", static_cast<int>(render::Antialiasing::multisample)},
+                                   Choice{"none", static_cast<int>(render::Antialiasing::none)}};
+template <const auto& list>
+constexpr std::span<const Choice> choices_of() {
+  return list;
+}
+
+using S = Scenario;
+inline constexpr Field<S> kFields[] = {
+    {.key = "name", .at = tyre::text<&S::name>(), .absent = tyre::required,
+     .meaning = "names the output folder out/NAME: letters, digits, '.', '_', '-', not starting with '.'"},
+    {.key = "description", .at = tyre::text<&S::description>(), .meaning = "free text"},
+    {.key = "tractor", .at = tyre::text<&S::tractor>(), .meaning = "tractor file name (scenarios/tractors) or path"},
+    {.section = "terrain", .key = "shape", .at = tyre::choice<&S::terrain, &TerrainSpec::shape>(),
+     .choices = &choices_of<kShapes>, .meaning = "the ground's shape"},
+    {.section = "terrain", .key = "slope", .at = tyre::quantity<&S::terrain, &TerrainSpec::slope_rad>(),
+     .dimension = dim::angle, .range = Range::between(0.0, 60.0 * kDeg), .meaning = "plane: its slope"},
+    {.section = "terrain", .key = "uphill_azimuth", .at = tyre::quantity<&S::terrain, &TerrainSpec::uphill_azimuth_rad>(),
+     .dimension = dim::angle, .meaning = "plane: the direction it rises, from +x towards +y"},
+    {.section = "terrain", .key = "file", .at = tyre::text<&S::terrain, &TerrainSpec::heightfield_file>(),
+     .absent = tyre::required, .only_for = "heightfield",
+     .meaning = "a grayscale PNG (black z_min, white z_max) or a CSV grid of heights, relative to the scenario file"},
+    {.section = "terrain", .key = "spacing", .at = tyre::quantity<&S::terrain, &TerrainSpec::heightfield_spacing_m>(),
+     .dimension = dim::length, .range = Range::positive(), .only_for = "heightfield", .meaning = "grid spacing"},
+    {.section = "terrain", .key = "z_min", .at = tyre::quantity<&S::terrain, &TerrainSpec::heightfield_z_min_m>(),
+     .dimension = dim::length, .only_for = "heightfield", .meaning = "PNG: the height of black"},
+    {.section = "terrain", .key = "z_max", .at = tyre::quantity<&S::terrain, &TerrainSpec::heightfield_z_max_m>(),
+     .dimension = dim::length, .only_for = "heightfield", .meaning = "PNG: the height of white"},
+    {.section = "terrain", .key = "soil", .at = tyre::text<&S::terrain, &TerrainSpec::soil>(),
+     .meaning = "soil name (scenarios/soils) or path, everywhere outside the zones"},
+    {.section = "initial", .key = "x", .at = tyre::quantity<&S::initial, &InitialState::x_m>(), .dimension = dim::length,
+     .meaning = "start of the vehicle origin (the ground under the rear axle's centre)"},
+    {.section = "initial", .key = "y", .at = tyre::quantity<&S::initial, &InitialState::y_m>(), .dimension = dim::length,
+     .meaning = "start of the vehicle origin"},
+    {.section = "initial", .key = "heading", .at = tyre::quantity<&S::initial, &InitialState::heading_rad>(),
+     .dimension = dim::angle, .meaning = "start heading, from +x towards +y"},
+    {.section = "initial", .key = "speed", .at = tyre::quantity<&S::initial, &InitialState::speed_mps>(),
+     .dimension = dim::speed, .range = Range::between(0.0, 20.0), .meaning = "start speed, wheels rolling freely"},
+    {.key = "duration", .at = tyre::quantity<&S::duration_s>(), .dimension = dim::time, .absent = tyre::required,
+     .range = Range::between(0.0, 3600.0, false, true), .meaning = "simulated time"},
+    {.key = "time_step", .at = tyre::quantity<&S::time_step_s>(), .dimension = dim::time,
+     .range = Range::between(1e-5, 0.01), .meaning = "the fixed step"},
+    {.key = "output_rate", .at = tyre::quantity<&S::output_rate_hz>(), .dimension = kPerSecond,
+     .range = Range::between(0.1, 10000.0), .meaning = "rows a second in timeseries.csv; at most one a step"},
+    {.section = "drivers.speed", .key = "proportional", .at = tyre::quantity<&S::speed_driver, &SpeedDriverSpec::proportional_per_mps>(),
+     .dimension = kSecondPerMetre, .range = Range::non_negative(), .meaning = "PI speed driver: throttle per m/s of error"},
+    {.section = "drivers.speed", .key = "integral", .at = tyre::quantity<&S::speed_driver, &SpeedDriverSpec::integral_per_m>(),
+     .dimension = dim::per_length, .range = Range::non_negative(), .meaning = "PI speed driver: throttle per m of integrated error"},
+    {.section = "drivers.path", .key = "preview", .at = tyre::quantity<&S::path_driver, &PathDriverSpec::preview_m>(),
+     .dimension = dim::length, .range = Range::positive(), .meaning = "path driver: look-ahead distance"},
+    {.section = "drivers.path", .key = "law", .at = tyre::choice<&S::path_driver, &PathDriverSpec::stanley>(),
+     .choices = &choices_of<kLaws>, .meaning = "path driver: steering law"},
+    {.section = "drivers.path", .key = "gain", .at = tyre::quantity<&S::path_driver, &PathDriverSpec::stanley_gain>(),
+     .dimension = kPerSecond, .range = Range::positive(), .meaning = "Stanley: rad of steer per m of error at 1 m/s"},
+    {.section = "drawbar", .key = "kind", .at = tyre::choice<&S::drawbar, &vehicle::DrawbarSpec::kind>(),
+     .choices = &choices_of<kDrawbars>, .meaning = "the hitch load's law (a pull timeline in inputs makes it constant)"},
+    {.section = "drawbar", .key = "pull", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::pull_N>(),
+     .dimension = dim::force, .range = Range::non_negative(), .meaning = "constant: the pull"},
+    {.section = "drawbar", .key = "f0", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::f0_N>(),
+     .dimension = dim::force, .range = Range::non_negative(), .meaning = "speed-dependent: F0 of F0 + F1 v + F2 v^2"},
+    {.section = "drawbar", .key = "f1", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::f1_N_s_per_m>(),
+     .dimension = tyre::Dimension{1, 0, -1, 0}, .range = Range::non_negative(), .meaning = "speed-dependent: F1"},
+    {.section = "drawbar", .key = "f2", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::f2_N_s2_per_m2>(),
+     .dimension = tyre::Dimension{1, -1, 0, 0}, .range = Range::non_negative(), .meaning = "speed-dependent: F2"},
+    {.section = "drawbar", .key = "texture_factor", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::texture_factor>(),
+     .dimension = dim::none, .range = Range::positive(), .symbol = "F_i", .equation = "ASABE D497",
+     .meaning = "asabe-d497: soil texture factor"},
+    {.section = "drawbar", .key = "a", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::a_N_per_m2>(),
+     .dimension = dim::pressure, .range = Range::non_negative(), .symbol = "A", .equation = "ASABE D497",
+     .meaning = "asabe-d497: per metre of width and of depth"},
+    {.section = "drawbar", .key = "b", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::b_N_s_per_m3>(),
+     .dimension = tyre::Dimension{1, -2, -1, 0}, .range = Range::non_negative(), .symbol = "B", .equation = "ASABE D497",
+     .meaning = "asabe-d497: per m/s of speed"},
+    {.section = "drawbar", .key = "c", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::c_N_s2_per_m4>(),
+     .dimension = tyre::Dimension{1, -3, 0, 0}, .range = Range::non_negative(), .symbol = "C", .equation = "ASABE D497",
+     .meaning = "asabe-d497: per (m/s)^2 of speed"},
+    {.section = "drawbar", .key = "width", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::width_m>(),
+     .dimension = dim::length, .range = Range::non_negative(), .symbol = "W", .equation = "ASABE D497",
+     .meaning = "asabe-d497: implement width"},
+    {.section = "drawbar", .key = "depth", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::depth_m>(),
+     .dimension = dim::length, .range = Range::non_negative(), .symbol = "T", .equation = "ASABE D497",
+     .meaning = "asabe-d497: tillage depth"},
+    {.section = "course", .key = "kind", .at = tyre::choice<&S::course, &CourseSpec::kind>(),
+     .choices = &choices_of<kCourses>,
+     .meaning = "iso3888-1 (cones and centreline from the vehicle width), circle (ISO 4138), cones, none"},
+    {.section = "course", .key = "vehicle_width", .at = tyre::quantity<&S::course, &CourseSpec::vehicle_width_m>(),
+     .dimension = dim::length, .range = Range::positive(), .symbol = "b", .equation = "ISO 3888-1",
+     .meaning = "iso3888-1: the lane widths' b"},
+    {.section = "course", .key = "offset", .at = tyre::quantity<&S::course, &CourseSpec::offset_m>(),
+     .dimension = dim::length, .meaning = "iso3888-1: lateral offset of section 2's lane"},
+    {.section = "course", .key = "radius", .at = tyre::quantity<&S::course, &CourseSpec::radius_m>(),
+     .dimension = dim::length, .meaning = "circle: radius (> 0 turns left, < 0 right); |radius| >= 5 m"},
+    {.section = "course", .key = "laps", .at = tyre::integer<&S::course, &CourseSpec::laps>(),
+     .range = Range::between(1.0, 100.0), .meaning = "circle: laps of centreline"},
+    {.section = "stop.stall", .key = "enabled", .at = tyre::boolean<&S::stop, &StopSpec::stall>(),
+     .meaning = "stall rule on (default: on when stop.stall is given)"},
+    {.section = "stop.stall", .key = "speed_below", .at = tyre::quantity<&S::stop, &StopSpec::stall_speed_mps>(),
+     .dimension = dim::speed, .range = Range::positive(), .meaning = "stall: forward speed below this ..."},
+    {.section = "stop.stall", .key = "slip_above", .at = tyre::quantity<&S::stop, &StopSpec::stall_slip>(),
+     .dimension = dim::none, .range = Range::between(0.0, 1.0, false, false),
+     .meaning = "... while the rear wheels' mean slip is above this ..."},
+    {.section = "stop.stall", .key = "hold", .at = tyre::quantity<&S::stop, &StopSpec::stall_hold_s>(),
+     .dimension = dim::time, .range = Range::non_negative(), .meaning = "... for this long"},
+    {.section = "stop.stall", .key = "stop", .at = tyre::boolean<&S::stop, &StopSpec::stop_on_stall>(),
+     .meaning = "a stall ends the run (else it is recorded and the run goes on)"},
+    {.section = "stop", .key = "rollover_roll", .at = tyre::quantity<&S::stop, &StopSpec::rollover_roll_rad>(),
+     .dimension = dim::angle, .range = Range::between(0.0, 90.0 * kDeg, false, true),
+     .meaning = "roll that ends the run with a rollover (so does one side's wheels all off the ground)"},
+    {.section = "stop", .key = "off_course", .at = tyre::quantity<&S::stop, &StopSpec::off_course_m>(),
+     .dimension = dim::length, .range = Range::positive(),
+     .meaning = "distance from the course centreline that ends the run (off when not given)"},
+    {.section = "stop", .key = "cone_hit", .at = tyre::choice<&S::stop, &StopSpec::stop_on_cone_hit>(),
+     .choices = &choices_of<kConeHit>, .meaning = "what a cone hit does"},
+    {.section = "video", .key = "fps", .at = tyre::integer<&S::video, &VideoSpec::fps>(), .range = Range::between(1.0, 240.0),
+     .meaning = "frame rate"},
+    {.section = "video", .key = "camera", .at = tyre::choice<&S::video, &VideoSpec::camera>(),
+     .choices = &choices_of<kCameras>, .meaning = "the camera"},
+    {.section = "video", .key = "force_arrows", .at = tyre::boolean<&S::video, &VideoSpec::force_arrows>(),
+     .meaning = "force arrows at the contacts"},
+    {.section = "video", .key = "antialiasing", .at = tyre::choice<&S::video, &VideoSpec::antialiasing>(),
+     .choices = &choices_of<kAntialiasing>,
+     .meaning = "edge-filter (a post-process on the video sink's thread), multisample (slow in llvmpipe), none"},
+    {.section = "video", .key = "samples", .at = tyre::integer<&S::video, &VideoSpec::samples>(),
+     .range = Range::between(2.0, 8.0), .meaning = "multisample: samples a pixel"},
+};
+}  // namespace scenario_fields_detail
+
+inline constexpr tyre::SpecFields<Scenario> kScenarioFields{scenario_fields_detail::kFields, {}, nullptr};
+
+}  // namespace offroad::scenarios
