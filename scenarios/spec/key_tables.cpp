@@ -7,6 +7,7 @@
 #include "scenarios/io/units.h"
 #include "scenarios/io/yaml_reader.h"
 #include "scenarios/spec/scenario_fields.h"
+#include "scenarios/spec/study_fields.h"
 #include "tyre/soil_fields.h"
 #include "tyre/tyre_spec_fields.h"
 #include "vehicle/tractor_spec_fields.h"
@@ -149,7 +150,8 @@ struct Kind {
 const Kind kKinds[] = {{"soil", "tyre/soil_fields.h", &soil_key_table},
                        {"tyre", "tyre/tyre_spec_fields.h", &tyre_key_table},
                        {"tractor", "vehicle/tractor_spec_fields.h", &tractor_key_table},
-                       {"scenario", "scenarios/spec/scenario_fields.h", &scenario_key_table}};
+                       {"scenario", "scenarios/spec/scenario_fields.h", &scenario_key_table},
+                       {"study", "scenarios/spec/study_fields.h", &study_key_table}};
 
 }  // namespace
 
@@ -174,6 +176,8 @@ std::string tyre_key_table() { return table(tyre::kTyreSpecFields, tyre::TyreSpe
 std::string tractor_key_table() { return table(vehicle::kTractorSpecFields, vehicle::TractorSpec{}); }
 
 std::string scenario_key_table() { return table(kScenarioFields, Scenario{}); }
+
+std::string study_key_table() { return table(kStudyFields, Study{}); }
 
 std::string key_table_begin(std::string_view kind) {
   for (const Kind& k : kKinds)

@@ -8,7 +8,9 @@
 #include "scenarios/spec/run_metrics.h"
 #include "scenarios/spec/parameter_files.h"
 #include "scenarios/spec/compiled_scenario.h"
+#include "scenarios/spec/field_reader.h"
 #include "scenarios/spec/scenario_file.h"
+#include "scenarios/spec/study_fields.h"
 #include "scenarios/spec/tractor_file.h"
 #include "scenarios/io/units.h"
 
@@ -129,10 +131,11 @@ Study load_study(const std::string& path) {
 
   Study st;
   st.file = path;
-  st.name = r.required_text("name");
+  read_listed_field(r, kStudyFields, "name", st);
   if (!is_file_name(st.name)) r.fail("name", st.name, std::string(kFileNameRule) + " (it names the plot file)");
-  st.description = r.text("description", "");
-  const std::string scenario = r.required_text("scenario");
+  read_listed_field(r, kStudyFields, "description", st);
+  read_listed_field(r, kStudyFields, "scenario", st);
+  const std::string scenario = st.scenario_path;
   const fs::path folder = fs::path(path).parent_path();
   st.scenario_path = fs::path(scenario).is_absolute() || folder.empty() ? scenario : (folder / scenario).string();
   std::error_code ec;
@@ -206,12 +209,12 @@ Study load_study(const std::string& path) {
     std::vector<std::string> grid_keys;
     for (const StudyParameter& g : st.grid) grid_keys.push_back(g.key);
     auto is_grid_key = [&](const std::string& k) { return std::find(grid_keys.begin(), grid_keys.end(), k) != grid_keys.end(); };
-    plot.x = p.required_text("x");
+    read_listed_field(p, kStudyFields, "plot.x", st);
     if (!is_grid_key(plot.x)) p.fail("x", plot.x, "must be a grid key (" + joined(grid_keys) + ")");
-    plot.y = p.required_text("y");
+    read_listed_field(p, kStudyFields, "plot.y", st);
     if (std::find(st.metrics.begin(), st.metrics.end(), plot.y) == st.metrics.end())
       p.fail("y", plot.y, "must be a metric of the results (" + joined(st.metrics) + ")");
-    plot.series = p.text("series", "");
+    read_listed_field(p, kStudyFields, "plot.series", st);
     if (!plot.series.empty() && (!is_grid_key(plot.series) || plot.series == plot.x))
       p.fail("series", plot.series, "must be a grid key other than plot.x (" + joined(grid_keys) + ")");
     for (const StudyParameter& g : st.grid)
@@ -219,10 +222,8 @@ Study load_study(const std::string& path) {
         p.fail(plot.series.empty() ? "x" : "series", plot.series.empty() ? plot.x : plot.series,
                "grid key '" + g.key + "' has " + std::to_string(g.values.size()) +
                    " values: the plot draws one line per value of plot.series; name it as the series or give it one value");
-    plot.title = p.text("title", st.name + ": " + plot.y + " against " + plot.x);
-    plot.x_label = p.text("x_label", "");
-    plot.y_label = p.text("y_label", "");
-    plot.y_unit = p.text("y_unit", "");
+    plot.title = st.name + ": " + plot.y + " against " + plot.x;  // the title's default
+    for (const char* key : {"title", "x_label", "y_label", "y_unit"}) read_listed_field(p, kStudyFields, std::string("plot.") + key, st);
     if (!plot.y_unit.empty()) {
       const Dimension d = metric_dimension(plot.y);
       Quantity q;
