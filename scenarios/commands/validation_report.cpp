@@ -5,16 +5,12 @@
 #include <sstream>
 
 #include "scenarios/io/gnuplot.h"
+#include "scenarios/io/units.h"
 
 namespace offroad::scenarios {
 
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 constexpr ClaimSection kSectionOrder[] = {ClaimSection::tyre_closed_forms, ClaimSection::tyre_trends,
                                           ClaimSection::hard_ground, ClaimSection::vehicle};
@@ -101,7 +97,7 @@ std::string claim_plot_script(const ClaimResult& result) {
     s << block << " << EOD\n";
     for (std::size_t i = 0; i < drawn.size(); ++i) {
       if (i > 0) s << "\n\n";
-      for (const auto& [x, y] : drawn[i]->points) s << num(x) << ' ' << num(y) << '\n';
+      for (const auto& [x, y] : drawn[i]->points) s << six_figures(x) << ' ' << six_figures(y) << '\n';
     }
     s << "EOD\n"
       << "set title " << gnuplot_text(panel.title) << "\nset xlabel " << gnuplot_text(panel.xlabel) << "\nset ylabel "

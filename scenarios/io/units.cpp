@@ -236,4 +236,10 @@ std::string format_for_humans(double value_si, const Dimension& d) {
   return buf;
 }
 
+std::string six_figures(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 }  // namespace offroad::scenarios

@@ -50,5 +50,7 @@ std::string describe(const Dimension& d);
 // Formats an SI value for a message in the unit people write for that dimension
 // (angles in deg, everything else in SI), e.g. "90 deg", "0 Pa".
 std::string format_for_humans(double value_si, const Dimension& d);
+// A number in six significant figures ("%.6g"), for tables people read.
+std::string six_figures(double v);
 
 }  // namespace offroad::scenarios

@@ -16,11 +16,6 @@ namespace offroad::scenarios {
 
 namespace {
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 std::string code(std::string_view text) { return text.empty() ? std::string() : "`" + std::string(text) + "`"; }
 
@@ -34,7 +29,7 @@ std::string unit_of(const tyre::SpecFields<Spec>& all, const tyre::Field<Spec>& 
   if (f.exponent_from.empty()) return code(si_unit(f.dimension));
   const tyre::Field<Spec>* by = tyre::find_field(all.fields, f.exponent_from);
   const double rest = 1.0 - f.dimension.length;  // N/m^(p) at the field's value 0: p = 1 - length exponent
-  return code("N/m^(" + std::string(by->symbol) + "+" + number(rest) + ")");
+  return code("N/m^(" + std::string(by->symbol) + "+" + six_figures(rest) + ")");
 }
 
 template <class Spec>
@@ -49,14 +44,14 @@ std::string default_of(const tyre::SpecFields<Spec>& all, const tyre::Field<Spec
       return text;
     }
     case Absent::Kind::same_as:
-      return (f.absent.factor == 1.0 ? "= " : "= " + number(f.absent.factor) + " x ") + std::string(f.absent.field) + only;
+      return (f.absent.factor == 1.0 ? "= " : "= " + six_figures(f.absent.factor) + " x ") + std::string(f.absent.field) + only;
     case Absent::Kind::spec_default: break;
   }
   const tyre::Access<Spec>& a = f.at;
   std::string text;
   switch (a.type) {
     case tyre::FieldType::quantity: text = format_for_humans(a.number(defaults), tyre::dimension_of(all, f, defaults)); break;
-    case tyre::FieldType::integer: text = number(a.number(defaults)); break;
+    case tyre::FieldType::integer: text = six_figures(a.number(defaults)); break;
     case tyre::FieldType::boolean: text = a.number(defaults) != 0.0 ? "true" : "false"; break;
     case tyre::FieldType::choice:
       for (const tyre::Choice& c : f.choices())
@@ -65,7 +60,7 @@ std::string default_of(const tyre::SpecFields<Spec>& all, const tyre::Field<Spec
     case tyre::FieldType::text: text = a.text != nullptr ? a.text(defaults) : ""; break;
     case tyre::FieldType::list: {
       std::vector<std::string> values;
-      for (double v : a.list(defaults)) values.push_back(number(v));
+      for (double v : a.list(defaults)) values.push_back(six_figures(v));
       text = joined(values);
       break;
     }
@@ -94,7 +89,7 @@ std::string rule_of(const tyre::SpecFields<Spec>& all, const tyre::Field<Spec>& 
         text = std::string(r.lo_inclusive ? "[" : "(") + format_for_humans(r.lo, d) + ", " + std::string(f.upper_bound) +
                (r.hi_inclusive ? "]" : ")");
       } else if (f.at.type == tyre::FieldType::integer) {
-        text = "[" + number(r.lo) + ", " + number(r.hi) + "]";
+        text = "[" + six_figures(r.lo) + ", " + six_figures(r.hi) + "]";
       } else {
         text = without_must(Rule(r).text(d));
       }

@@ -184,26 +184,10 @@ TEST(SimpleContactOffset, RecoveredFromEverySampleAndZeroForStaticTyreOnHardSurf
 // tyre file, and a hard surface's friction coefficient.
 TEST(SimpleParams, RefusesWhatTheFilesRefuseAtTheSameBounds) {
   const Soil& loam = test::shipped_soil("sandy-loam-table-4.1");
-  int probes = 0;
-  for (const char* key : {"unloaded_radius", "contact_width", "spoke.spacing"}) {
-    const Field<TyreSpec>& f = *find_field(kTyreSpecFields.fields, key);
-    for (const test::BoundProbe& p : test::bound_probes(f.range)) {
-      TyreSpec spec = test::shipped_tyre("7.50x18-table-4.1");
-      f.at.set_number(spec, p.value);
-      const std::string what = f.dotted() + " = " + test::exact_text(p.value);
-      ++probes;
-      if (p.allowed) {
-        EXPECT_NO_THROW(SimpleModel(SimpleModel::params_from(spec, loam), loam)) << what;
-        continue;
-      }
-      try {
-        SimpleModel(SimpleModel::params_from(spec, loam), loam);
-        ADD_FAILURE() << what << ": allowed";
-      } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("simple model: " + label_of(f) + " = "), std::string::npos) << e.what();
-      }
-    }
-  }
+  const int probes = test::expect_refused_outside_bounds(
+      kTyreSpecFields, test::shipped_tyre("7.50x18-table-4.1"),
+      [](const Field<TyreSpec>& f) { return f.is("unloaded_radius") || f.is("contact_width") || f.is("spoke.spacing"); },
+      "simple model", [&](const TyreSpec& spec) { SimpleModel(SimpleModel::params_from(spec, loam), loam); });
   EXPECT_EQ(probes, 2 + 2 + 4);
   SimpleParams p;
   p.radius_m = 0.0;

@@ -439,26 +439,10 @@ TEST(SpokeParams, InvalidParameterThrowsNamingField) {
 // each bound throws naming the field, and the nearest value inside builds a model.
 TEST(SpokeParams, RefusesWhatTheFilesRefuseAtTheSameBounds) {
   const Soil& loam = test::shipped_soil("sandy-loam-table-4.1");
-  int probes = 0;
-  for (const Field<TyreSpec>& f : kTyreSpecFields.fields) {
-    if (!(f.section == "spoke" || f.is("unloaded_radius") || f.is("contact_width"))) continue;
-    for (const test::BoundProbe& p : test::bound_probes(f.range)) {
-      TyreSpec spec = test::shipped_tyre("7.50x18-table-4.1");
-      f.at.set_number(spec, p.value);
-      const std::string what = f.dotted() + " = " + test::exact_text(p.value);
-      ++probes;
-      if (p.allowed) {
-        EXPECT_NO_THROW(SpokeModel(SpokeModel::params_from(spec, loam), loam)) << what;
-        continue;
-      }
-      try {
-        SpokeModel(SpokeModel::params_from(spec, loam), loam);
-        ADD_FAILURE() << what << ": allowed";
-      } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("spoke model: " + label_of(f) + " = "), std::string::npos) << e.what();
-      }
-    }
-  }
+  const int probes = test::expect_refused_outside_bounds(
+      kTyreSpecFields, test::shipped_tyre("7.50x18-table-4.1"),
+      [](const Field<TyreSpec>& f) { return f.section == "spoke" || f.is("unloaded_radius") || f.is("contact_width"); },
+      "spoke model", [&](const TyreSpec& spec) { SpokeModel(SpokeModel::params_from(spec, loam), loam); });
   EXPECT_EQ(probes, 2 * 8 + 4);  // radius, width and K1, K2, K4, K5, K6, K7 one bound each; the spacing two
   // The message, from the rule as written: [pi/1000, 10 deg] in SI, the value 1e-9 rad below it.
   SpokeParams p;
