@@ -1,7 +1,7 @@
 // Running a study's cases, sharding them, and the results table they make.
 //
 // A case is a pure function of its overrides: runs share nothing mutable (each has its own
-// sim::World and Tractor; the tyre maps they share are immutable, vehicle::shared_tyre_map), so the
+// sim::World and Tractor; the tyre maps they share are immutable, from the study's vehicle::TyreMapCache), so the
 // results are the same whatever the thread count or the sharding.
 #pragma once
 

@@ -1,5 +1,5 @@
 // A scenario: what to run, as plain data in SI units, filled by scenarios/scenario_file.h from a
-// `kind: scenario` YAML file (keys in docs/scenarios.md) and consumed by scenarios/runner.h.
+// `kind: scenario` YAML file (keys in docs/scenarios.md) and compiled by scenarios/spec/compiled_scenario.h for the run loop (scenarios/run/run_loop.h).
 #pragma once
 
 #include <string>
