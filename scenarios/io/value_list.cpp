@@ -1,6 +1,8 @@
 #include "scenarios/io/value_list.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "scenarios/io/yaml_reader.h"
@@ -21,6 +23,21 @@ std::vector<std::string_view> split(std::string_view text, char sep) {
     start = pos + 1;
   }
 }
+// Decimal places of a number as written ("0.05" 2, "-0.6" 1, "5" 0, "2.5e-2" 3), before its unit.
+int decimals_written(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size() && (text[i] == ' ' || text[i] == '+' || text[i] == '-')) ++i;
+  int after_point = 0;
+  bool point = false;
+  for (; i < text.size() && ((text[i] >= '0' && text[i] <= '9') || text[i] == '.'); ++i) {
+    if (text[i] == '.') point = true;
+    else if (point) ++after_point;
+  }
+  int exponent = 0;
+  if (i + 1 < text.size() && (text[i] == 'e' || text[i] == 'E')) exponent = std::atoi(std::string(text.substr(i + 1)).c_str());
+  return std::clamp(after_point - exponent, 0, 15);
+}
+
 }  // namespace
 
 std::vector<double> parse_value_list(std::string_view option, std::string_view text, const Dimension& d) {
@@ -62,7 +79,19 @@ std::vector<double> parse_value_list(std::string_view option, std::string_view t
   const double count = std::floor((stop - start) / step + 1e-9) + 1.0;
   if (count > kMaxRangeValues) return fail("more than " + std::to_string(kMaxListItems) + " values");
   std::vector<double> out;
-  for (int i = 0; i < static_cast<int>(count); ++i) out.push_back(start + i * step);
+  // Each value is start + i step in the numbers as written, rounded to the decimals of the start and
+  // the step (so that -0.6:0.6:0.1 gives 0 exactly, not 1.1e-16), then converted to SI. A start and a
+  // step written in different units are stepped in SI, unrounded.
+  const double start_unit = q[0].bare ? (have_unit ? unit_factor : 1.0) : q[0].unit_factor;
+  const double step_unit = q[2].bare ? (have_unit ? unit_factor : 1.0) : q[2].unit_factor;
+  if (start_unit != step_unit) {
+    for (int i = 0; i < static_cast<int>(count); ++i) out.push_back(start + i * step);
+    return out;
+  }
+  const double scale = std::pow(10.0, std::max(decimals_written(parts[0]), decimals_written(parts[2])));
+  const double start_written = start / start_unit, step_written = step / start_unit;
+  for (int i = 0; i < static_cast<int>(count); ++i)
+    out.push_back(std::round((start_written + i * step_written) * scale) / scale * start_unit);
   return out;
 }
 

@@ -36,3 +36,22 @@ TEST(ValueList, BadRanges) {
                            "with an optional unit of an angle (rad))");
   }
 }
+
+// A range is start + i step rounded to the decimals written: zero is exactly zero, and each value is
+// the double nearest the decimal number it stands for (-0.6 + 6 x 0.1 is 1.1e-16 in binary).
+TEST(ValueList, RangeValuesAreTheDecimalsTheyStandFor) {
+  const auto s = parse_value_list("--slip", "-0.6:0.6:0.1", dim::none);
+  ASSERT_EQ(s.size(), 13u);
+  EXPECT_EQ(s[6], 0.0);
+  EXPECT_EQ(s[0], -0.6);
+  EXPECT_EQ(s[9], 0.3);
+  EXPECT_EQ(s[12], 0.6);
+  const auto small = parse_value_list("--slip", "0:0.01:2.5e-3", dim::none);
+  ASSERT_EQ(small.size(), 5u);
+  EXPECT_EQ(small[3], 0.0075);
+  // In a unit: the numbers as written are rounded, then converted (3 deg is 3 x pi/180).
+  const auto a = parse_value_list("--alpha", "-3:3:1.5deg", dim::angle);
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a[2], 0.0);
+  EXPECT_EQ(a[4], 3.0 * (std::numbers::pi / 180.0));
+}
