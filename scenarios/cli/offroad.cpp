@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   validate->add_option("--out", validate_options.out_dir, "output folder")->capture_default_str();
 
   std::string list_what;
-  CLI::App* list = app.add_subcommand("list", "list the shipped soils, tyres or the tyre models");
+  CLI::App* list = app.add_subcommand("list", "list the shipped soils, tyres, tractors or scenarios, or the tyre models");
   list->add_option("what", list_what, "soils, tyres, tractors, scenarios or models")
       ->required()
       ->check(CLI::IsMember({"soils", "tyres", "tractors", "scenarios", "models"}));
