@@ -39,4 +39,6 @@ const ModelInfo* find_model(std::string_view name) {
   return nullptr;
 }
 
+const ModelInfo& default_model() { return *find_model(kDefaultModel); }
+
 }  // namespace offroad::tyre

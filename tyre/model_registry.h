@@ -25,4 +25,10 @@ std::span<const ModelInfo> registered_models();
 // nullptr when no model has that name.
 const ModelInfo* find_model(std::string_view name);
 
+// The project's default model, wherever a model is not named (a tractor file's `tyre_model: ""`,
+// `offroad tyre` without --model): the multi-spoke model of chapter 5, the one of the seed's models
+// built for deformable soil (docs/models.md).
+inline constexpr std::string_view kDefaultModel = "spoke";
+const ModelInfo& default_model();
+
 }  // namespace offroad::tyre

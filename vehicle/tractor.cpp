@@ -52,13 +52,8 @@ const TractorSpec& checked(const TractorSpec& spec, const tyre::TyreSpec& front_
 
 }  // namespace
 
-const tyre::ModelInfo& default_tyre_model() {
-  const tyre::ModelInfo* spoke = tyre::find_model("spoke");
-  return spoke != nullptr ? *spoke : *tyre::find_model("extended");
-}
-
 const tyre::ModelInfo& tyre_model_of(const AxleSpec& axle) {
-  return axle.tyre_model != nullptr ? *axle.tyre_model : default_tyre_model();
+  return axle.tyre_model != nullptr ? *axle.tyre_model : tyre::default_model();
 }
 
 Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec,

@@ -40,9 +40,7 @@ struct TractorControls {
   DrivelineControls drive;
 };
 
-// The model chosen for an axle when its spec leaves it open: spoke once registered, else extended.
-const tyre::ModelInfo& default_tyre_model();
-// The axle's tyre model: its own, or the default.
+// The axle's tyre model: its own, or the project's default (tyre::default_model).
 const tyre::ModelInfo& tyre_model_of(const AxleSpec& axle);
 
 class Tractor {

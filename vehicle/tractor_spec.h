@@ -28,7 +28,7 @@ enum class TyreMapMode {
 struct AxleSpec {
   std::string tyre;            // tyre file name (scenarios/tyres) or path
   // A model of tyre/model_registry.h, parsed from its name when the file is read; nullptr = the
-  // default (vehicle::default_tyre_model: spoke when registered, else extended).
+  // default (tyre::default_model, the spoke model).
   const tyre::ModelInfo* tyre_model = nullptr;
   TyreMapMode tyre_map = TyreMapMode::automatic;
   double track_m = 1.5;        // wheel centre to wheel centre; > 0

@@ -51,7 +51,7 @@ constexpr std::array<Field<TractorSpec>, 6> axle_fields(std::string_view section
       {.section = section, .key = "tyre", .at = tyre::text<axle, &A::tyre>(),
        .meaning = "tyre file name (scenarios/tyres) or path; a relative path is looked for beside the tractor file first"},
       {.section = section, .key = "tyre_model", .at = tyre_model_access<axle>(), .choices = tyre_models,
-       .meaning = "tyre model (offroad list models); \"\" = spoke when registered, else extended"},
+       .meaning = "tyre model (offroad list models); \"\" = the project's default model, spoke (tyre/model_registry.h)"},
       {.section = section, .key = "tyre_map", .at = tyre::choice<axle, &A::tyre_map>(), .choices = map_modes,
        .meaning = "tabulate the model once and interpolate each step: auto = for the slow models"},
       {.section = section, .key = "track", .at = tyre::quantity<axle, &A::track_m>(), .dimension = dim::length,

@@ -4,10 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "tyre/model_registry.h"
+
 namespace offroad::scenarios {
 
 struct TyreCommandOptions {
-  std::string model = "extended";
+  std::string model = std::string(tyre::kDefaultModel);
   std::string tyre = "7.50x18-table-4.1";
   std::string soil = "sandy-loam-table-4.1";
   std::string loads = "5.2 kN";

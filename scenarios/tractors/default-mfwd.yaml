@@ -20,7 +20,7 @@ yaw_inertia: 3500 kg*m^2
 
 front:
   tyre: 7.50x18-table-4.1
-  tyre_model: ""                    # spoke once registered, else extended
+  tyre_model: ""                    # "": the project's default model, spoke
   tyre_map: auto                    # tabulate the slow models once, interpolate each step
   track: 1.50 m                     # facts.md: 1.32-2.03 m, adjustable
   wheel_inertia: 3.0 kg*m^2         # estimate: about 45 kg of wheel and tyre, radius of gyration 0.26 m
