@@ -2,12 +2,21 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include "scenarios/io/gnuplot.h"
 #include "scenarios/io/units.h"
 
 namespace offroad::scenarios {
+
+// A grid value as a legend or axis label shows it: a file given by its path (a soil, a tractor) by
+// its name, the file's stem, so that a path does not fill the legend; anything else as written.
+std::string label_of_value(const std::string& value) {
+  const bool is_path = value.find('/') != std::string::npos ||
+                       (value.size() > 5 && value.compare(value.size() - 5, 5, ".yaml") == 0);
+  return is_path ? std::filesystem::path(value).stem().string() : value;
+}
 
 std::string study_plot_script(const Study& st, const std::vector<ResultRow>& rows) {
   const StudyPlot& plot = st.plot;
@@ -65,7 +74,7 @@ std::string study_plot_script(const Study& st, const std::vector<ResultRow>& row
     << "\n";
   if (!numeric) {
     s << "set xtics (";
-    for (std::size_t i = 0; i < xp.values.size(); ++i) s << (i ? ", " : "") << gnuplot_text(xp.values[i]) << " " << i;
+    for (std::size_t i = 0; i < xp.values.size(); ++i) s << (i ? ", " : "") << gnuplot_text(label_of_value(xp.values[i])) << " " << i;
     s << ")\nset offsets 0.25, 0.25, 0, 0\n";
   }
   bool any_y = false;
@@ -105,7 +114,7 @@ std::string study_plot_script(const Study& st, const std::vector<ResultRow>& row
   s << blocks.str() << "plot ";
   for (std::size_t v = 0; v < series_values.size(); ++v) {
     s << (v ? ", " : "") << "$S" << v << " using 1:2 with linespoints lw 2 pt 7 title "
-      << (series_values[v].empty() ? std::string("''") : gnuplot_text(series_values[v]));
+      << (series_values[v].empty() ? std::string("''") : gnuplot_text(label_of_value(series_values[v])));
   }
   s << "\n";
   return s.str();
