@@ -48,6 +48,12 @@ Eigen::Vector2d rear_axle_xy(const vehicle::Tractor& tractor) {
   return {c.x(), c.y()};
 }
 
+double highest_target_speed_mps(const Scenario& s) {
+  double highest = s.initial.speed_mps;
+  for (const Keyframe& k : s.speed_driver.target_mps.keys()) highest = std::max(highest, k.value);
+  return highest;
+}
+
 double heading_rad(const vehicle::Tractor& tractor) {
   const Eigen::Vector3d x = tractor.rotation().col(0);
   return std::atan2(x.y(), x.x());
@@ -77,9 +83,8 @@ ScenarioControls::ScenarioControls(const CompiledScenario& compiled, vehicle::Tr
                                          compiled.tractor.steering.max_angle_rad,
                                          s_.path_driver.stanley ? PathLaw::stanley : PathLaw::pure_pursuit,
                                          s_.path_driver.stanley_gain});
-  double max_target = s_.initial.speed_mps;
-  for (const Keyframe& k : s_.speed_driver.target_mps.keys()) max_target = std::max(max_target, k.value);
-  default_gear_ = gear_for(tractor.driveline(), compiled.rear_tyre.unloaded_radius_m, std::max(max_target, 1.0));
+  default_gear_ = gear_for(tractor.driveline(), compiled.rear_tyre.unloaded_radius_m,
+                           std::max(highest_target_speed_mps(s_), 1.0));
   tractor_.set_drawbar(drawbar_);
 }
 

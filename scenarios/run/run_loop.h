@@ -99,6 +99,10 @@ class ScenarioControls {
 Eigen::Vector2d rear_axle_xy(const vehicle::Tractor& tractor);
 double heading_rad(const vehicle::Tractor& tractor);
 
+// The highest speed the scenario asks for: its initial speed or its speed driver's highest target
+// (the default gear is chosen for it, the video's terrain reaches as far as it goes).
+double highest_target_speed_mps(const Scenario& s);
+
 // Runs to the end of time, a stop request or the interrupt flag. Observers are called in order.
 RunSummary run_loop(Simulation& simulation, const std::vector<RunObserver*>& observers,
                     const std::atomic<bool>* interrupt = nullptr);

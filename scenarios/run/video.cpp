@@ -22,9 +22,7 @@ render::TerrainExtent extent_for(const Scenario& s) {
   for (const auto& p : s.course.centreline) {
     x0 = std::min(x0, p.x() - 15), x1 = std::max(x1, p.x() + 15), y0 = std::min(y0, p.y() - 15), y1 = std::max(y1, p.y() + 15);
   }
-  double max_target = s.initial.speed_mps;
-  for (const Keyframe& k : s.speed_driver.target_mps.keys()) max_target = std::max(max_target, k.value);
-  const double reach = std::max(max_target, s.initial.speed_mps) * s.duration_s + 30.0;
+  const double reach = highest_target_speed_mps(s) * s.duration_s + 30.0;
   const double c = std::cos(s.initial.heading_rad), sn = std::sin(s.initial.heading_rad);
   x0 = std::min(x0, s.initial.x_m + reach * c), x1 = std::max(x1, s.initial.x_m + reach * c);
   y0 = std::min(y0, s.initial.y_m + reach * sn), y1 = std::max(y1, s.initial.y_m + reach * sn);
