@@ -52,6 +52,7 @@ add_library(offroad_run STATIC
   run/soil_state_outputs.cpp
   run/run_events.cpp
   run/stop_rules.cpp
+  run/tilt_table.cpp
   run/outputs.cpp
   run/video.cpp
   run/runner.cpp

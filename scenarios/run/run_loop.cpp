@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scenarios/run/tilt_table.h"
+
 namespace offroad::scenarios {
 
 using vehicle::Wheel;
@@ -34,10 +36,12 @@ void measure(StepState& st, const Simulation& simulation, std::optional<PathFoll
   st.forward_mps = st.velocity.dot(st.rotation.col(0));
   st.lateral_mps = st.velocity.dot(st.rotation.col(1));
   st.speed_over_ground_mps = st.velocity.norm();
-  // The fall line is the horizontal part of the ground normal: the normal leans downhill.
+  // The fall line is the part of the ground normal normal to gravity: the normal leans downhill.
+  // With gravity along -z that is (n_x, n_y, 0) exactly; on a tilt table, the platform's downhill.
   const Eigen::Vector3d n = simulation.terrain().query(st.position.x(), st.position.y()).normal_world;
-  const Eigen::Vector2d lean(n.x(), n.y());
-  st.downhill_mps = lean.norm() > 1e-9 ? Eigen::Vector2d(st.velocity.x(), st.velocity.y()).dot(lean.normalized()) : 0.0;
+  const Eigen::Vector3d down = simulation.gravity().normalized();
+  const Eigen::Vector3d lean = n - n.dot(down) * down;
+  st.downhill_mps = lean.norm() > 1e-9 ? st.velocity.dot(lean.normalized()) : 0.0;
   st.steer_rad = tractor.steer_angle_rad();
   st.rear_slip = 0.5 * (tractor.wheel(Wheel::rear_left).forces().slip + tractor.wheel(Wheel::rear_right).forces().slip);
   st.rear_rim_speed_mps = 0.5 * simulation.compiled().rear_tyre.unloaded_radius_m *
@@ -84,6 +88,7 @@ Simulation::Simulation(const CompiledScenario& compiled, vehicle::TyreMapCache* 
         wp.step_s = compiled.scenario.time_step_s;
         return wp;
       }()),
+      g_mps2_(world_.gravity().norm()),
       tractor_(world_, terrain_, compiled.tractor, compiled.front_tyre, compiled.rear_tyre,
                vehicle::Placement{compiled.scenario.initial.x_m, compiled.scenario.initial.y_m,
                                   compiled.scenario.initial.heading_rad, compiled.scenario.initial.speed_mps},
@@ -94,6 +99,13 @@ Simulation::Simulation(const CompiledScenario& compiled, vehicle::TyreMapCache* 
     soil_state_ = std::make_unique<sim::SoilState>(compiled.scenario.terrain.cell_size_m);
     tractor_.set_soil_state(soil_state_.get());
   }
+}
+
+double Simulation::tilt_platform(double time_s) {
+  if (compiled_.scenario.terrain.shape != TerrainSpec::Shape::tilt_table) return 0.0;
+  const double angle = platform_angle_rad(compiled_.scenario.terrain, time_s);
+  world_.set_gravity(platform_gravity(compiled_.scenario.terrain, angle, g_mps2_));
+  return angle;
 }
 
 ScenarioControls::ScenarioControls(const CompiledScenario& compiled, vehicle::Tractor& tractor)
@@ -165,6 +177,7 @@ RunSummary run_loop(Simulation& simulation, const std::vector<RunObserver*>& obs
     }
     st.controls = &controls.at(time, dt);
     st.time_s = time;
+    st.platform_angle_rad = simulation.tilt_platform(time);  // gravity for this step
     for (RunObserver* o : observers) o->before_step(st, summary);
 
     const bool running = tractor.step(*st.controls);

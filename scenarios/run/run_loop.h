@@ -42,11 +42,17 @@ class Simulation {
   const vehicle::Tractor& tractor() const { return tractor_; }
   // The soil's memory (terrain.memory on and a soft soil somewhere), else nullptr.
   const sim::SoilState* soil_state() const { return soil_state_.get(); }
+  // Gravity in the world frame (it turns on a tilt table).
+  Eigen::Vector3d gravity() const { return world_.gravity(); }
+  // A tilt table: turns gravity to the platform's angle at `time_s` (scenarios/run/tilt_table.h)
+  // and returns that angle; 0 and nothing changed on any other terrain.
+  double tilt_platform(double time_s);
 
  private:
   const CompiledScenario& compiled_;
   sim::Terrain terrain_;
   sim::World world_;
+  double g_mps2_;  // gravity's magnitude, which a tilt table turns
   vehicle::Tractor tractor_;
   std::unique_ptr<sim::SoilState> soil_state_;
 };
@@ -64,7 +70,10 @@ struct StepState {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // of the chassis centre of mass, world frame
   double forward_mps = 0.0, lateral_mps = 0.0;  // chassis velocity along its x and y axes
   double speed_over_ground_mps = 0.0;           // |velocity|
-  double downhill_mps = 0.0;  // horizontal velocity along the fall line under the chassis; 0 on level ground
+  // Horizontal (normal to gravity) velocity along the fall line under the chassis, the direction in
+  // which the ground's normal leans away from gravity's; 0 on level ground.
+  double downhill_mps = 0.0;
+  double platform_angle_rad = 0.0;  // a tilt table's angle during the step; 0 on any other terrain
   double steer_rad = 0.0;     // the steering's mean front wheel angle, > 0 left
   double rear_slip = 0.0;                       // mean of the rear wheels' slip
   double rear_rim_speed_mps = 0.0;              // mean of the rear wheels' spin times their unloaded radius

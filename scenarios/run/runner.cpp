@@ -10,6 +10,7 @@
 #include "scenarios/run/run_events.h"
 #include "scenarios/run/soil_state_outputs.h"
 #include "scenarios/run/stop_rules.h"
+#include "scenarios/run/tilt_table.h"
 #include "scenarios/run/video.h"
 #include "scenarios/spec/provenance.h"
 
@@ -67,6 +68,10 @@ RunSummary run_scenario(const CompiledScenario& compiled, const RunOptions& o) {
   StateEvents state_events(compiled.tractor.steering.max_angle_rad);
   PassObserver passes;
   std::vector<RunObserver*> observers{&metrics, &cones, &stop_rules, &state_events, &passes};
+  // Before the stop rules: its overturn and slide are what end a tilt table's run.
+  std::optional<TiltTableObserver> tilt_table;
+  if (s.terrain.shape == TerrainSpec::Shape::tilt_table)
+    observers.insert(observers.begin() + 2, &tilt_table.emplace(simulation));
   std::optional<VideoObserver> video;
   if (!o.video_path.empty() || !o.frames_dir.empty()) {
     VideoOutput v;

@@ -32,13 +32,19 @@ void ConeObserver::after_step(const StepState& st, RunSummary& summary, StopRequ
 }
 
 StopRules::StopRules(const Simulation& simulation, const ConeObserver& cones)
-    : rules_(simulation.scenario().stop), tractor_(simulation.tractor()), cones_(cones), stall_(rules_.stall_hold_s) {}
+    : rules_(simulation.scenario().stop),
+      tractor_(simulation.tractor()),
+      cones_(cones),
+      stall_(rules_.stall_hold_s),
+      side_rule_(simulation.scenario().terrain.shape != TerrainSpec::Shape::tilt_table) {}
 
 void StopRules::after_step(const StepState& st, RunSummary& summary, StopRequest& stop) {
   const vehicle::Tractor& t = tractor_;
   const double now = st.time_s;
-  const bool left_unloaded = !t.wheel(Wheel::front_left).in_contact() && !t.wheel(Wheel::rear_left).in_contact();
-  const bool right_unloaded = !t.wheel(Wheel::front_right).in_contact() && !t.wheel(Wheel::rear_right).in_contact();
+  // On a tilt table the uphill wheels' lifting is what is measured: its observer decides the
+  // overturn (scenarios/run/tilt_table.h); the roll rule stays.
+  const bool left_unloaded = side_rule_ && !t.wheel(Wheel::front_left).in_contact() && !t.wheel(Wheel::rear_left).in_contact();
+  const bool right_unloaded = side_rule_ && !t.wheel(Wheel::front_right).in_contact() && !t.wheel(Wheel::rear_right).in_contact();
   if (!stop.stop && (std::abs(st.roll_rad) > rules_.rollover_roll_rad || left_unloaded || right_unloaded)) {
     summary.events.push_back({"rollover", now, std::nullopt, st.roll_rad, "roll angle, rad"});
     summary.stop_reason = "rollover";

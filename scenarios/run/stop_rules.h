@@ -24,7 +24,7 @@ class ConeObserver : public RunObserver {
 };
 
 // The stop conditions of the scenario's `stop` section, checked after every step in this order:
-// rollover (roll angle, or both wheels of one side unloaded), stall (forward speed below the
+// rollover (roll angle, or both wheels of one side unloaded, except on a tilt table), stall (forward speed below the
 // threshold while the rear wheels' mean slip is above theirs, held; records the stall metrics
 // with the state when the condition began, and the time it was detected), off course, and a cone hit.
 class StopRules : public RunObserver {
@@ -38,6 +38,7 @@ class StopRules : public RunObserver {
   const ConeObserver& cones_;
   HeldCondition stall_;
   bool stalled_ = false;
+  bool side_rule_ = true;  // both wheels of one side unloaded is a rollover (not on a tilt table)
   // When the stall condition began: the steer, the front wheels' slip angles, the rear slip.
   double began_steer_rad_ = 0.0, began_fl_alpha_rad_ = 0.0, began_fr_alpha_rad_ = 0.0, began_rear_slip_ = 0.0;
 };

@@ -138,6 +138,12 @@ void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
   view_.force_arrows = sim_.scenario().video.force_arrows;
   const std::array<std::string, 3> hud = hud_text(st);
   view_.hud_lines = {hud[0], hud[1], hud[2]};
+  if (sim_.scenario().terrain.shape == TerrainSpec::Shape::tilt_table) {
+    // The camera stays with the platform (the world), so the platform's angle is told, not shown.
+    char tilt[64];
+    std::snprintf(tilt, sizeof tilt, "tilt table %5.2f deg", st.platform_angle_rad / kDeg);
+    view_.hud_lines.push_back(tilt);
+  }
   if (cones_.hits() > 0) view_.hud_lines.push_back("cones hit: " + std::to_string(cones_.hits()));
   if (!summary.events.empty()) view_.hud_lines.push_back("last event: " + summary.events.back().kind);
   const render::Camera cam = rig_->update(tv, frame_dt_);

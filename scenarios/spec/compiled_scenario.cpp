@@ -203,7 +203,8 @@ void check_tractor_file(const std::string& path) {
 sim::Terrain CompiledScenario::terrain() const {
   std::optional<sim::Terrain> t;
   switch (scenario.terrain.shape) {
-    case TerrainSpec::Shape::flat: t = sim::Terrain::flat(soils); break;
+    case TerrainSpec::Shape::flat:
+    case TerrainSpec::Shape::tilt_table: t = sim::Terrain::flat(soils); break;  // the platform stays put; gravity turns
     case TerrainSpec::Shape::plane: t = sim::Terrain::plane(soils, scenario.terrain.slope_rad, scenario.terrain.uphill_azimuth_rad); break;
     case TerrainSpec::Shape::heightfield: t = sim::Terrain::heightfield(soils, *heightfield); break;
   }
@@ -258,6 +259,14 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
                        "the terrain keeps memory (terrain.memory: on, the default) but this soil gives no "
                        "unloading_modulus_slope (A_u) nor unloading_modulus (k_0): add them to its file, or set "
                        "terrain.memory: off");
+    }
+
+  // A tilt table's platform is rigid (ISO 16231-2): the static stability angle is the tractor's, not a soil's.
+  if (s.terrain.shape == TerrainSpec::Shape::tilt_table)
+    for (std::size_t i = 0; i < c.soils.size(); ++i) {
+      if (c.soils[i].is_hard) continue;
+      const auto [o, written] = soil_origin(c, i);
+      throw InputError(o.where, o.key, written, "a tilt table's platform is a hard surface: name a soil with surface: hard");
     }
 
   c.overrides = overrides;

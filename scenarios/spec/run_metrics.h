@@ -46,6 +46,17 @@ inline constexpr std::array<std::string_view, 6> kStallMetrics = {
     "stall_rear_slip",
 };
 
+// The tilt table's (terrain.shape: tilt_table; scenarios/run/tilt_table.h), after the stall
+// metrics, in every tilt table run; angles are the platform's, the wheel a number 0-3 (fl, fr, rl, rr).
+inline constexpr std::array<std::string_view, 6> kTiltTableMetrics = {
+    "lift_off_angle_rad",
+    "lift_off_wheel",
+    "overturn_angle_rad",
+    "slide_angle_rad",
+    "creep_before_lift_off_m",
+    "final_platform_angle_rad",
+};
+
 // A run metric's name, checked against kRunMetrics when compiled: run_metric("distance_m").
 consteval std::string_view run_metric(std::string_view name) {
   for (std::string_view m : kRunMetrics)

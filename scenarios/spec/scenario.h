@@ -23,9 +23,16 @@ struct ZoneSpec {
 };
 
 struct TerrainSpec {
-  enum class Shape { flat, plane, heightfield } shape = Shape::flat;
+  enum class Shape { flat, plane, heightfield, tilt_table } shape = Shape::flat;
   double slope_rad = 0.0;            // plane: slope; in [0, 60 deg]
-  double uphill_azimuth_rad = 1.5707963267948966;  // plane: direction of rise from +x towards +y (default +y: a sideslope for a tractor heading +x)
+  // plane and tilt_table: direction of rise from +x towards +y (default +y: a sideslope for a
+  // tractor heading +x, its left side uphill)
+  double uphill_azimuth_rad = 1.5707963267948966;
+  // tilt_table: a flat hard platform, level for the hold, then tilting at the rate up to the
+  // largest angle, where it stays (scenarios/run/tilt_table.h; docs/models.md 13.3)
+  double tilt_rate_radps = 0.008726646259971648;  // 0.5 deg/s
+  double tilt_hold_s = 2.0;
+  double tilt_max_rad = 0.8726646259971648;       // 50 deg
   std::string heightfield_file;      // heightfield: .png or .csv
   double heightfield_spacing_m = 1.0;
   double heightfield_z_min_m = 0.0, heightfield_z_max_m = 1.0;  // png: black and white

@@ -73,6 +73,7 @@ bool fill_in(const tyre::Field<Scenario>& f, const Scenario& s, const YAML::Node
   if (dotted == "stop.off_course" || dotted == "name" || dotted == "description" || dotted == "tractor") return false;
   if (f.section == "terrain" && (f.key == "file" || f.key == "spacing" || f.key == "z_min" || f.key == "z_max"))
     return s.terrain.shape == TerrainSpec::Shape::heightfield;
+  if (f.section == "terrain" && f.key.starts_with("tilt_")) return s.terrain.shape == TerrainSpec::Shape::tilt_table;
   if (f.at.type == tyre::FieldType::text && value_text(f, s).empty()) return false;
   return true;
 }

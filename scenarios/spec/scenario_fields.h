@@ -25,7 +25,8 @@ inline constexpr tyre::Dimension kSecondPerMetre{0, -1, 1, 0};
 constexpr std::array kSwitch{Choice{"off", 0}, Choice{"on", 1}};
 constexpr std::array kShapes{Choice{"flat", static_cast<int>(TerrainSpec::Shape::flat)},
                              Choice{"plane", static_cast<int>(TerrainSpec::Shape::plane)},
-                             Choice{"heightfield", static_cast<int>(TerrainSpec::Shape::heightfield)}};
+                             Choice{"heightfield", static_cast<int>(TerrainSpec::Shape::heightfield)},
+                             Choice{"tilt_table", static_cast<int>(TerrainSpec::Shape::tilt_table)}};
 constexpr std::array kLaws{Choice{"pure-pursuit", 0}, Choice{"stanley", 1}};
 constexpr std::array kDrawbars{Choice{"none", static_cast<int>(vehicle::DrawbarKind::none)},
                                Choice{"constant", static_cast<int>(vehicle::DrawbarKind::constant)},
@@ -59,7 +60,16 @@ inline constexpr Field<S> kFields[] = {
     {.section = "terrain", .key = "slope", .at = tyre::quantity<&S::terrain, &TerrainSpec::slope_rad>(),
      .dimension = dim::angle, .range = Range::between(0.0, 60.0 * kDeg), .meaning = "plane: its slope"},
     {.section = "terrain", .key = "uphill_azimuth", .at = tyre::quantity<&S::terrain, &TerrainSpec::uphill_azimuth_rad>(),
-     .dimension = dim::angle, .meaning = "plane: the direction it rises, from +x towards +y"},
+     .dimension = dim::angle, .meaning = "plane, tilt_table: the direction it rises, from +x towards +y"},
+    {.section = "terrain", .key = "tilt_rate", .at = tyre::quantity<&S::terrain, &TerrainSpec::tilt_rate_radps>(),
+     .dimension = dim::angular_speed, .range = Range::between(0.0, 5.0 * kDeg, false, true), .only_for = "tilt_table",
+     .meaning = "the platform's tilting rate (quasi-static: ISO 16231-2 tilts slowly)"},
+    {.section = "terrain", .key = "tilt_hold", .at = tyre::quantity<&S::terrain, &TerrainSpec::tilt_hold_s>(),
+     .dimension = dim::time, .range = Range::non_negative(), .only_for = "tilt_table",
+     .meaning = "level time before the tilting starts (the tractor settles)"},
+    {.section = "terrain", .key = "tilt_max", .at = tyre::quantity<&S::terrain, &TerrainSpec::tilt_max_rad>(),
+     .dimension = dim::angle, .range = Range::between(0.0, 80.0 * kDeg, false, true), .only_for = "tilt_table",
+     .meaning = "the platform's largest angle, held once reached"},
     {.section = "terrain", .key = "file", .at = tyre::text<&S::terrain, &TerrainSpec::heightfield_file>(),
      .absent = tyre::required, .only_for = "heightfield",
      .meaning = "a grayscale PNG (black z_min, white z_max) or a CSV grid of heights, relative to the scenario file"},

@@ -61,6 +61,7 @@ void read_terrain(MapReader r, Scenario& s, const std::string& folder) {
   read_listed(r, "terrain.shape", s);
   read_listed(r, "terrain.slope", s);
   read_listed(r, "terrain.uphill_azimuth", s);
+  for (const char* key : {"terrain.tilt_rate", "terrain.tilt_hold", "terrain.tilt_max"}) read_listed(r, key, s);
   if (t.shape == TerrainSpec::Shape::heightfield) {
     read_listed(r, "terrain.file", s);
     const std::string file = t.heightfield_file;

@@ -81,6 +81,7 @@ const std::vector<std::string>& known_metrics() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> all(kRunMetrics.begin(), kRunMetrics.end());
     all.insert(all.end(), kStallMetrics.begin(), kStallMetrics.end());
+    all.insert(all.end(), kTiltTableMetrics.begin(), kTiltTableMetrics.end());
     return all;
   }();
   return names;
