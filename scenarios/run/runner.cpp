@@ -1,6 +1,7 @@
 #include "scenarios/run/runner.h"
 
 #include <filesystem>
+#include <limits>
 
 #include "render/video_sink.h"
 #include "scenarios/io/output_file.h"
@@ -65,7 +66,11 @@ RunSummary run_scenario(const CompiledScenario& compiled, const RunOptions& o) {
   MetricsObserver metrics(simulation.scenario());
   ConeObserver cones(simulation);
   StopRules stop_rules(simulation, cones);
-  StateEvents state_events(compiled.tractor.steering.max_angle_rad);
+  StateEventThresholds thresholds;
+  // On a tilt table the slide is the tilt table observer's, measured at the wheels' contacts: the
+  // centre of mass moves downhill as the tractor tips too.
+  if (s.terrain.shape == TerrainSpec::Shape::tilt_table) thresholds.slide_downhill_mps = std::numeric_limits<double>::infinity();
+  StateEvents state_events(compiled.tractor.steering.max_angle_rad, thresholds);
   PassObserver passes;
   std::vector<RunObserver*> observers{&metrics, &cones, &stop_rules, &state_events, &passes};
   // Before the stop rules: its overturn and slide are what end a tilt table's run.
