@@ -11,6 +11,7 @@
 #include "scenarios/run/runner.h"
 #include "scenarios/commands/study_plots.h"
 #include "scenarios/run/study_run.h"
+#include "scenarios/spec/run_metrics.h"
 #include "scenarios/spec/study_file.h"
 #include "scenarios/spec/scenario_file.h"
 
@@ -65,6 +66,8 @@ TEST(Study, KnownMetricsAreExactlyWhatTheRunnerReportsForAStall) {
   ASSERT_EQ(s.stop_reason, "stall");
   std::vector<std::string> names;
   for (const auto& [k, v] : s.metrics) names.push_back(k);
+  // The tilt table's come after them, in a tilt table run only (tests/scenarios/run/test_tilt_table.cpp).
+  names.insert(names.end(), kTiltTableMetrics.begin(), kTiltTableMetrics.end());
   EXPECT_EQ(names, known_metrics());
 }
 
