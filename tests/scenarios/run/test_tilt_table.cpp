@@ -235,3 +235,25 @@ TEST(TiltTable, BadKeysAreOneLineWithTheRule) {
             "--set terrain.soil: error: terrain.soil = 'sandy-loam-table-4.1': a tilt table's platform is a hard surface: "
             "name a soil with surface: hard\n");
 }
+
+TEST(TiltTable, TheShippedScenarioOverturnsTheDefaultTractorBelowTheRigidClosedForm) {
+  const CompiledScenario c = compile_scenario(shipped_scenario("tilt_table"));
+  const RunSummary r = run_scenario(c, RunOptions{});
+  EXPECT_EQ(r.stop_reason, "overturn");
+  std::vector<std::string> kinds;
+  for (const SummaryEvent& e : r.events) kinds.push_back(e.kind);
+  // The uphill rear wheel unloads and leaves the platform, then the front uphill wheel, then it is over.
+  EXPECT_EQ(kinds, (std::vector<std::string>{"wheel unloaded", "wheel lift-off", "wheel lift-off", "overturn"}));
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_EQ(r.metric("lift_off_wheel"), 2.0);
+  // The default tyres' compliance lowers the angles (the chassis leans towards the valley on them;
+  // 1.8 deg in tests/vehicle/test_tilt_table.cpp), it cannot raise them.
+  const double rigid = first_stage_deg(c);
+  EXPECT_NEAR(rigid, 33.34, 0.01);
+  EXPECT_LT(deg(r, "lift_off_angle_rad"), rigid);
+  EXPECT_GT(deg(r, "lift_off_angle_rad"), rigid - 2.5);
+  EXPECT_LT(deg(r, "overturn_angle_rad"), rigid);
+  EXPECT_GE(deg(r, "overturn_angle_rad"), deg(r, "lift_off_angle_rad"));
+  offroad::test::record("tilt table, shipped", "unloaded at %.2f deg, overturned at %.2f deg; rigid closed form %.2f deg",
+                        deg(r, "lift_off_angle_rad"), deg(r, "overturn_angle_rad"), rigid);
+}
