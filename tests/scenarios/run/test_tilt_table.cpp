@@ -234,6 +234,15 @@ TEST(TiltTable, BadKeysAreOneLineWithTheRule) {
   EXPECT_EQ(error_of("terrain.soil=sandy-loam-table-4.1"),
             "--set terrain.soil: error: terrain.soil = 'sandy-loam-table-4.1': a tilt table's platform is a hard surface: "
             "name a soil with surface: hard\n");
+  // In a file, at the value's place; a zone of soft soil on the platform too.
+  for (const auto& [name, message] :
+       {std::pair<std::string, std::string>{"bad-rate.yaml", ":5:14: error: terrain.tilt_rate = '0 deg/s': must be in (0 rad/s, 0.0872665 rad/s]"},
+        {"soft-platform.yaml", ":7:26: error: terrain.zones[0].soil = 'sandy-loam-table-4.1': a tilt table's platform is a hard "
+                               "surface: name a soil with surface: hard"}}) {
+    const auto res = run_offroad("check " + fixture(name), dir);
+    EXPECT_EQ(res.exit_code, 2) << name;
+    EXPECT_EQ(res.err, fixture(name) + message + "\n");
+  }
 }
 
 TEST(TiltTable, TheShippedScenarioOverturnsTheDefaultTractorBelowTheRigidClosedForm) {
