@@ -53,20 +53,35 @@ struct Chassis {
   double mass, x, z;
 };
 
-Chassis chassis_without_front_axle(const CompiledScenario& c) {
+// A mass the chassis carries rigidly (a mounted implement, ballast): its mass and centre in the
+// vehicle frame (x ahead of the rear axle, z up from the platform; on the centre line).
+struct Carried {
+  double mass, x, z;
+};
+
+// The front axle's centre of mass at its wheel-centre height: R less the static deflection under the
+// front wheel load (half the front axle's share of the weight of tractor and carried masses; the
+// deflection is linear up to the tyre file's rated load).
+double front_axle_height(const CompiledScenario& c, const std::vector<Carried>& carried) {
   const offroad::vehicle::TractorSpec& s = c.tractor;
-  const double m_a = s.front_axle.mass_kg, m_c = s.mass_kg - m_a;
-  // The axle's centre of mass at its wheel-centre height: R less the static deflection under the
-  // front wheel load (half the front axle's share of the weight; the deflection is linear to the
-  // tyre file's rated load).
-  const double front_wheel_N = 0.5 * s.mass_kg * 9.81 * s.cg_ahead_of_rear_axle_m / s.wheelbase_m;
-  const double z_a = c.front_tyre.unloaded_radius_m - front_wheel_N * c.front_tyre.deflection_m / c.front_tyre.rated_load_N;
-  return {m_c, (s.mass_kg * s.cg_ahead_of_rear_axle_m - m_a * s.wheelbase_m) / m_c, (s.mass_kg * s.cg_height_m - m_a * z_a) / m_c};
+  double m = s.mass_kg, mx = s.mass_kg * s.cg_ahead_of_rear_axle_m;
+  for (const Carried& k : carried) m += k.mass, mx += k.mass * k.x;
+  const double front_wheel_N = 0.5 * 9.81 * mx / s.wheelbase_m;
+  return c.front_tyre.unloaded_radius_m - front_wheel_N * c.front_tyre.deflection_m / c.front_tyre.rated_load_N;
 }
 
-double first_stage_deg(const CompiledScenario& c) {
+Chassis chassis_without_front_axle(const CompiledScenario& c, const std::vector<Carried>& carried = {}) {
   const offroad::vehicle::TractorSpec& s = c.tractor;
-  const Chassis ch = chassis_without_front_axle(c);
+  const double m_a = s.front_axle.mass_kg, z_a = front_axle_height(c, carried);
+  double m = s.mass_kg - m_a, mx = s.mass_kg * s.cg_ahead_of_rear_axle_m - m_a * s.wheelbase_m,
+         mz = s.mass_kg * s.cg_height_m - m_a * z_a;
+  for (const Carried& k : carried) m += k.mass, mx += k.mass * k.x, mz += k.mass * k.z;
+  return {m, mx / m, mz / m};
+}
+
+double first_stage_deg(const CompiledScenario& c, const std::vector<Carried>& carried = {}) {
+  const offroad::vehicle::TractorSpec& s = c.tractor;
+  const Chassis ch = chassis_without_front_axle(c, carried);
   const double l = s.wheelbase_m, half = 0.5 * s.rear.track_m, hp = s.front_axle.pivot_height_m;
   return std::atan2(half * (l - ch.x), l * ch.z - hp * ch.x) / kDeg;
 }
@@ -76,18 +91,16 @@ double first_stage_deg(const CompiledScenario& c) {
 // the whole tractor is one body on three wheels and tips about the downhill contacts R and
 // F = (L, -T_f/2, 0). The platform angle at which the weight of chassis (rolled) and axle has no
 // moment about R-F.
-double second_stage_deg(const CompiledScenario& c) {
+double second_stage_deg(const CompiledScenario& c, const std::vector<Carried>& carried = {}) {
   const offroad::vehicle::TractorSpec& s = c.tractor;
-  const Chassis ch = chassis_without_front_axle(c);
-  const double l = s.wheelbase_m;
+  const Chassis ch = chassis_without_front_axle(c, carried);
+  const double l = s.wheelbase_m, m_a = s.front_axle.mass_kg, z_a = front_axle_height(c, carried);
   const Eigen::Vector3d r0(0.0, -0.5 * s.rear.track_m, 0.0), p(l, 0.0, s.front_axle.pivot_height_m);
   const Eigen::Vector3d f(l, -0.5 * s.front.track_m, 0.0);
   const Eigen::Vector3d a1 = (p - r0).normalized();
   const Eigen::AngleAxisd roll(s.front_axle.oscillation_stop_rad / a1.x(), a1);  // uphill side up
   const Eigen::Vector3d c_rolled = r0 + roll * (Eigen::Vector3d(ch.x, 0.0, ch.z) - r0);
-  const double m_a = s.front_axle.mass_kg;
-  const double z_a = (s.mass_kg * s.cg_height_m - ch.mass * ch.z) / m_a;  // back from the chassis's centre
-  const Eigen::Vector3d whole = (ch.mass * c_rolled + m_a * Eigen::Vector3d(l, 0.0, z_a)) / s.mass_kg;
+  const Eigen::Vector3d whole = (ch.mass * c_rolled + m_a * Eigen::Vector3d(l, 0.0, z_a)) / (ch.mass + m_a);
   const Eigen::Vector3d a2 = (f - r0).normalized(), r = whole - r0;
   // sin b (r x (0,-1,0)).a2 + cos b (r x (0,0,-1)).a2 = 0
   const double my = r.cross(Eigen::Vector3d(0, -1, 0)).dot(a2), mz = r.cross(Eigen::Vector3d(0, 0, -1)).dot(a2);
