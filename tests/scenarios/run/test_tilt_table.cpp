@@ -162,6 +162,23 @@ TEST(TiltTable, TheUphillRearWheelUnloadsAndTheTractorOverturnsAtTheStabilityTri
                         1e3 * r.metric("creep_before_lift_off_m"));
 }
 
+TEST(TiltTable, WithASmallAxleStopTheTractorHoldsOnTheStopAndOverturnsAtTheSecondStage) {
+  // A 1 deg oscillation stop: the chassis rolls only that far once the rear wheel lifts, its centre
+  // of mass stays inside the second stage's axis, and it holds up to that stage's angle.
+  const CompiledScenario c = compile_scenario(
+      shipped_scenario("tilt_table"),
+      with(kStiff, {{"terrain.soil", fixture("platform-mu-1.2.yaml")}, {"tractor.front_axle.oscillation_stop", "1 deg"}}));
+  const double first = first_stage_deg(c), second = second_stage_deg(c);
+  EXPECT_NEAR(second, 37.85, 0.01);
+  ASSERT_GT(second, first + 2.0);
+  const RunSummary r = run_scenario(c, RunOptions{});
+  EXPECT_EQ(r.stop_reason, "overturn");
+  EXPECT_NEAR(deg(r, "lift_off_angle_rad"), first, 1.0);
+  EXPECT_NEAR(deg(r, "overturn_angle_rad"), second, 1.0);
+  offroad::test::record("tilt table, 1 deg axle stop", "unloaded at %.2f deg (first stage %.2f), overturned at %.2f deg (second stage %.2f)",
+                        deg(r, "lift_off_angle_rad"), first, deg(r, "overturn_angle_rad"), second);
+}
+
 TEST(TiltTable, WithLowFrictionTheTractorSlidesFirstAtTheFrictionAngle) {
   // Wet asphalt: mu = 0.5, atan(0.5) = 26.6 deg, well below the 33.4 deg of the stability triangle.
   const RunSummary r = run_scenario(compile_scenario(shipped_scenario("tilt_table"), with(kStiff, {{"terrain.soil", "asphalt-wet"}})), RunOptions{});
