@@ -127,15 +127,18 @@ void TiltTableObserver::finish(const StepState& st, RunSummary& summary) {
   };
   for (std::size_t i = 0; i < kTiltTableMetrics.size(); ++i)
     summary.metrics.emplace_back(std::string(kTiltTableMetrics[i]), values[i]);
-  const char* reached = "the platform did not tilt far enough (terrain.tilt_max, or the run's duration)";
+  // Why a metric has no value: the other outcome came first, or the run ended before it could.
+  const std::string ended = summary.stop_reason == "end of time"
+                                ? "the platform did not tilt far enough (terrain.tilt_max, or the run's duration)"
+                                : "the run ended in " + summary.stop_reason + " first";
   if (!lift_off_) {
-    summary.undefined.emplace_back(std::string(kTiltTableMetrics[0]), slide_ ? "the tractor slid before a wheel unloaded" : reached);
+    summary.undefined.emplace_back(std::string(kTiltTableMetrics[0]), slide_ ? "the tractor slid before a wheel unloaded" : ended);
     summary.undefined.emplace_back(std::string(kTiltTableMetrics[1]), "no wheel unloaded");
   }
   if (!overturn_)
-    summary.undefined.emplace_back(std::string(kTiltTableMetrics[2]), slide_ ? "the tractor slid before it overturned" : reached);
+    summary.undefined.emplace_back(std::string(kTiltTableMetrics[2]), slide_ ? "the tractor slid before it overturned" : ended);
   if (!slide_)
-    summary.undefined.emplace_back(std::string(kTiltTableMetrics[3]), overturn_ ? "the tractor overturned before it slid" : reached);
+    summary.undefined.emplace_back(std::string(kTiltTableMetrics[3]), overturn_ ? "the tractor overturned before it slid" : ended);
   if (!started_) summary.undefined.emplace_back(std::string(kTiltTableMetrics[4]), "the run ended before the tilting began");
 }
 

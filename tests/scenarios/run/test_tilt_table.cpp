@@ -241,6 +241,14 @@ TEST(TiltTable, MetricsComeAfterTheRunMetricsOnlyOnATiltTable) {
   for (std::size_t i = 0; i < kTiltTableMetrics.size(); ++i) EXPECT_EQ(r.metrics[kRunMetrics.size() + i].first, kTiltTableMetrics[i]);
   // The angle of the last step, which began at 3 s - dt: (1 s - 1 ms) of tilting at 0.5 deg/s.
   EXPECT_NEAR(deg(r, "final_platform_angle_rad"), 0.5 * 0.999, 1e-9);
+  auto why = [&](const std::string& metric) {
+    for (const auto& [k, v] : r.undefined)
+      if (k == metric) return v;
+    return std::string("(defined)");
+  };
+  EXPECT_EQ(why("overturn_angle_rad"), "the platform did not tilt far enough (terrain.tilt_max, or the run's duration)");
+  EXPECT_EQ(why("lift_off_wheel"), "no wheel unloaded");
+  EXPECT_EQ(why("creep_before_lift_off_m"), "(defined)");
   const RunSummary flat = run_scenario(
       compile_scenario(shipped_scenario("tilt_table"), with(kStiff, {{"terrain.shape", "flat"}, {"duration", "0.1 s"}})), RunOptions{});
   EXPECT_EQ(flat.metrics.size(), kRunMetrics.size());
