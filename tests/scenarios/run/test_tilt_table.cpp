@@ -304,3 +304,31 @@ TEST(TiltTable, TheShippedScenarioOverturnsTheDefaultTractorBelowTheRigidClosedF
   offroad::test::record("tilt table, shipped", "unloaded at %.2f deg, overturned at %.2f deg; rigid closed form %.2f deg",
                         deg(r, "lift_off_angle_rad"), deg(r, "overturn_angle_rad"), rigid);
 }
+
+TEST(TiltTable, TheOverturnMapFollowsTheStabilityTriangleOverTheRearTrack) {
+  // Three cases of scenarios/studies/overturn_map.yaml (its study file checked whole): on the
+  // tilt-platform soil every case tips, rear wheel first, below the rigid closed form by the
+  // default tyres' compliance, and the angle rises with the track.
+  const fs::path dir = scratch_dir("overturn-map");
+  const std::string study = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/studies/overturn_map.yaml";
+  const auto checked = run_offroad("check " + study, dir);
+  EXPECT_EQ(checked.exit_code, 0);
+  EXPECT_EQ(checked.out, study + ": ok (study 'overturn_map', 8 cases)\n");
+  offroad::vehicle::TyreMapCache maps;
+  RunOptions o;
+  o.maps = &maps;
+  double last = 0.0;
+  for (const char* track : {"1.4 m", "1.8 m", "2.1 m"}) {
+    const CompiledScenario c =
+        compile_scenario(shipped_scenario("tilt_table"), {{"terrain.soil", "tilt-platform"}, {"tractor.rear.track", track}});
+    const RunSummary r = run_scenario(c, o);
+    const double rigid = first_stage_deg(c), overturn = deg(r, "overturn_angle_rad");
+    EXPECT_EQ(r.stop_reason, "overturn") << track;
+    EXPECT_EQ(r.metric("lift_off_wheel"), 2.0) << track;
+    EXPECT_LT(overturn, rigid) << track;
+    EXPECT_GT(overturn, rigid - 2.5) << track;
+    EXPECT_GT(overturn, last) << track;
+    last = overturn;
+    offroad::test::record(std::string("overturn map, rear track ") + track, "overturned at %.2f deg; rigid closed form %.2f deg", overturn, rigid);
+  }
+}
