@@ -9,6 +9,8 @@
 // scenarios/io's). This is the lowest layer, so that tyre/ and vehicle/ can hold their own lists.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <span>
 #include <stdexcept>
@@ -249,6 +251,15 @@ constexpr auto list() {
 
 // The field of that dotted key. In a constant expression a key that is not listed does not compile
 // (the models name their fields so).
+// Field lists made of parts (a section's keys shared by two owners, such as the axles or a draft law).
+template <class T, std::size_t... N>
+constexpr std::array<T, (N + ...)> joined(const std::array<T, N>&... parts) {
+  std::array<T, (N + ...)> out{};
+  std::size_t at = 0;
+  ((std::copy(parts.begin(), parts.end(), out.begin() + at), at += N), ...);
+  return out;
+}
+
 template <class Spec>
 constexpr const Field<Spec>& field_of(std::span<const Field<Spec>> fields, std::string_view dotted_key) {
   for (const Field<Spec>& f : fields)

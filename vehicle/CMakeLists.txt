@@ -4,6 +4,8 @@ add_library(offroad_vehicle STATIC
   driveline.cpp
   steering.cpp
   drawbar.cpp
+  ballast.cpp
+  implement.cpp
   wheel_ground.cpp
   soil_memory.cpp
   tractor.cpp

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "tyre/model_registry.h"
@@ -62,7 +63,7 @@ bool uses_tyre_map(const AxleSpec& axle) {
 
 Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec,
                  const tyre::TyreSpec& front_tyre, const tyre::TyreSpec& rear_tyre, const Placement& placement,
-                 TyreMapCache* maps)
+                 TyreMapCache* maps, const Equipment& equipment)
     : world_(world),
       terrain_(terrain),
       spec_(checked(spec, front_tyre, rear_tyre)),
@@ -71,15 +72,40 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
       events_(4096) {
   const double g = world.gravity().norm();
   const double big_l = spec.wheelbase_m;
-  const double b = spec.cg_ahead_of_rear_axle_m;
   soil_count_ = static_cast<int>(terrain.soils().size());
   for (const sim::SoilZone& z : terrain.zones().zones())
     if (z.soil >= soil_count_) throw std::invalid_argument("Tractor: soil zone '" + z.name + "' names a soil the terrain lacks");
   if (terrain.zones().default_soil() >= soil_count_) throw std::invalid_argument("Tractor: default soil index out of range");
 
-  // Static wheel loads on level ground: the axle split of the centre of mass.
-  const double front_axle_load = spec.mass_kg * g * b / big_l;
-  const double rear_axle_load = spec.mass_kg * g * (big_l - b) / big_l;
+  // The tractor with its ballast, and what its chassis carries: the implements at their starting
+  // lift, a trailer's hitch load as the mass that weighs as much.
+  body_ = ballasted_tractor(spec, rear_tyre.unloaded_radius_m);
+  if (!(equipment.hitch_static_load_N >= 0.0))
+    throw std::invalid_argument("Tractor: a trailer's static hitch load must be >= 0");
+  auto carry = [&](const ImplementSpec* implement, const LinkageSpec& linkage, Mount mount, double lift) {
+    if (implement == nullptr) return;
+    const double h = std::clamp(lift, 0.0, linkage.lift_range_m);
+    carried_.push_back({implement->mass_kg, implement_placement(*implement, linkage, mount).cg_vehicle + Eigen::Vector3d(0, 0, h)});
+  };
+  carry(equipment.rear_implement, spec.three_point, Mount::rear, equipment.rear_initial_lift_m);
+  carry(equipment.front_implement, spec.front_linkage, Mount::front, equipment.front_initial_lift_m);
+  if (equipment.hitch_static_load_N > 0.0)
+    carried_.push_back({equipment.hitch_static_load_N / g, Eigen::Vector3d(spec.hitch_x_m, 0.0, spec.hitch_height_m)});
+
+  // Static wheel loads on level ground: the moment balance of every weight about the rear axle.
+  double weight = body_.mass_kg * g, moment = body_.mass_kg * g * body_.cg.x();
+  for (const CarriedWeight& c : carried_) {
+    weight += c.mass_kg * g;
+    moment += c.mass_kg * g * c.at_vehicle.x();
+  }
+  const double front_axle_load = moment / big_l;
+  const double rear_axle_load = weight - front_axle_load;
+  if (!(front_axle_load > 0.0))
+    throw std::invalid_argument("Tractor: what it carries lifts its front axle off level ground (front axle load " +
+                                std::to_string(front_axle_load) + " N): add front ballast");
+  if (!(rear_axle_load > 0.0))
+    throw std::invalid_argument("Tractor: what it carries lifts its rear axle off level ground (rear axle load " +
+                                std::to_string(rear_axle_load) + " N)");
   static_load_ = {{0.5 * front_axle_load, 0.5 * front_axle_load, 0.5 * rear_axle_load, 0.5 * rear_axle_load}};
 
   // Tyre models per axle and soil; slow ones tabulated.
@@ -160,7 +186,7 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     p.deflection_damping_fade_speed_mps = spec.low_speed.deflection_damping_fade_speed_mps;
     p.rolling_resistance_hold_speed_mps = spec.low_speed.rolling_resistance_hold_speed_mps;
     ride_height[wheel] = ts.unloaded_radius_m - home.vertical.deflection_m(w_static);
-    inertia_[wheel] = ax.wheel_inertia_kg_m2;
+    inertia_[wheel] = a == Axle::rear ? ballasted_rear_wheel_inertia_kg_m2(spec) : ax.wheel_inertia_kg_m2;
     omega_[wheel] = placement.forward_speed_mps / p.rolling_radius_m;
     wheels_[wheel] = std::make_unique<WheelGround>(p, std::move(soils));
   }
@@ -179,12 +205,11 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
 
   // Masses: the front axle at its wheel-centre height, the chassis the rest.
   const double m_axle = spec.front_axle.mass_kg;
-  mass_chassis_ = spec.mass_kg - m_axle;
-  const Eigen::Vector3d cg(b, 0.0, spec.cg_height_m);
+  mass_chassis_ = body_.mass_kg - m_axle;
+  const Eigen::Vector3d cg = body_.cg;
   axle_cg_vehicle_ = Eigen::Vector3d(big_l, 0.0, ride_height[Wheel::front_left]);
-  chassis_cg_vehicle_ = (spec.mass_kg * cg - m_axle * axle_cg_vehicle_) / mass_chassis_;
-  const Eigen::Matrix3d i_total =
-      Eigen::Vector3d(spec.roll_inertia_kg_m2, spec.pitch_inertia_kg_m2, spec.yaw_inertia_kg_m2).asDiagonal();
+  chassis_cg_vehicle_ = (body_.mass_kg * cg - m_axle * axle_cg_vehicle_) / mass_chassis_;
+  const Eigen::Matrix3d i_total = body_.inertia;
   const Eigen::Matrix3d i_axle = Eigen::Vector3d(spec.front_axle.roll_inertia_kg_m2, spec.front_axle.pitch_inertia_kg_m2,
                                                  spec.front_axle.yaw_inertia_kg_m2).asDiagonal();
   // Chassis inertia about its own centre, so that the two bodies together have the spec's inertia.
@@ -219,6 +244,15 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   for (Wheel w : all_wheels) coupling_[w].inertia_kg_m2 = inertia_[w];
 
   start_in_static_equilibrium(origin, r, placement.forward_speed_mps == 0.0);
+
+  // The implements on the chassis's static pose.
+  if (equipment.rear_implement != nullptr)
+    rear_implement_ = std::make_unique<MountedImplement>(world.id(), chassis_, chassis_cg_vehicle_, *equipment.rear_implement,
+                                                         spec.three_point, Mount::rear, equipment.rear_initial_lift_m);
+  if (equipment.front_implement != nullptr)
+    front_implement_ = std::make_unique<MountedImplement>(world.id(), chassis_, chassis_cg_vehicle_,
+                                                          *equipment.front_implement, spec.front_linkage, Mount::front,
+                                                          equipment.front_initial_lift_m);
 }
 
 // The static start (docs/models.md section 11, "Rest and static start"). The bodies stand in the
@@ -245,7 +279,9 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
 // the tractor then tips.
 void Tractor::start_in_static_equilibrium(const Eigen::Vector3d& origin, const Eigen::Matrix3d& r, bool at_rest) {
   const TractorSpec& s = spec_;
-  const double m = s.mass_kg, m_a = s.front_axle.mass_kg;
+  double m = body_.mass_kg;
+  for (const CarriedWeight& c : carried_) m += c.mass_kg;
+  const double m_a = s.front_axle.mass_kg;
   const double big_l = s.wheelbase_m, tf = s.front.track_m, tr = s.rear.track_m;
   const Eigen::Vector3d gravity = world_.gravity();
   const Eigen::Vector3d pivot(big_l, 0.0, s.front_axle.pivot_height_m);  // vehicle frame
@@ -316,6 +352,8 @@ void Tractor::start_in_static_equilibrium(const Eigen::Vector3d& origin, const E
     Eigen::Matrix<double, 7, 1> rhs;
     rhs.segment<3>(0) = -m * gravity;
     rhs.segment<3>(3) = -((cg_chassis - origin).cross(mass_chassis_ * gravity) + (cg_axle - origin).cross(m_a * gravity));
+    for (const CarriedWeight& c : carried_)
+      rhs.segment<3>(3) -= (to_world(c.at_vehicle, false) - origin).cross(c.mass_kg * gravity);
     rhs(6) = -(cg_axle - pivot_world).cross(m_a * gravity).dot(hinge_axis);
     const Eigen::Matrix<double, 7, 1> q = a.fullPivLu().solve(rhs);
     double change = 0.0;
@@ -373,6 +411,8 @@ void Tractor::start_in_static_equilibrium(const Eigen::Vector3d& origin, const E
 }
 
 Tractor::~Tractor() {
+  rear_implement_.reset();  // their joints before the chassis they hang on
+  front_implement_.reset();
   if (pivot_ != nullptr) dJointDestroy(pivot_);
   if (axle_ != nullptr) dBodyDestroy(axle_);
   if (chassis_ != nullptr) dBodyDestroy(chassis_);
@@ -445,6 +485,9 @@ void Tractor::apply_forces(const TractorControls& c) {
     dBodyAddTorque(body, torque.x(), torque.y(), torque.z());
   }
 
+  if (rear_implement_) rear_implement_->apply(c.rear_lift_m, c.draft_control, dt);
+  if (front_implement_) front_implement_->apply(c.front_lift_m, DraftControl{}, dt);
+
   if (drawbar_.kind != DrawbarKind::none) {
     dVector3 hitch, v, x;
     dBodyGetRelPointPos(chassis_, hitch_local_.x(), hitch_local_.y(), hitch_local_.z(), hitch);
@@ -496,7 +539,7 @@ Eigen::Vector3d Tractor::velocity() const { return vec(dBodyGetLinearVel(chassis
 Eigen::Vector3d Tractor::angular_velocity() const { return vec(dBodyGetAngularVel(chassis_)); }
 
 Eigen::Vector3d Tractor::cg_position() const {
-  return (mass_chassis_ * position() + spec_.front_axle.mass_kg * vec(dBodyGetPosition(axle_))) / spec_.mass_kg;
+  return (mass_chassis_ * position() + spec_.front_axle.mass_kg * vec(dBodyGetPosition(axle_))) / body_.mass_kg;
 }
 
 Eigen::Matrix3d Tractor::rotation() const {

@@ -20,8 +20,10 @@
 #include "sim/world.h"
 #include "tyre/tyre_model.h"
 #include "tyre/tyre_spec.h"
+#include "vehicle/ballast.h"
 #include "vehicle/drawbar.h"
 #include "vehicle/driveline.h"
+#include "vehicle/implement.h"
 #include "vehicle/steering.h"
 #include "vehicle/tractor_spec.h"
 #include "vehicle/wheel.h"
@@ -38,6 +40,19 @@ struct Placement {
 struct TractorControls {
   double steer_rad = 0.0;            // mean steer command (> 0 left)
   DrivelineControls drive;
+  double rear_lift_m = 0.0;          // three-point hitch: lift above the working position commanded
+  double front_lift_m = 0.0;         // front linkage: likewise
+  DraftControl draft_control;        // three-point hitch: when enabled, it sets the lift instead
+};
+
+// What the tractor carries besides its own (ballasted) mass: mounted implements on its linkages,
+// and the static load of a trailer on its drawbar hitch. All of it enters the static start.
+struct Equipment {
+  const ImplementSpec* rear_implement = nullptr;   // on the three-point hitch (copied)
+  const ImplementSpec* front_implement = nullptr;  // on the front linkage (copied)
+  double rear_initial_lift_m = 0.0;                // lift at the start
+  double front_initial_lift_m = 0.0;
+  double hitch_static_load_N = 0.0;  // a trailer's vertical load on the drawbar hitch at rest (downward); >= 0
 };
 
 // The axle's tyre model: its own, or the project's default (tyre::default_model).
@@ -55,7 +70,8 @@ class Tractor {
   // when it is null. Throws std::invalid_argument for a spec or tyre outside the rules of its file
   // (vehicle/tractor_spec_fields.h, tyre/tyre_spec_fields.h), or a terrain whose zones name no soil.
   Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSpec& spec, const tyre::TyreSpec& front_tyre,
-          const tyre::TyreSpec& rear_tyre, const Placement& placement = {}, TyreMapCache* maps = nullptr);
+          const tyre::TyreSpec& rear_tyre, const Placement& placement = {}, TyreMapCache* maps = nullptr,
+          const Equipment& equipment = {});
   ~Tractor();
   Tractor(const Tractor&) = delete;
   Tractor& operator=(const Tractor&) = delete;
@@ -96,6 +112,13 @@ class Tractor {
   double tilt_from_normal_rad() const;       // chassis z against the ground normal
 
   const TractorSpec& spec() const { return spec_; }
+  // The tractor with its ballast (not its implements): mass, centre of mass, inertia.
+  const MassProperties& mass_properties() const { return body_; }
+  // A mounted implement on that linkage, or nullptr.
+  const MountedImplement* implement(Mount mount) const {
+    return (mount == Mount::rear ? rear_implement_ : front_implement_).get();
+  }
+  dBodyID chassis_body() const { return chassis_; }
   const tyre::TyreModel& model(Axle axle, int soil) const;  // the one the wheels use, maybe a map
   const tyre::TyreModel& direct_model(Axle axle, int soil) const;
 
@@ -115,6 +138,15 @@ class Tractor {
   dBodyID axle_ = nullptr;
   dJointID pivot_ = nullptr;
   double mass_chassis_ = 0.0;
+  MassProperties body_;  // the tractor with its ballast
+  // What the chassis carries at the start besides its own mass (implements, a trailer's hitch load
+  // as its mass equivalent), in the vehicle frame: the static start's extra weights.
+  struct CarriedWeight {
+    double mass_kg;
+    Eigen::Vector3d at_vehicle;
+  };
+  std::vector<CarriedWeight> carried_;
+  std::unique_ptr<MountedImplement> rear_implement_, front_implement_;
   Eigen::Vector3d chassis_cg_vehicle_, axle_cg_vehicle_;
 
   // [index(axle) * soils + soil]

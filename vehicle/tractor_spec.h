@@ -60,6 +60,32 @@ struct LowSpeedSpec {
   double rolling_resistance_hold_speed_mps = 0.05;
 };
 
+// Ballast (docs/models.md section 13.1): it changes the tractor's mass, centre of mass and inertias
+// and, cast on the rear wheels, their spin inertia; vehicle/ballast.h combines them.
+enum class WheelBallastKind {
+  cast,    // iron weights bolted to the wheel centre: a ring about the axle, spinning with the wheel
+  liquid,  // water in the tyre, 75 % filled: it lies low in the tyre and does not spin with it
+};
+
+struct BallastSpec {
+  double front_weights_kg = 0.0;          // on the weight carrier at the nose; >= 0
+  double front_weights_x_m = 2.95;        // their centre ahead of the rear axle (estimate: 0.65 m ahead of the front axle)
+  double front_weights_height_m = 0.75;   // their centre above the ground (estimate); >= 0
+  double rear_wheel_kg = 0.0;             // on each rear wheel; >= 0
+  WheelBallastKind rear_wheel_kind = WheelBallastKind::cast;
+  double cast_radius_of_gyration_m = 0.35;  // of cast wheel weights about the axle (estimate: rim weights on a 38 in rim); > 0
+};
+
+// A linkage that carries a mounted implement (vehicle/implement.h): the three-point hitch at the
+// rear, the front linkage. Its lower-link points are the implement's reference; the implement
+// rides with them, rigidly, at the lift height the hydraulics hold (0: the working position).
+struct LinkageSpec {
+  double x_m = -1.05;          // the lower-link points ahead of the rear axle (negative: behind)
+  double height_m = 0.25;      // above the ground in the working position; >= 0
+  double lift_range_m = 0.75;  // lift above the working position at the top of the travel; > 0
+  double lift_rate_mps = 0.25; // the hydraulics' lifting and lowering speed; > 0
+};
+
 struct TractorSpec {
   std::string name = "default-2wd";
 
@@ -85,6 +111,11 @@ struct TractorSpec {
   // within the 0.33-0.56 m drawbar heights of the tractor standards).
   double hitch_x_m = -0.45;
   double hitch_height_m = 0.45;
+  // Estimates: category II lower links 1.05 m behind the rear axle, 0.25 m high when working; a
+  // front linkage 0.55 m ahead of the front axle.
+  LinkageSpec three_point;
+  LinkageSpec front_linkage{2.85, 0.45, 0.55, 0.25};
+  BallastSpec ballast;
   LowSpeedSpec low_speed;
 };
 

@@ -26,6 +26,9 @@ inline constexpr Choice kMapModes[] = {{"auto", static_cast<int>(TyreMapMode::au
                                        {"on", static_cast<int>(TyreMapMode::on)},
                                        {"off", static_cast<int>(TyreMapMode::off)}};
 constexpr std::span<const Choice> map_modes() { return kMapModes; }
+inline constexpr Choice kWheelBallastKinds[] = {{"cast", static_cast<int>(WheelBallastKind::cast)},
+                                                {"liquid", static_cast<int>(WheelBallastKind::liquid)}};
+constexpr std::span<const Choice> wheel_ballast_kinds() { return kWheelBallastKinds; }
 
 // The registered tyre models by their names, then "" (the default model); a choice's value is the
 // model's index in tyre::registered_models(), -1 for "".
@@ -64,13 +67,23 @@ constexpr std::array<Field<TractorSpec>, 6> axle_fields(std::string_view section
   }};
 }
 
-template <class T, std::size_t... N>
-constexpr std::array<T, (N + ...)> joined(const std::array<T, N>&... parts) {
-  std::array<T, (N + ...)> out{};
-  std::size_t at = 0;
-  ((std::copy(parts.begin(), parts.end(), out.begin() + at), at += N), ...);
-  return out;
+// One linkage's keys, for the three-point hitch and the front linkage alike.
+template <LinkageSpec TractorSpec::*linkage>
+constexpr std::array<Field<TractorSpec>, 4> linkage_fields(std::string_view section, std::string_view where) {
+  using K = LinkageSpec;
+  return {{
+      {.section = section, .key = "x", .at = tyre::quantity<linkage, &K::x_m>(), .dimension = dim::length,
+       .meaning = where},
+      {.section = section, .key = "height", .at = tyre::quantity<linkage, &K::height_m>(), .dimension = dim::length,
+       .range = Range::non_negative(), .meaning = "the lower-link points above the ground in the working position (lift 0)"},
+      {.section = section, .key = "lift_range", .at = tyre::quantity<linkage, &K::lift_range_m>(), .dimension = dim::length,
+       .range = Range::positive(), .meaning = "the highest lift above the working position"},
+      {.section = section, .key = "lift_rate", .at = tyre::quantity<linkage, &K::lift_rate_mps>(), .dimension = dim::speed,
+       .range = Range::positive(), .meaning = "the hydraulics' lifting and lowering speed"},
+  }};
 }
+
+using tyre::joined;
 
 inline constexpr double kDeg = 0.017453292519943295;
 // The upper end of a range given by another field (Field::upper_bound): a placeholder, never used.
@@ -83,6 +96,7 @@ using G = EngineSpec;
 using B = BrakeSpec;
 using W = SteeringSpec;
 using L = LowSpeedSpec;
+using Q = BallastSpec;
 
 inline constexpr auto kBody = std::to_array<Field<TractorSpec>>({
     {.key = "name", .at = tyre::text<&S::name>(), .absent = tyre::required, .meaning = "the tractor's name (its file's name)"},
@@ -181,6 +195,21 @@ inline constexpr auto kRest = std::to_array<Field<TractorSpec>>({
     {.section = "hitch", .key = "height", .at = tyre::quantity<&S::hitch_height_m>(), .dimension = dim::length,
      .range = Range::non_negative(), .meaning = "hitch point above the ground"},
 
+    {.section = "ballast", .key = "front_weights", .at = tyre::quantity<&S::ballast, &Q::front_weights_kg>(),
+     .dimension = dim::mass, .range = Range::non_negative(), .meaning = "front weights on the nose's carrier (cast iron)"},
+    {.section = "ballast", .key = "front_weights_x", .at = tyre::quantity<&S::ballast, &Q::front_weights_x_m>(),
+     .dimension = dim::length, .meaning = "their centre ahead of the rear axle"},
+    {.section = "ballast", .key = "front_weights_height", .at = tyre::quantity<&S::ballast, &Q::front_weights_height_m>(),
+     .dimension = dim::length, .range = Range::non_negative(), .meaning = "their centre above the ground"},
+    {.section = "ballast", .key = "rear_wheel", .at = tyre::quantity<&S::ballast, &Q::rear_wheel_kg>(),
+     .dimension = dim::mass, .range = Range::non_negative(), .meaning = "ballast on each rear wheel"},
+    {.section = "ballast", .key = "rear_wheel_kind", .at = tyre::choice<&S::ballast, &Q::rear_wheel_kind>(),
+     .choices = wheel_ballast_kinds,
+     .meaning = "cast: weights at the wheel centre, spinning with it; liquid: water in the tyre, 75 % full, lying low"},
+    {.section = "ballast", .key = "cast_radius_of_gyration",
+     .at = tyre::quantity<&S::ballast, &Q::cast_radius_of_gyration_m>(), .dimension = dim::length,
+     .range = Range::positive(), .meaning = "of cast wheel weights about the axle"},
+
     {.section = "low_speed", .key = "deflection_damping_ratio",
      .at = tyre::quantity<&S::low_speed, &L::deflection_damping_ratio>(), .dimension = dim::none,
      .range = Range::non_negative(), .meaning = "bristle damper of the tread deflection, of critical"},
@@ -194,7 +223,9 @@ inline constexpr auto kRest = std::to_array<Field<TractorSpec>>({
 
 // In reading order.
 inline constexpr auto kList =
-    joined(kBody, axle_fields<&S::front>("front"), axle_fields<&S::rear>("rear"), kRest);
+    joined(kBody, axle_fields<&S::front>("front"), axle_fields<&S::rear>("rear"), kRest,
+           linkage_fields<&S::three_point>("three_point_hitch", "its lower-link points ahead of the rear axle (negative: behind)"),
+           linkage_fields<&S::front_linkage>("front_linkage", "its lower-link points ahead of the rear axle"));
 
 inline constexpr tyre::Constraint<TractorSpec> kConstraints[] = {
     {"driveline.forward_ratios", "at least one forward gear is needed",

@@ -26,7 +26,7 @@ void put(std::string& row, double v) {
 
 }  // namespace
 
-std::string timeseries_header() {
+std::string timeseries_header(const vehicle::Tractor& tractor) {
   std::string h =
       "time_s,x_m,y_m,z_m,heading_rad,forward_speed_mps,lateral_speed_mps,yaw_rate_radps,lateral_acceleration_mps2,"
       "roll_rad,pitch_rad,steer_rad,engine_speed_radps,throttle,gear,drawbar_N,path_deviation_m";
@@ -38,12 +38,15 @@ std::string timeseries_header() {
       h += q;
     }
   }
+  // A mounted implement's lift and draft, only when there is one (other runs keep their columns).
+  if (tractor.implement(vehicle::Mount::rear) != nullptr) h += ",lift_m,implement_draft_N,implement_vertical_N";
+  if (tractor.implement(vehicle::Mount::front) != nullptr) h += ",front_lift_m";
   return h;
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const Simulation& simulation, const std::string& path)
     : tractor_(simulation.tractor()), file_(path) {
-  file_.write(timeseries_header());
+  file_.write(timeseries_header(tractor_));
   file_.write("\n");
 }
 
@@ -65,6 +68,9 @@ void TimeSeriesWriter::on_row(const StepState& st) {
                      contact ? f.force_tyre_frame.z() : 0.0, contact ? f.mz_Nm : 0.0, f.sinkage_m})
       put(row_, q);
   }
+  if (const vehicle::MountedImplement* rear = t.implement(vehicle::Mount::rear))
+    for (double q : {rear->lift_m(), rear->draft_N(), rear->vertical_force_N()}) put(row_, q);
+  if (const vehicle::MountedImplement* front = t.implement(vehicle::Mount::front)) put(row_, front->lift_m());
   row_ += '\n';
   file_.write(row_);
   ++rows_;

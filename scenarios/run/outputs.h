@@ -13,7 +13,7 @@
 namespace offroad::scenarios {
 
 // Columns of the time series, in order (docs/scenarios.md, "Outputs").
-std::string timeseries_header();
+std::string timeseries_header(const vehicle::Tractor& tractor);
 
 class TimeSeriesWriter : public RunObserver {
  public:

@@ -87,7 +87,7 @@ Simulation::Simulation(const CompiledScenario& compiled, vehicle::TyreMapCache* 
       tractor_(world_, terrain_, compiled.tractor, compiled.front_tyre, compiled.rear_tyre,
                vehicle::Placement{compiled.scenario.initial.x_m, compiled.scenario.initial.y_m,
                                   compiled.scenario.initial.heading_rad, compiled.scenario.initial.speed_mps},
-               maps) {
+               maps, compiled.equipment()) {
   const auto& soils = compiled.soils;
   const bool soft = std::any_of(soils.begin(), soils.end(), [](const tyre::Soil& s) { return !s.is_hard; });
   if (compiled.scenario.terrain.memory && soft) {
@@ -127,6 +127,9 @@ const vehicle::TractorControls& ScenarioControls::at(double time, double dt) {
   c.drive.parking_brake = in.parking_brake.at(time) > 0.5;
   c.drive.diff_lock = in.diff_lock.at(time) > 0.5;
   c.drive.front_drive = in.front_drive.at(time) > 0.5;
+  c.rear_lift_m = in.lift_m.at(time);
+  c.front_lift_m = in.front_lift_m.at(time);
+  c.draft_control = s_.implements.draft_control;
   if (!in.drawbar_pull_N.empty()) {
     drawbar_.pull_N = in.drawbar_pull_N.at(time);
     if (drawbar_.kind == vehicle::DrawbarKind::none) drawbar_.kind = vehicle::DrawbarKind::constant;

@@ -11,6 +11,7 @@
 #include "sim/world.h"
 #include "tyre/model_registry.h"
 #include "tyre/tyre_map.h"
+#include "scenarios/spec/implement_file.h"
 #include "vehicle/tractor.h"
 
 namespace offroad::scenarios {
@@ -153,6 +154,10 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
                 s.terrain.slope_rad, s.terrain.uphill_azimuth_rad, s.initial.x_m, s.initial.y_m, s.initial.heading_rad,
                 s.initial.speed_mps, s.time_step_s);
   key += terrain + s.terrain.heightfield_file;
+  // The implements by their place in the scenario (each loaded once per compile) and starting lift.
+  char lifts[64];
+  std::snprintf(lifts, sizeof lifts, "\n%.17g %.17g", s.inputs.lift_m.at(0.0), s.inputs.front_lift_m.at(0.0));
+  key += "\n" + s.implements.rear + "\n" + s.implements.front + lifts;
   for (const ZoneSpec& z : s.terrain.zones) {
     key += "\n" + z.soil;
     for (const Eigen::Vector2d& p : z.polygon) {
@@ -170,7 +175,7 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
     wp.step_s = s.time_step_s;
     sim::World world(wp);
     const vehicle::Placement at{s.initial.x_m, s.initial.y_m, s.initial.heading_rad, s.initial.speed_mps};
-    const vehicle::Tractor tractor(world, ground, spec, c.front_tyre, c.rear_tyre, at);
+    const vehicle::Tractor tractor(world, ground, spec, c.front_tyre, c.rear_tyre, at, nullptr, c.equipment());
     probe_extremes(c, tractor);
   } catch (const InputError&) {
     throw;
@@ -198,6 +203,15 @@ void check_tractor_file(const std::string& path) {
   c.soils.push_back(load_soil(c.scenario.terrain.soil));
   CompileCache cache;
   dry_build(c, cache);
+}
+
+vehicle::Equipment CompiledScenario::equipment() const {
+  vehicle::Equipment e;
+  if (rear_implement) e.rear_implement = &*rear_implement;
+  if (front_implement) e.front_implement = &*front_implement;
+  e.rear_initial_lift_m = scenario.inputs.lift_m.at(0.0);
+  e.front_initial_lift_m = scenario.inputs.front_lift_m.at(0.0);
+  return e;
 }
 
 sim::Terrain CompiledScenario::terrain() const {
@@ -247,6 +261,11 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
   c.tractor = t->second.tractor;
   c.front_tyre = t->second.front_tyre;
   c.rear_tyre = t->second.rear_tyre;
+  std::vector<std::string> rear_implement_files, front_implement_files;
+  if (!s.implements.rear.empty())
+    c.rear_implement = load_implement(s.implements.rear, &s.implements.rear_origin, &rear_implement_files);
+  if (!s.implements.front.empty())
+    c.front_implement = load_implement(s.implements.front, &s.implements.front_origin, &front_implement_files);
   dry_build(c, cache);
   // A terrain with memory needs every soft soil's unloading-reloading line (tyre/repetitive_loading.h).
   if (s.terrain.memory)
@@ -265,6 +284,8 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
   add_sources(c.sources, "tractor", t->second.tractor_files, cache);
   add_sources(c.sources, "front tyre", t->second.front_tyre_files, cache);
   add_sources(c.sources, "rear tyre", t->second.rear_tyre_files, cache);
+  if (c.rear_implement) add_sources(c.sources, "implement", rear_implement_files, cache);
+  if (c.front_implement) add_sources(c.sources, "front implement", front_implement_files, cache);
   for (const std::string& name : names) add_sources(c.sources, "soil", cache.soil_files.at(name), cache);
   if (s.terrain.shape == TerrainSpec::Shape::heightfield) add_sources(c.sources, "heightfield", {s.terrain.heightfield_file}, cache);
   return c;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "sim/terrain.h"
 #include "tyre/soil.h"
 #include "tyre/tyre_spec.h"
+#include "vehicle/tractor.h"
 #include "vehicle/tractor_spec.h"
 
 namespace offroad::scenarios {
@@ -42,6 +44,10 @@ struct CompiledScenario {
   std::shared_ptr<const sim::Heightfield> heightfield;  // terrain shape heightfield: the decoded file
   vehicle::TractorSpec tractor;
   tyre::TyreSpec front_tyre, rear_tyre;
+  std::optional<vehicle::ImplementSpec> rear_implement, front_implement;  // the scenario's implements
+
+  // What the tractor carries (implements at their starting lift), for its constructor.
+  vehicle::Equipment equipment() const;
 
   // The terrain the run drives on, made from the above (no file is read).
   sim::Terrain terrain() const;

@@ -2,6 +2,7 @@
 
 #include "scenarios/spec/compiled_scenario.h"
 #include "scenarios/spec/field_reader.h"
+#include "scenarios/spec/implement_file.h"
 #include "scenarios/spec/tractor_file.h"
 
 #include <algorithm>
@@ -23,8 +24,8 @@ std::string folder_of(std::string_view kind) { return kind == "scenario" ? std::
 
 // The document's kind, checked against what the caller expects ("" accepts any shipped kind).
 std::string read_kind(MapReader& reader, std::string_view expected) {
-  const std::vector<std::string_view> kinds = {"soil", "tyre", "tractor", "scenario"};
-  if (!reader.has("kind")) reader.fail("kind", "(missing)", "required key, one of soil, tyre, tractor, scenario");
+  const std::vector<std::string_view> kinds = {"soil", "tyre", "tractor", "implement", "scenario"};
+  if (!reader.has("kind")) reader.fail("kind", "(missing)", "required key, one of soil, tyre, tractor, implement, scenario");
   const std::string kind = reader.choice("kind", kinds, "");
   if (!expected.empty() && kind != expected) reader.fail("kind", kind, "must be " + std::string(expected) + " here");
   return kind;
@@ -245,6 +246,7 @@ std::string check_file(const std::string& path) {
   const std::string kind = read_kind(top, "");
   if (kind == "soil") return "soil '" + load_soil(path).name + "'";
   if (kind == "tyre") return "tyre '" + load_tyre(path).name + "'";
+  if (kind == "implement") return "implement '" + load_implement(path).name + "'";
   if (kind == "tractor") {
     const std::string name = load_tractor(path).name;
     check_tractor_file(path);

@@ -12,6 +12,7 @@
 #include "scenarios/spec/timeline.h"
 #include "scenarios/io/yaml_reader.h"
 #include "vehicle/drawbar.h"
+#include "vehicle/implement.h"
 
 namespace offroad::scenarios {
 
@@ -48,6 +49,15 @@ struct InitialState {
 struct InputTimelines {
   Timeline steer_rad, throttle, gear, brake_left, brake_right, service_brake, parking_brake, diff_lock, drawbar_pull_N;
   Timeline front_drive;  // > 0.5 engages the front axle drive (a tractor with front_drive_available)
+  Timeline lift_m, front_lift_m;  // the linkages' lift above the working position (implements); absent: 0
+};
+
+// Mounted implements (vehicle/implement.h), by file name or path; empty: none.
+struct ImplementsSpec {
+  std::string rear;   // on the three-point hitch
+  std::string front;  // on the front linkage
+  Origin rear_origin, front_origin;
+  vehicle::DraftControl draft_control;  // of the rear implement; on when set_draft > 0
 };
 
 struct SpeedDriverSpec {
@@ -117,6 +127,7 @@ struct Scenario {
   SpeedDriverSpec speed_driver;
   PathDriverSpec path_driver;
   vehicle::DrawbarSpec drawbar;   // its kind; the pull may follow inputs.drawbar_pull_N
+  ImplementsSpec implements;
   CourseSpec course;
   StopSpec stop;
   VideoSpec video;

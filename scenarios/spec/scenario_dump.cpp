@@ -91,6 +91,13 @@ std::string dump_scenario(const std::string& path, const std::vector<Override>& 
   section_node(root, "terrain")["soil"] = absolute_path(resolve_parameter_file(s.terrain.soil, "soil"));
   if (s.terrain.shape == TerrainSpec::Shape::heightfield)
     section_node(root, "terrain")["file"] = absolute_path(s.terrain.heightfield_file);
+  // The implements as the compile read them.
+  for (const auto& [key, role] : {std::pair{"implement", "implement"}, std::pair{"front_implement", "front implement"}})
+    for (const SourceFile& f : c.sources)
+      if (f.role == role) {
+        root[key] = f.path;
+        break;
+      }
   if (!s.terrain.zones.empty()) {
     YAML::Node zones = section_node(root, "terrain")["zones"];
     for (std::size_t i = 0; i < s.terrain.zones.size(); ++i)

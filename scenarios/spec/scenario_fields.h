@@ -10,6 +10,7 @@
 
 #include "scenarios/spec/scenario.h"
 #include "tyre/field.h"
+#include "vehicle/drawbar_fields.h"
 
 namespace offroad::scenarios {
 
@@ -27,10 +28,6 @@ constexpr std::array kShapes{Choice{"flat", static_cast<int>(TerrainSpec::Shape:
                              Choice{"plane", static_cast<int>(TerrainSpec::Shape::plane)},
                              Choice{"heightfield", static_cast<int>(TerrainSpec::Shape::heightfield)}};
 constexpr std::array kLaws{Choice{"pure-pursuit", 0}, Choice{"stanley", 1}};
-constexpr std::array kDrawbars{Choice{"none", static_cast<int>(vehicle::DrawbarKind::none)},
-                               Choice{"constant", static_cast<int>(vehicle::DrawbarKind::constant)},
-                               Choice{"speed-dependent", static_cast<int>(vehicle::DrawbarKind::speed_dependent)},
-                               Choice{"asabe-d497", static_cast<int>(vehicle::DrawbarKind::asabe_d497)}};
 constexpr std::array kCourses{Choice{"none", static_cast<int>(CourseSpec::Kind::none)},
                               Choice{"iso3888-1", static_cast<int>(CourseSpec::Kind::iso3888_1)},
                               Choice{"cones", static_cast<int>(CourseSpec::Kind::cones)},
@@ -49,7 +46,7 @@ constexpr std::span<const Choice> choices_of() {
 }
 
 using S = Scenario;
-inline constexpr Field<S> kFields[] = {
+inline constexpr Field<S> kFieldsBeforeDrawbar[] = {
     {.key = "name", .at = tyre::text<&S::name>(), .absent = tyre::required,
      .meaning = "names the output folder out/NAME: letters, digits, '.', '_', '-', not starting with '.'"},
     {.key = "description", .at = tyre::text<&S::description>(), .meaning = "free text"},
@@ -101,34 +98,20 @@ inline constexpr Field<S> kFields[] = {
      .choices = &choices_of<kLaws>, .meaning = "path driver: steering law"},
     {.section = "drivers.path", .key = "gain", .at = tyre::quantity<&S::path_driver, &PathDriverSpec::stanley_gain>(),
      .dimension = kPerSecond, .range = Range::positive(), .meaning = "Stanley: rad of steer per m of error at 1 m/s"},
-    {.section = "drawbar", .key = "kind", .at = tyre::choice<&S::drawbar, &vehicle::DrawbarSpec::kind>(),
-     .choices = &choices_of<kDrawbars>, .meaning = "the hitch load's law (a pull timeline in inputs makes it constant)"},
-    {.section = "drawbar", .key = "pull", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::pull_N>(),
-     .dimension = dim::force, .range = Range::non_negative(), .meaning = "constant: the pull"},
-    {.section = "drawbar", .key = "f0", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::f0_N>(),
-     .dimension = dim::force, .range = Range::non_negative(), .meaning = "speed-dependent: F0 of F0 + F1 v + F2 v^2"},
-    {.section = "drawbar", .key = "f1", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::f1_N_s_per_m>(),
-     .dimension = tyre::Dimension{1, 0, -1, 0}, .range = Range::non_negative(), .meaning = "speed-dependent: F1"},
-    {.section = "drawbar", .key = "f2", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::f2_N_s2_per_m2>(),
-     .dimension = tyre::Dimension{1, -1, 0, 0}, .range = Range::non_negative(), .meaning = "speed-dependent: F2"},
-    {.section = "drawbar", .key = "texture_factor", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::texture_factor>(),
-     .dimension = dim::none, .range = Range::positive(), .symbol = "F_i", .equation = "ASABE D497",
-     .meaning = "asabe-d497: soil texture factor"},
-    {.section = "drawbar", .key = "a", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::a_N_per_m2>(),
-     .dimension = dim::pressure, .range = Range::non_negative(), .symbol = "A", .equation = "ASABE D497",
-     .meaning = "asabe-d497: per metre of width and of depth"},
-    {.section = "drawbar", .key = "b", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::b_N_s_per_m3>(),
-     .dimension = tyre::Dimension{1, -2, -1, 0}, .range = Range::non_negative(), .symbol = "B", .equation = "ASABE D497",
-     .meaning = "asabe-d497: per m/s of speed"},
-    {.section = "drawbar", .key = "c", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::c_N_s2_per_m4>(),
-     .dimension = tyre::Dimension{1, -3, 0, 0}, .range = Range::non_negative(), .symbol = "C", .equation = "ASABE D497",
-     .meaning = "asabe-d497: per (m/s)^2 of speed"},
-    {.section = "drawbar", .key = "width", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::width_m>(),
-     .dimension = dim::length, .range = Range::non_negative(), .symbol = "W", .equation = "ASABE D497",
-     .meaning = "asabe-d497: implement width"},
-    {.section = "drawbar", .key = "depth", .at = tyre::quantity<&S::drawbar, &vehicle::DrawbarSpec::depth_m>(),
-     .dimension = dim::length, .range = Range::non_negative(), .symbol = "T", .equation = "ASABE D497",
-     .meaning = "asabe-d497: tillage depth"},
+};
+inline constexpr Field<S> kFieldsAfterDrawbar[] = {
+    {.key = "implement", .at = tyre::text<&S::implements, &ImplementsSpec::rear>(),
+     .meaning = "a mounted implement on the three-point hitch: file name (scenarios/implements) or path; empty: none"},
+    {.key = "front_implement", .at = tyre::text<&S::implements, &ImplementsSpec::front>(),
+     .meaning = "a mounted implement on the front linkage (a front weight block, a mower); empty: none"},
+    {.section = "draft_control", .key = "set_draft",
+     .at = tyre::quantity<&S::implements, &ImplementsSpec::draft_control, &vehicle::DraftControl::set_draft_N>(),
+     .dimension = dim::force, .range = Range::non_negative(),
+     .meaning = "draft control of the rear implement: the draft the hitch lifts and lowers to hold (0: off, inputs.lift sets it)"},
+    {.section = "draft_control", .key = "band",
+     .at = tyre::quantity<&S::implements, &ImplementsSpec::draft_control, &vehicle::DraftControl::band_N>(),
+     .dimension = dim::force, .range = Range::positive(),
+     .meaning = "the draft error that moves the hitch at its full lift rate"},
     {.section = "course", .key = "kind", .at = tyre::choice<&S::course, &CourseSpec::kind>(),
      .choices = &choices_of<kCourses>,
      .meaning = "iso3888-1 (cones and centreline from the vehicle width), circle (ISO 4138), cones, none"},
@@ -172,6 +155,11 @@ inline constexpr Field<S> kFields[] = {
     {.section = "video", .key = "samples", .at = tyre::integer<&S::video, &VideoSpec::samples>(),
      .range = Range::between(2.0, 8.0), .meaning = "multisample: samples a pixel"},
 };
+inline constexpr auto kFields =
+    tyre::joined(std::to_array(kFieldsBeforeDrawbar),
+                 vehicle::drawbar_fields<&S::drawbar>("drawbar", "the hitch load's law (a pull timeline in inputs makes it constant)",
+                                                      "asabe-d497: tillage depth"),
+                 std::to_array(kFieldsAfterDrawbar));
 }  // namespace scenario_fields_detail
 
 inline constexpr tyre::SpecFields<Scenario> kScenarioFields{scenario_fields_detail::kFields, {}, nullptr};

@@ -203,6 +203,8 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
   s.inputs.diff_lock = read_timeline(in, "diff_lock", dim::none, Rule::between(0.0, 1.0));
   s.inputs.drawbar_pull_N = read_timeline(in, "drawbar_pull", dim::force, Rule::non_negative());
   s.inputs.front_drive = read_timeline(in, "front_drive", dim::none, Rule::between(0.0, 1.0));
+  s.inputs.lift_m = read_timeline(in, "lift", dim::length, Rule::non_negative());
+  s.inputs.front_lift_m = read_timeline(in, "front_lift", dim::length, Rule::non_negative());
   in.finish();
 
   MapReader drivers = r.section("drivers");
@@ -229,6 +231,20 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
   drivers.finish();
 
   read_drawbar(r.section("drawbar"), s);
+  read_listed(r, "implement", s);
+  s.implements.rear_origin = {r.where("implement"), "implement"};
+  read_listed(r, "front_implement", s);
+  s.implements.front_origin = {r.where("front_implement"), "front_implement"};
+  {
+    MapReader dc = r.section("draft_control");
+    read_listed(dc, "draft_control.set_draft", s);
+    read_listed(dc, "draft_control.band", s);
+    dc.finish();
+    s.implements.draft_control.enabled = s.implements.draft_control.set_draft_N > 0.0;
+    if (s.implements.draft_control.enabled && s.implements.rear.empty())
+      dc.fail("set_draft", format_for_humans(s.implements.draft_control.set_draft_N, dim::force),
+              "draft control needs a rear implement (the scenario's implement key)");
+  }
   read_course(r.section("course"), s);
   if (s.path_driver.enabled && s.path_driver.waypoints.empty()) s.path_driver.waypoints = s.course.centreline;
   if (s.path_driver.enabled && s.path_driver.waypoints.size() < 2)

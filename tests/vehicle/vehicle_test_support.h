@@ -42,12 +42,13 @@ struct Rig {
   sim::Terrain terrain;
   std::unique_ptr<vehicle::Tractor> tractor;
 
-  Rig(sim::Terrain t, const vehicle::TractorSpec& spec, const vehicle::Placement& p = {}, sim::WorldParams wp = {})
-      : Rig(std::move(t), spec, default_tractor().front_tyre, default_tractor().rear_tyre, p, wp) {}
+  Rig(sim::Terrain t, const vehicle::TractorSpec& spec, const vehicle::Placement& p = {}, sim::WorldParams wp = {},
+      const vehicle::Equipment& equipment = {})
+      : Rig(std::move(t), spec, default_tractor().front_tyre, default_tractor().rear_tyre, p, wp, equipment) {}
   Rig(sim::Terrain t, const vehicle::TractorSpec& spec, const tyre::TyreSpec& front_tyre, const tyre::TyreSpec& rear_tyre,
-      const vehicle::Placement& p = {}, sim::WorldParams wp = {})
+      const vehicle::Placement& p = {}, sim::WorldParams wp = {}, const vehicle::Equipment& equipment = {})
       : world(wp), terrain(std::move(t)) {
-    tractor = std::make_unique<vehicle::Tractor>(world, terrain, spec, front_tyre, rear_tyre, p);
+    tractor = std::make_unique<vehicle::Tractor>(world, terrain, spec, front_tyre, rear_tyre, p, nullptr, equipment);
   }
   // Runs for `seconds` with fixed controls; stops early if the run stops. Returns steps taken.
   int run(double seconds, const vehicle::TractorControls& c,
