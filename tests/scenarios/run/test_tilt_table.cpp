@@ -179,6 +179,45 @@ TEST(TiltTable, WithASmallAxleStopTheTractorHoldsOnTheStopAndOverturnsAtTheSecon
                         deg(r, "lift_off_angle_rad"), first, deg(r, "overturn_angle_rad"), second);
 }
 
+TEST(TiltTable, WithAMountedImplementOrFrontWeightsTheirMassJoinsTheChassis) {
+  // The plough on the three-point hitch, lifted 0.5 m out of work (out of the soil: no draft), and
+  // 600 kg of front weights: both ride on the chassis, so the closed form takes them into the
+  // chassis's centre of mass: the plough's at the lower-link points' x less its cg_distance and
+  // its cg_height plus the lift; the weights' at ballast.front_weights_x and _height. Their weight
+  // on the front axle also presses the front tyres (the axle's height in the closed form).
+  const std::vector<Override> platform = with(kStiff, {{"terrain.soil", fixture("platform-mu-1.2.yaml")}});
+  struct Case {
+    std::vector<Override> set;
+    double expected_deg;  // the closed form, for the record of the figures
+  };
+  for (const Case& k : {Case{{{"implement", "plough-3-furrow"}, {"inputs.lift", "0.5 m"}}, 36.48},
+                        Case{{{"tractor.ballast.front_weights", "600 kg"}}, 31.20}}) {
+    const CompiledScenario c = compile_scenario(shipped_scenario("tilt_table"), with(platform, k.set));
+    std::vector<Carried> carried;
+    if (c.scenario.implements.rear.empty()) {
+      const offroad::vehicle::BallastSpec& b = c.tractor.ballast;
+      carried.push_back({b.front_weights_kg, b.front_weights_x_m, b.front_weights_height_m});
+    } else {
+      const offroad::vehicle::ImplementSpec& i = *c.rear_implement;
+      carried.push_back({i.mass_kg, c.tractor.three_point.x_m - i.cg_distance_m, i.cg_height_m + 0.5});
+    }
+    const double first = first_stage_deg(c, carried), second = second_stage_deg(c, carried);
+    EXPECT_NEAR(first, k.expected_deg, 0.01) << k.set.front().path;
+    // The plough's second stage lies below its first: over at once, as without. The front weights'
+    // lies 1.5 deg above: statically it would hold on the axle's stop, but the roll it gathers on
+    // the way there carries it over (as with a 3 deg stop, docs/models.md 13.3): the first stage's
+    // angle again.
+    EXPECT_LT(second, first + 2.0) << k.set.front().path;
+    const RunSummary r = run_scenario(c, RunOptions{});
+    EXPECT_EQ(r.stop_reason, "overturn") << k.set.front().path;
+    EXPECT_NEAR(deg(r, "lift_off_angle_rad"), first, 1.0) << k.set.front().path;
+    EXPECT_NEAR(deg(r, "overturn_angle_rad"), first, 1.0) << k.set.front().path;
+    offroad::test::record("tilt table, stiff tractor with " + k.set.front().value,
+                          "unloaded at %.2f deg, overturned at %.2f deg; closed form %.2f deg (second stage %.2f)",
+                          deg(r, "lift_off_angle_rad"), deg(r, "overturn_angle_rad"), first, second);
+  }
+}
+
 TEST(TiltTable, WithLowFrictionTheTractorSlidesFirstAtTheFrictionAngle) {
   // Wet asphalt: mu = 0.5, atan(0.5) = 26.6 deg, well below the 33.4 deg of the stability triangle.
   const RunSummary r = run_scenario(compile_scenario(shipped_scenario("tilt_table"), with(kStiff, {{"terrain.soil", "asphalt-wet"}})), RunOptions{});
