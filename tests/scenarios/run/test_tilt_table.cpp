@@ -352,7 +352,7 @@ TEST(TiltTable, TheOverturnMapFollowsTheStabilityTriangleOverTheRearTrack) {
   const std::string study = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/studies/overturn_map.yaml";
   const auto checked = run_offroad("check " + study, dir);
   EXPECT_EQ(checked.exit_code, 0);
-  EXPECT_EQ(checked.out, study + ": ok (study 'overturn_map', 8 cases)\n");
+  EXPECT_EQ(checked.out, study + ": ok (study 'overturn_map', 24 cases)\n");
   offroad::vehicle::TyreMapCache maps;
   RunOptions o;
   o.maps = &maps;
