@@ -251,16 +251,17 @@ struct Renderer::PartCache {
   struct Sized {
     double a, b;  // the sizes the mesh was built for
     PartMesh mesh;
+    double c = 0.0;  // a third size (the implements' boxes)
   };
-  std::deque<Sized> wheels, wheel_casters, bodies, beams;  // a deque: a frame's placed parts point into it
+  std::deque<Sized> wheels, wheel_casters, bodies, beams, implement_boxes;  // a deque: a frame's placed parts point into it
   PartMesh implement;
 
   // The mesh for sizes (a, b), built by `make` the first time.
   template <class Make>
-  const PartMesh& get(std::deque<Sized>& list, double a, double b, Make make) {
+  const PartMesh& get(std::deque<Sized>& list, double a, double b, Make make, double c = 0.0) {
     for (const Sized& s : list)
-      if (s.a == a && s.b == b) return s.mesh;
-    list.push_back({a, b, make()});
+      if (s.a == a && s.b == b && s.c == c) return s.mesh;
+    list.push_back({a, b, make(), c});
     list.back().mesh.seal();
     return list.back().mesh;
   }
@@ -517,6 +518,19 @@ void Renderer::place_tractor(const TractorView& t) {
     const PartMesh* caster = &parts_->get(parts_->wheel_casters, w.radius_m, w.width_m,
                                           [&] { return make_wheel_caster(w.radius_m, w.width_m); });
     placed_.push_back({wheel, caster, wheel_pose(w)});
+  }
+  for (int k = 0; k < t.implement_count; ++k) {
+    const ImplementView& iv = t.implements[static_cast<std::size_t>(k)];
+    const Eigen::Vector3d half = 0.5 * iv.size;
+    const PartMesh* box = &parts_->get(
+        parts_->implement_boxes, iv.size.x(), iv.size.y(),
+        [&] {
+          PartMesh m;
+          m.box(-half, half, {0.72f, 0.16f, 0.12f});
+          return m;
+        },
+        iv.size.z());
+    placed_.push_back({box, box, iv.pose});
   }
   if (t.has_drawbar) {
     Eigen::Isometry3d implement = t.chassis_world;

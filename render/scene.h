@@ -3,6 +3,7 @@
 // simulation objects and never changes them.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ struct WheelView {
   double slip_angle_rad = 0.0;
 };
 
+// A mounted implement, drawn as the box of uniform density with its mass and inertias.
+struct ImplementView {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // the box's centre and axes, world
+  Eigen::Vector3d size = Eigen::Vector3d(1.0, 1.0, 0.5);    // along its x, y, z, m
+};
+
 struct TractorView {
   // Chassis frame: origin at the middle of the rear axle, x forward, y left, z up.
   Eigen::Isometry3d chassis_world = Eigen::Isometry3d::Identity();
@@ -40,6 +47,8 @@ struct TractorView {
   bool has_drawbar = false;
   Eigen::Vector3d hitch_world = Eigen::Vector3d::Zero();
   double drawbar_pull_N = 0.0;
+  std::array<ImplementView, 2> implements{};  // the first implement_count are drawn
+  int implement_count = 0;
 };
 
 struct ConeView {

@@ -18,6 +18,15 @@ double implement_draft_N(const ImplementSpec& spec, double lift_m, double speed_
   return draft_N(spec.draft, speed_mps) * depth / working;
 }
 
+Eigen::Vector3d implement_box_size(const ImplementSpec& spec) {
+  // A box of sides a, b, c: I_x = m (b^2 + c^2)/12, and so on; so a^2 = 6 (I_y + I_z - I_x)/m.
+  const double ix = spec.roll_inertia_kg_m2, iy = spec.pitch_inertia_kg_m2, iz = spec.yaw_inertia_kg_m2;
+  auto side = [&](double sum_of_others, double own) {
+    return std::max(std::sqrt(std::max(6.0 * (sum_of_others - own) / spec.mass_kg, 0.0)), 0.05);
+  };
+  return {side(iy + iz, ix), side(ix + iz, iy), side(ix + iy, iz)};
+}
+
 ImplementPlacement implement_placement(const ImplementSpec& spec, const LinkageSpec& linkage, Mount mount) {
   const double away = mount == Mount::rear ? -1.0 : 1.0;  // from the linkage, away from the tractor
   return {Eigen::Vector3d(linkage.x_m + away * spec.cg_distance_m, 0.0, spec.cg_height_m),

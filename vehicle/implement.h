@@ -43,6 +43,11 @@ struct ImplementSpec {
   double vertical_draft_ratio = 0.0;    // downward soil force on the tool per unit of draft (suction); in [-1, 1]
 };
 
+// The sides (x, y, z) of the box of uniform density with the implement's mass and inertias, as
+// the video draws it; an inertia set no box has (one inertia above the sum of the other two) gives
+// its thin side 5 cm.
+Eigen::Vector3d implement_box_size(const ImplementSpec& spec);
+
 // The draft of `spec` worked `lift_m` above its working position at forward speed v (>= 0), N.
 double implement_draft_N(const ImplementSpec& spec, double lift_m, double speed_mps);
 

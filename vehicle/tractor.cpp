@@ -102,10 +102,10 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   const double rear_axle_load = weight - front_axle_load;
   if (!(front_axle_load > 0.0))
     throw std::invalid_argument("Tractor: what it carries lifts its front axle off level ground (front axle load " +
-                                std::to_string(front_axle_load) + " N): add front ballast");
+                                std::to_string(std::lround(front_axle_load)) + " N): add front ballast");
   if (!(rear_axle_load > 0.0))
     throw std::invalid_argument("Tractor: what it carries lifts its rear axle off level ground (rear axle load " +
-                                std::to_string(rear_axle_load) + " N)");
+                                std::to_string(std::lround(rear_axle_load)) + " N)");
   static_load_ = {{0.5 * front_axle_load, 0.5 * front_axle_load, 0.5 * rear_axle_load, 0.5 * rear_axle_load}};
 
   // Tyre models per axle and soil; slow ones tabulated.

@@ -130,6 +130,14 @@ void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
   tv.hitch_world = tv.chassis_world * Eigen::Vector3d(c.tractor.hitch_x_m, 0.0,
                                                       c.tractor.hitch_height_m - c.rear_tyre.unloaded_radius_m);
   tv.drawbar_pull_N = -tractor.drawbar_force_N();
+  tv.implement_count = 0;
+  for (const vehicle::Mount m : {vehicle::Mount::rear, vehicle::Mount::front})
+    if (const vehicle::MountedImplement* implement = tractor.implement(m)) {
+      render::ImplementView& iv = tv.implements[static_cast<std::size_t>(tv.implement_count++)];
+      iv.pose.linear() = implement->rotation();
+      iv.pose.translation() = implement->position();
+      iv.size = vehicle::implement_box_size(implement->spec());
+    }
   for (std::size_t k = 0; k < cones_.hit().size(); ++k) view_.cones[k].hit = cones_.hit()[k];
   view_.time_s = st.time_s;
   // The ruts as the soil keeps them (nullptr without memory: the renderer paints bands); the
@@ -138,6 +146,12 @@ void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
   view_.force_arrows = sim_.scenario().video.force_arrows;
   const std::array<std::string, 3> hud = hud_text(st);
   view_.hud_lines = {hud[0], hud[1], hud[2]};
+  if (const vehicle::MountedImplement* rear = tractor.implement(vehicle::Mount::rear)) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%s   lift %.2f m   draft %.1f kN", rear->spec().name.c_str(), rear->lift_m(),
+                  rear->draft_N() / 1000.0);
+    view_.hud_lines.push_back(line);
+  }
   if (cones_.hits() > 0) view_.hud_lines.push_back("cones hit: " + std::to_string(cones_.hits()));
   if (!summary.events.empty()) view_.hud_lines.push_back("last event: " + summary.events.back().kind);
   const render::Camera cam = rig_->update(tv, frame_dt_);

@@ -182,6 +182,15 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
   } catch (const std::exception& e) {
     std::string why = e.what();
     if (why.rfind("Tractor: ", 0) == 0) why = why.substr(9);
+    // An axle that the implements unload is the implements' doing: reported at the one named last.
+    const bool carried = why.rfind("what it carries", 0) == 0;
+    const Origin* implement = !s.implements.front.empty() ? &s.implements.front_origin
+                              : !s.implements.rear.empty() ? &s.implements.rear_origin
+                                                           : nullptr;
+    if (carried && implement != nullptr)
+      throw InputError(implement->where, implement->key,
+                       implement == &s.implements.front_origin ? s.implements.front : s.implements.rear,
+                       "the tractor '" + c.tractor.name + "' cannot carry it: " + why);
     why = "the tractor cannot be built: " + why + " (tyres '" + c.front_tyre.name + "' and '" + c.rear_tyre.name +
           "' on soil '" + c.soils.front().name + "')";
     if (s.tractor_origin.key.empty()) throw InputError(s.tractor_origin.where, why);
@@ -263,9 +272,10 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
   c.rear_tyre = t->second.rear_tyre;
   std::vector<std::string> rear_implement_files, front_implement_files;
   if (!s.implements.rear.empty())
-    c.rear_implement = load_implement(s.implements.rear, &s.implements.rear_origin, &rear_implement_files);
+    c.rear_implement = load_implement_named_in(s.implements.rear, path, s.implements.rear_origin, &rear_implement_files);
   if (!s.implements.front.empty())
-    c.front_implement = load_implement(s.implements.front, &s.implements.front_origin, &front_implement_files);
+    c.front_implement =
+        load_implement_named_in(s.implements.front, path, s.implements.front_origin, &front_implement_files);
   dry_build(c, cache);
   // A terrain with memory needs every soft soil's unloading-reloading line (tyre/repetitive_loading.h).
   if (s.terrain.memory)

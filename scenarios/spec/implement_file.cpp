@@ -13,9 +13,10 @@ vehicle::ImplementSpec read_implement(MapReader& r) {
   return spec;
 }
 
-vehicle::ImplementSpec load_implement(std::string_view name_or_path, const Origin* origin, std::vector<std::string>* files) {
-  const ParameterDocument d =
-      load_parameter_document(resolve_parameter_file(name_or_path, "implement", origin), "implement", {});
+namespace {
+
+vehicle::ImplementSpec load_implement_at(const std::string& path, std::vector<std::string>* files) {
+  const ParameterDocument d = load_parameter_document(path, "implement", {});
   if (files != nullptr) *files = d.files;
   try {
     MapReader r(d.root, d.path, "", "implement");
@@ -26,6 +27,17 @@ vehicle::ImplementSpec load_implement(std::string_view name_or_path, const Origi
   } catch (const InputError& e) {
     throw at_derived_origin(e, d, {}, "implement");
   }
+}
+
+}  // namespace
+
+vehicle::ImplementSpec load_implement(std::string_view name_or_path, const Origin* origin, std::vector<std::string>* files) {
+  return load_implement_at(resolve_parameter_file(name_or_path, "implement", origin), files);
+}
+
+vehicle::ImplementSpec load_implement_named_in(const std::string& name_or_path, const std::string& naming_file,
+                                               const Origin& origin, std::vector<std::string>* files) {
+  return load_implement_at(resolve_named_in(name_or_path, "implement", naming_file, origin), files);
 }
 
 }  // namespace offroad::scenarios

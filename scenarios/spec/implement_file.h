@@ -19,5 +19,8 @@ vehicle::ImplementSpec read_implement(MapReader& reader);
 // validates. `files` receives the file read and its bases, for provenance. Throws InputError.
 vehicle::ImplementSpec load_implement(std::string_view name_or_path, const Origin* origin = nullptr,
                                       std::vector<std::string>* files = nullptr);
+// The same for a name written in `naming_file` (a scenario): a relative path is looked for beside it first.
+vehicle::ImplementSpec load_implement_named_in(const std::string& name_or_path, const std::string& naming_file,
+                                               const Origin& origin, std::vector<std::string>* files = nullptr);
 
 }  // namespace offroad::scenarios

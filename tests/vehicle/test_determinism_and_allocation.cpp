@@ -11,6 +11,7 @@
 
 #include <ode/ode.h>
 
+#include "scenarios/spec/implement_file.h"
 #include "vehicle_test_support.h"
 
 namespace {
@@ -159,6 +160,46 @@ TEST(Allocation, FrontDriveEngagedMidRunAllocatesNothingAndRepeatsBitForBit) {
     if (count) {
       EXPECT_EQ(g_news.load() - news, 0) << "operator new calls in 5000 steps";
       EXPECT_EQ(g_ode_allocs.load() - ode, 0) << "ODE allocations in 5000 steps";
+    }
+    return h;
+  };
+  EXPECT_EQ(run(true), run(false));
+}
+
+// A mounted plough under draft control and a front weight block (two more bodies and sliders,
+// the lift moving every step): the same two properties, with the default (spoke) tyres on soil.
+TEST(Allocation, MountedImplementsAllocateNothingAndRepeatBitForBit) {
+  vehicle::TractorSpec spec = default_tractor().tractor;
+  spec.ballast.front_weights_kg = 300.0;
+  const vehicle::ImplementSpec plough = scenarios::load_implement("plough-3-furrow");
+  const vehicle::ImplementSpec block = scenarios::load_implement("front-weight-600kg");
+  vehicle::Equipment e;
+  e.rear_implement = &plough;
+  e.front_implement = &block;
+  e.rear_initial_lift_m = 0.2;
+  auto run = [&](bool count) {
+    Rig rig(sim::Terrain::flat({table41_soil()}), spec, vehicle::Placement{0, 0, 0.0, 1.0}, {}, e);
+    vehicle::TractorControls c;
+    c.drive.throttle = 0.8;
+    c.drive.gear = 3;
+    c.draft_control.enabled = true;
+    c.draft_control.set_draft_N = 5000.0;
+    for (int i = 0; i < 200; ++i) rig.tractor->step(c);
+    const long news = g_news.load(), ode = g_ode_allocs.load();
+    std::uint64_t h = 1469598103934665603ull;
+    for (int i = 200; i < 5200; ++i) {
+      rig.tractor->step(c);
+      const vehicle::MountedImplement& p = *rig.tractor->implement(vehicle::Mount::rear);
+      for (const double x : {p.lift_m(), p.draft_N(), rig.tractor->wheel_speed_radps(vehicle::Wheel::rear_left)}) {
+        unsigned char b[sizeof(double)];
+        std::memcpy(b, &x, sizeof x);
+        for (unsigned char ch : b) h = (h ^ ch) * 1099511628211ull;
+      }
+    }
+    if (count) {
+      EXPECT_EQ(g_news.load() - news, 0) << "operator new calls in 5000 steps";
+      EXPECT_EQ(g_ode_allocs.load() - ode, 0) << "ODE allocations in 5000 steps";
+      EXPECT_GT(rig.tractor->implement(vehicle::Mount::rear)->draft_N(), 1000.0);  // in work
     }
     return h;
   };
