@@ -1,12 +1,13 @@
 #include "vehicle/implement.h"
 
+#include "vehicle/ode_eigen.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace offroad::vehicle {
 
 namespace {
-Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 }  // namespace
 
 double implement_draft_N(const ImplementSpec& spec, double lift_m, double speed_mps) {
@@ -121,11 +122,7 @@ void MountedImplement::apply(double lift_command_m, const DraftControl& control,
 Eigen::Vector3d MountedImplement::position() const { return vec(dBodyGetPosition(body_)); }
 Eigen::Vector3d MountedImplement::velocity() const { return vec(dBodyGetLinearVel(body_)); }
 Eigen::Matrix3d MountedImplement::rotation() const {
-  const dReal* m = dBodyGetRotation(body_);
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i * 4 + j];
-  return r;
+  return rotation_of(body_);
 }
 
 }  // namespace offroad::vehicle

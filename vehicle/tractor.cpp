@@ -9,13 +9,13 @@
 
 #include "tyre/model_registry.h"
 #include "tyre/tyre_spec_fields.h"
+#include "vehicle/ode_eigen.h"
 #include "vehicle/tractor_spec_fields.h"
 
 namespace offroad::vehicle {
 
 namespace {
 
-Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 
 // Parallel-axis term: inertia of a point mass m at offset d about the origin.
 Eigen::Matrix3d point_inertia(double m, const Eigen::Vector3d& d) {
@@ -543,11 +543,7 @@ Eigen::Vector3d Tractor::cg_position() const {
 }
 
 Eigen::Matrix3d Tractor::rotation() const {
-  const dReal* m = dBodyGetRotation(chassis_);
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i * 4 + j];
-  return r;
+  return rotation_of(chassis_);
 }
 
 double Tractor::forward_speed_mps() const { return rotation().col(0).dot(velocity()); }

@@ -15,6 +15,17 @@
 #include "vehicle_test_support.h"
 
 namespace {
+
+// FNV-1a over the bytes of a double: bit-identical runs give the same hash.
+void mix_into(std::uint64_t& h, double x) {
+  unsigned char b[sizeof(double)];
+  std::memcpy(b, &x, sizeof x);
+  for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+}
+
+}  // namespace
+
+namespace {
 std::atomic<long> g_news{0};
 std::atomic<long> g_ode_allocs{0};
 
@@ -150,12 +161,7 @@ TEST(Allocation, FrontDriveEngagedMidRunAllocatesNothingAndRepeatsBitForBit) {
     std::uint64_t h = 1469598103934665603ull;
     for (int i = 200; i < 5200; ++i) {
       rig.tractor->step(controls_at(i, true));
-      for (vehicle::Wheel w : vehicle::all_wheels) {
-        const double x = rig.tractor->wheel_speed_radps(w);
-        unsigned char b[sizeof(double)];
-        std::memcpy(b, &x, sizeof x);
-        for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
-      }
+      for (vehicle::Wheel w : vehicle::all_wheels) mix_into(h, rig.tractor->wheel_speed_radps(w));
     }
     if (count) {
       EXPECT_EQ(g_news.load() - news, 0) << "operator new calls in 5000 steps";
@@ -190,11 +196,8 @@ TEST(Allocation, MountedImplementsAllocateNothingAndRepeatBitForBit) {
     for (int i = 200; i < 5200; ++i) {
       rig.tractor->step(c);
       const vehicle::MountedImplement& p = *rig.tractor->implement(vehicle::Mount::rear);
-      for (const double x : {p.lift_m(), p.draft_N(), rig.tractor->wheel_speed_radps(vehicle::Wheel::rear_left)}) {
-        unsigned char b[sizeof(double)];
-        std::memcpy(b, &x, sizeof x);
-        for (unsigned char ch : b) h = (h ^ ch) * 1099511628211ull;
-      }
+      for (const double x : {p.lift_m(), p.draft_N(), rig.tractor->wheel_speed_radps(vehicle::Wheel::rear_left)})
+        mix_into(h, x);
     }
     if (count) {
       EXPECT_EQ(g_news.load() - news, 0) << "operator new calls in 5000 steps";
