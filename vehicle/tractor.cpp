@@ -9,13 +9,13 @@
 
 #include "tyre/model_registry.h"
 #include "tyre/tyre_spec_fields.h"
+#include "vehicle/ode_eigen.h"
 #include "vehicle/tractor_spec_fields.h"
 
 namespace offroad::vehicle {
 
 namespace {
 
-Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 
 // Parallel-axis term: inertia of a point mass m at offset d about the origin.
 Eigen::Matrix3d point_inertia(double m, const Eigen::Vector3d& d) {
@@ -102,10 +102,10 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   const double rear_axle_load = weight - front_axle_load;
   if (!(front_axle_load > 0.0))
     throw std::invalid_argument("Tractor: what it carries lifts its front axle off level ground (front axle load " +
-                                std::to_string(front_axle_load) + " N): add front ballast");
+                                std::to_string(std::lround(front_axle_load)) + " N): add front ballast");
   if (!(rear_axle_load > 0.0))
     throw std::invalid_argument("Tractor: what it carries lifts its rear axle off level ground (rear axle load " +
-                                std::to_string(rear_axle_load) + " N)");
+                                std::to_string(std::lround(rear_axle_load)) + " N)");
   static_load_ = {{0.5 * front_axle_load, 0.5 * front_axle_load, 0.5 * rear_axle_load, 0.5 * rear_axle_load}};
 
   // Tyre models per axle and soil; slow ones tabulated.
@@ -543,11 +543,7 @@ Eigen::Vector3d Tractor::cg_position() const {
 }
 
 Eigen::Matrix3d Tractor::rotation() const {
-  const dReal* m = dBodyGetRotation(chassis_);
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i * 4 + j];
-  return r;
+  return rotation_of(chassis_);
 }
 
 double Tractor::forward_speed_mps() const { return rotation().col(0).dot(velocity()); }
