@@ -249,7 +249,8 @@ TEST(SweepCommand, BadStudiesAreOneLineErrorsAndWriteNothing) {
                "max_path_deviation_m, rms_path_deviation_m, second_half_crab_angle_rad, second_half_steer_rad, "
                "second_half_speed_mps, second_half_yaw_rate_radps, second_half_rear_slip, stalled, max_rut_depth_m, "
                "fl_rut_depth_m, fr_rut_depth_m, rl_rut_depth_m, rr_rut_depth_m, stall_time_s, "
-               "stall_detected_time_s, stall_steer_rad, stall_front_left_slip_angle_rad, stall_front_right_slip_angle_rad, stall_rear_slip)");
+               "stall_detected_time_s, stall_steer_rad, stall_front_left_slip_angle_rad, stall_front_right_slip_angle_rad, stall_rear_slip, "
+               "lift_off_angle_rad, lift_off_wheel, overturn_angle_rad, slide_angle_rad, creep_before_lift_off_m, final_platform_angle_rad)");
   for (const char* shard : {"0/3", "4/3", "2", "1/x"}) {
     expect_error(sweep("grid:\n  duration: [5 s]\n", std::string("--shard ") + shard), study, out,
                  std::string("offroad: error: --shard = '") + shard +

@@ -42,7 +42,7 @@ TEST(ShippedFiles, EverySoilTyreAndTractorFileValidatesAndIsNamedLikeItsFile) {
 
 TEST(ShippedFiles, TheCatalogueHasTheSeedsSoilWongsTableAndHardSurfaces) {
   const auto soils = scenarios::list_catalog("soil");
-  EXPECT_EQ(soils.size(), 1u + 21u + 4u);  // Table 4.1, 21 rows of Wong's table, 4 hard surfaces
+  EXPECT_EQ(soils.size(), 1u + 21u + 4u + 1u);  // Table 4.1, 21 rows of Wong's table, 4 hard surfaces, the tilt table's platform
   const tyre::Soil table41 = scenarios::load_soil("sandy-loam-table-4.1");
   EXPECT_DOUBLE_EQ(table41.cohesion_Pa, 4.0e3);
   EXPECT_DOUBLE_EQ(table41.frictional_modulus, 1515e3);
