@@ -11,6 +11,8 @@ namespace offroad::sim {
 
 enum class EventKind {
   rollover,            // the chassis tipped past the rollover angle; value = tilt from the ground normal, rad
+  frame_ground_contact,  // a hull point (chassis or safety frame) reached the ground; value = its depth below
+                         // the ground, m; what = the part ("ROPS top left", ...)
   wheel_lift_off,      // a wheel lost ground contact; value = clearance of the wheel's lowest point, m
   wheel_touch_down,    // a wheel regained ground contact; value = penetration, m
   numerical_trouble,   // a non-finite value or a failed solve; value = the offending number (NaN kept)
@@ -20,6 +22,7 @@ enum class EventKind {
 constexpr std::string_view to_string(EventKind kind) {
   switch (kind) {
     case EventKind::rollover: return "rollover";
+    case EventKind::frame_ground_contact: return "frame ground contact";
     case EventKind::wheel_lift_off: return "wheel lift-off";
     case EventKind::wheel_touch_down: return "wheel touch-down";
     case EventKind::numerical_trouble: return "numerical trouble";

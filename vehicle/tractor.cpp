@@ -216,6 +216,13 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   wheel_local_[Wheel::rear_left] = Eigen::Vector3d(0.0, tr, ride_height[Wheel::rear_left]) - chassis_cg_vehicle_;
   wheel_local_[Wheel::rear_right] = Eigen::Vector3d(0.0, -tr, ride_height[Wheel::rear_right]) - chassis_cg_vehicle_;
   hitch_local_ = Eigen::Vector3d(spec.hitch_x_m, 0.0, spec.hitch_height_m) - chassis_cg_vehicle_;
+  {
+    int k = 0;
+    for (const HullPoint* part : {&spec.hull.bonnet, &spec.hull.mudguards, &spec.hull.rops})
+      for (double side : {1.0, -1.0})
+        hull_local_[static_cast<std::size_t>(k++)] =
+            Eigen::Vector3d(part->x_m, 0.5 * side * part->width_m, part->height_m) - chassis_cg_vehicle_;
+  }
   for (Wheel w : all_wheels) coupling_[w].inertia_kg_m2 = inertia_[w];
 
   start_in_static_equilibrium(origin, r, placement.forward_speed_mps == 0.0);
@@ -483,12 +490,36 @@ bool Tractor::finish_step() {
       return false;
     }
   const double tilt = tilt_from_normal_rad();
-  if (tilt > kRolloverTiltRad) {
+  if (tilt > kRolloverTiltRad && !rolled_over_) {
     events_.record({sim::EventKind::rollover, -1, t, tilt, "chassis tilt"});
+    rolled_over_ = true;
+  }
+  // The hull against the ground: the first point at or below it ends the run (the deepest, when
+  // two reach it in the same step). Tested against the ground plane under the point.
+  int deepest = -1;
+  double depth = 0.0;
+  for (int k = 0; k < kHullPoints; ++k) {
+    const Eigen::Vector3d q = hull_point_world(k);
+    const sim::GroundPoint g = terrain_.query(q.x(), q.y());
+    const double below = -(q - Eigen::Vector3d(q.x(), q.y(), g.height_m)).dot(g.normal_world);
+    if (below >= 0.0 && (deepest < 0 || below > depth)) {
+      deepest = k;
+      depth = below;
+    }
+  }
+  if (deepest >= 0) {
+    events_.record({sim::EventKind::frame_ground_contact, -1, t, depth, kHullPartNames[deepest]});
     stopped_ = true;
     return false;
   }
   return true;
+}
+
+Eigen::Vector3d Tractor::hull_point_world(int k) const {
+  const Eigen::Vector3d& l = hull_local_[static_cast<std::size_t>(k)];
+  dVector3 p;
+  dBodyGetRelPointPos(chassis_, l.x(), l.y(), l.z(), p);
+  return vec(p);
 }
 
 Eigen::Vector3d Tractor::position() const { return vec(dBodyGetPosition(chassis_)); }

@@ -10,7 +10,9 @@
 
 #include <ode/ode.h>
 
+#include <array>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -61,7 +63,7 @@ class Tractor {
   Tractor& operator=(const Tractor&) = delete;
 
   // One step: forces and wheel spin (apply_forces), the ODE step, checks (finish_step).
-  // Returns false once the run has stopped (rollover or numerical trouble in the bodies).
+  // Returns false once the run has stopped (a hull point on the ground, or numerical trouble in the bodies).
   bool step(const TractorControls& c);
   void apply_forces(const TractorControls& c);
   bool finish_step();
@@ -99,9 +101,17 @@ class Tractor {
   const tyre::TyreModel& model(Axle axle, int soil) const;  // the one the wheels use, maybe a map
   const tyre::TyreModel& direct_model(Axle axle, int soil) const;
 
-  // The chassis tilt past which the run stops with a rollover event (60 deg: well past the
-  // tipping point of any tractor of this class, static angles 30-45 deg).
+  // The chassis tilt past which a rollover event is recorded (once; 60 deg: well past the tipping
+  // point of any tractor of this class, static angles 30-45 deg). The run goes on to the hull's
+  // first ground contact, which stops it (frame_ground_contact).
   static constexpr double kRolloverTiltRad = 1.0471975511965976;
+
+  // The hull points (HullSpec) by part, in the chassis body's frame, and their names.
+  static constexpr int kHullPoints = 6;
+  static constexpr std::string_view kHullPartNames[kHullPoints] = {"bonnet front left", "bonnet front right",
+                                                                   "mudguard left",     "mudguard right",
+                                                                   "ROPS top left",     "ROPS top right"};
+  Eigen::Vector3d hull_point_world(int k) const;
 
  private:
   // Moves the bodies from the design pose (origin, r: the vehicle frame on the ground at the
@@ -134,6 +144,8 @@ class Tractor {
   PerWheel<WheelCoupling> coupling_{};
   PerWheel<double> omega_new_{};
   Eigen::Vector3d hitch_local_;
+  std::array<Eigen::Vector3d, kHullPoints> hull_local_;
+  bool rolled_over_ = false;
 
   Driveline driveline_;
   Steering steering_;

@@ -60,6 +60,30 @@ struct LowSpeedSpec {
   double rolling_resistance_hold_speed_mps = 0.05;
 };
 
+// The hull: the points of the chassis and of the safety frame that meet the ground first when the
+// tractor overturns (vehicle frame; each a left and right pair, symmetric about the centre line).
+// The run stops at the first one's ground contact (Tractor::finish_step). Points, not shapes: a
+// rollover study needs the instant and the part, not the crash. Estimates for a 50 kW 2WD tractor
+// with 13.6-38 rear tyres (facts.md gives none): see the comments.
+struct HullPoint {
+  double x_m = 0.0;      // ahead of the rear axle
+  double width_m = 0.0;  // left point to right point
+  double height_m = 0.0; // above the ground in the design pose
+};
+
+struct HullSpec {
+  // Bonnet front corners: 0.65 m ahead of the front axle (front weight bracket and grille), 0.8 m
+  // apart, 1.35 m high (estimates, from side views of tractors of this class).
+  HullPoint bonnet{2.95, 0.80, 1.35};
+  // Rear mudguard tops: over the rear wheel centres (the rear track), 0.10 m above the 1.55 m
+  // tyre diameter (estimates).
+  HullPoint mudguards{0.0, 1.60, 1.65};
+  // ROPS (a rear two-post safety frame) top corners: 0.30 m behind the rear axle, 1.0 m apart,
+  // 2.45 m high. Estimates: tractors of 40-60 kW with a two-post frame stand 2.4-2.6 m high in
+  // manufacturers' data, the frame's top above the clearance zone of ISO 5700 / OECD Code 4.
+  HullPoint rops{-0.30, 1.00, 2.45};
+};
+
 struct TractorSpec {
   std::string name = "default-2wd";
 
@@ -86,6 +110,7 @@ struct TractorSpec {
   double hitch_x_m = -0.45;
   double hitch_height_m = 0.45;
   LowSpeedSpec low_speed;
+  HullSpec hull;
 };
 
 }  // namespace offroad::vehicle

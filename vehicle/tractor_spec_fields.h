@@ -192,9 +192,26 @@ inline constexpr auto kRest = std::to_array<Field<TractorSpec>>({
      .range = Range::positive(), .meaning = "below it rolling resistance fades to 0 at rest"},
 });
 
+// One hull point pair's keys (vehicle/tractor_spec.h, HullSpec).
+template <HullPoint HullSpec::*part>
+constexpr std::array<Field<TractorSpec>, 3> hull_fields(std::string_view section, std::string_view what) {
+  using P = HullPoint;
+  return {{
+      {.section = section, .key = "x", .at = tyre::quantity<&S::hull, part, &P::x_m>(), .dimension = dim::length,
+       .meaning = what},
+      {.section = section, .key = "width", .at = tyre::quantity<&S::hull, part, &P::width_m>(), .dimension = dim::length,
+       .range = Range::positive(), .meaning = "left point to right point"},
+      {.section = section, .key = "height", .at = tyre::quantity<&S::hull, part, &P::height_m>(), .dimension = dim::length,
+       .range = Range::positive(), .meaning = "above the ground, tractor on level ground"},
+  }};
+}
+
 // In reading order.
 inline constexpr auto kList =
-    joined(kBody, axle_fields<&S::front>("front"), axle_fields<&S::rear>("rear"), kRest);
+    joined(kBody, axle_fields<&S::front>("front"), axle_fields<&S::rear>("rear"), kRest,
+           hull_fields<&HullSpec::bonnet>("hull.bonnet", "bonnet front corners ahead of the rear axle"),
+           hull_fields<&HullSpec::mudguards>("hull.mudguards", "rear mudguard tops ahead of the rear axle"),
+           hull_fields<&HullSpec::rops>("hull.rops", "safety frame (ROPS) top corners ahead of the rear axle (negative: behind)"));
 
 inline constexpr tyre::Constraint<TractorSpec> kConstraints[] = {
     {"driveline.forward_ratios", "at least one forward gear is needed",

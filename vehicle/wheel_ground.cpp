@@ -268,7 +268,12 @@ ContactGeometry contact_geometry(const Eigen::Vector3d& c, const Eigen::Vector3d
   // Height of the centre above the ground plane through the query point (x, y, h).
   const Eigen::Vector3d on_ground(c.x(), c.y(), ground.height_m);
   const double centre_height = (c - on_ground).dot(n);
-  if (!frame || !(w_norm > 0.0)) {  // the wheel lies flat: no rolling contact
+  // A wheel cambered beyond kMaxContactCamberRad against the ground (its disc within 10 deg of
+  // lying flat: |n.a| = sin(camber), w_norm = cos(camber)) is out of contact: it would stand on its
+  // sidewall, which no tyre model here describes, and the lowest point of a nearly flat disc, c - R
+  // w/|w|, jumps around the rim with the slightest turn. Only an overturning tractor gets there;
+  // its hull meets the ground soon after (Tractor::finish_step).
+  if (!frame || !(w_norm > std::cos(kMaxContactCamberRad))) {
     g.penetration_m = -centre_height;
     return g;
   }

@@ -138,8 +138,13 @@ struct ContactGeometry {
   int soil = 0;
 };
 
+// The camber against the ground (the wheel plane's angle from the ground normal) beyond which a
+// wheel is out of contact (80 deg): see contact_geometry.
+inline constexpr double kMaxContactCamberRad = 1.3962634015954636;
+
 // The lowest point of the wheel disc (centre c, spin axis a, radius R) against the ground plane
-// at the query point: the disc's lowest point is c - R w/|w|, w = n - (n.a) a.
+// at the query point: the disc's lowest point is c - R w/|w|, w = n - (n.a) a. Out of contact
+// (penetration: minus the centre's height) when the camber exceeds kMaxContactCamberRad.
 ContactGeometry contact_geometry(const Eigen::Vector3d& centre_world, const Eigen::Vector3d& axle_left_world,
                                  double radius_m, const sim::GroundPoint& ground);
 

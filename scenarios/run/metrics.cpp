@@ -8,7 +8,15 @@
 
 namespace offroad::scenarios {
 
-MetricsObserver::MetricsObserver(const Scenario& scenario) : s_(scenario) {}
+double load_transfer_ratio(const vehicle::PerWheel<double>& fz) {
+  double left = 0.0, right = 0.0;
+  for (vehicle::Wheel w : vehicle::all_wheels) (vehicle::is_left(w) ? left : right) += fz[w];
+  return left + right > 0.0 ? (right - left) / (right + left) : 0.0;
+}
+
+MetricsObserver::MetricsObserver(const Scenario& scenario) : s_(scenario) {
+  lift_off_.fill(std::numeric_limits<double>::quiet_NaN());
+}
 
 void MetricsObserver::after_step(const StepState& st, RunSummary&, StopRequest&) {
   const double step = last_position_ ? (st.position - *last_position_).norm() : 0.0;
@@ -21,14 +29,30 @@ void MetricsObserver::after_step(const StepState& st, RunSummary&, StopRequest&)
     rut_sum_[w] += st.rut_left_m[w] * step;
     rut_distance_[w] += step;
   }
-  // Load transfer ratio (left - right) / (left + right) of the wheels' vertical loads.
-  double fz_left = 0.0, fz_right = 0.0;
-  for (vehicle::Wheel w : vehicle::all_wheels) {
-    (vehicle::is_left(w) ? fz_left : fz_right) += st.wheel_load_N[w];
-    min_wheel_load_ = std::min(min_wheel_load_, st.wheel_load_N[w]);
-  }
-  const double ltr = (fz_left + fz_right) > 0.0 ? (fz_left - fz_right) / (fz_left + fz_right) : 0.0;
+  for (vehicle::Wheel w : vehicle::all_wheels) min_wheel_load_ = std::min(min_wheel_load_, st.wheel_load_N[w]);
+  const double ltr = load_transfer_ratio(st.wheel_load_N);
   max_ltr_ = std::max(max_ltr_, std::abs(ltr));
+  // The first wheel lift-off: a wheel on the ground at the last step is off it now. The lateral
+  // acceleration there is the turn's centripetal one, speed over ground times yaw rate (> 0 to the
+  // left), the figure field studies of overturns quote.
+  if (last_contact_ && std::isnan(lift_off_[0])) {
+    bool lifted = false;
+    for (vehicle::Wheel w : vehicle::all_wheels) lifted = lifted || ((*last_contact_)[w] && !st.in_contact[w]);
+    if (lifted)
+      lift_off_ = {st.time_s, st.roll_rad, st.speed_over_ground_mps * st.yaw_rate_radps, st.speed_over_ground_mps, ltr};
+  }
+  last_contact_ = st.in_contact;
+  // Slide-off: the rear axle's velocity over the step against the heading.
+  if (last_rear_axle_ && std::isnan(slide_off_time_) && st.dt_s > 0.0) {
+    const Eigen::Vector2d v = (st.rear_axle_xy - *last_rear_axle_) / st.dt_s;
+    const Eigen::Vector2d heading(std::cos(st.heading_rad), std::sin(st.heading_rad));
+    const double along = v.dot(heading), across = heading.x() * v.y() - heading.y() * v.x();
+    if (v.norm() > kSlideOffSpeedMps && std::atan2(std::abs(across), std::abs(along)) > kSlideOffAngleRad) {
+      slide_off_time_ = st.time_s;
+      slide_off_speed_ = st.speed_over_ground_mps;
+    }
+  }
+  last_rear_axle_ = st.rear_axle_xy;
   peak_yaw_rate_ = std::max(peak_yaw_rate_, std::abs(st.yaw_rate_radps));
   max_roll_ = std::max(max_roll_, std::abs(st.roll_rad));
   max_pitch_ = std::max(max_pitch_, std::abs(st.pitch_rad));
@@ -96,6 +120,15 @@ void MetricsObserver::finish(const StepState& st, RunSummary& summary) {
       mean_rut(vehicle::Wheel::front_right),
       mean_rut(vehicle::Wheel::rear_left),
       mean_rut(vehicle::Wheel::rear_right),
+      lift_off_[0],
+      lift_off_[1],
+      lift_off_[2],
+      lift_off_[3],
+      lift_off_[4],
+      slide_off_time_,
+      // The first of lift-off and slide-off.
+      std::isnan(slide_off_time_) || (!std::isnan(lift_off_[0]) && lift_off_[0] <= slide_off_time_) ? lift_off_[3]
+                                                                                                      : slide_off_speed_,
   };
   std::vector<std::pair<std::string, double>> front;
   for (std::size_t i = 0; i < values.size(); ++i) front.emplace_back(std::string(kRunMetrics[i]), values[i]);
@@ -126,6 +159,15 @@ void MetricsObserver::finish(const StepState& st, RunSummary& summary) {
     summary.undefined.emplace_back(metric, memory_ ? "the wheel left no rut on soft soil (it did not roll on one)" : kNoMemory);
   }
   if (!memory_) summary.undefined.emplace_back(std::string(run_metric("max_rut_depth_m")), kNoMemory);
+  if (std::isnan(lift_off_[0]))
+    for (std::string_view m : {run_metric("lift_off_time_s"), run_metric("lift_off_roll_rad"),
+                               run_metric("lift_off_lateral_acceleration_mps2"), run_metric("lift_off_speed_mps"),
+                               run_metric("lift_off_load_transfer_ratio")})
+      summary.undefined.emplace_back(std::string(m), "no wheel lifted off the ground");
+  if (std::isnan(slide_off_time_))
+    summary.undefined.emplace_back(std::string(run_metric("slide_off_time_s")), "the tractor did not slide");
+  if (std::isnan(lift_off_[0]) && std::isnan(slide_off_time_))
+    summary.undefined.emplace_back(std::string(run_metric("critical_speed_mps")), "no wheel lifted off and the tractor did not slide");
   // Whatever else is not a number (a state that went non-finite: numerical trouble) says so too.
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (std::isfinite(values[i])) continue;

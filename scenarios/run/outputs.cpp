@@ -7,6 +7,7 @@
 
 #include "scenarios/io/output_file.h"
 #include "scenarios/io/yaml_writer.h"
+#include "scenarios/run/metrics.h"
 
 namespace offroad::scenarios {
 
@@ -38,6 +39,7 @@ std::string timeseries_header() {
       h += q;
     }
   }
+  h += ",load_transfer_ratio";  // appended: the columns before it keep their places
   return h;
 }
 
@@ -65,6 +67,7 @@ void TimeSeriesWriter::on_row(const StepState& st) {
                      contact ? f.force_tyre_frame.z() : 0.0, contact ? f.mz_Nm : 0.0, f.sinkage_m})
       put(row_, q);
   }
+  put(row_, load_transfer_ratio(st.wheel_load_N));
   row_ += '\n';
   file_.write(row_);
   ++rows_;

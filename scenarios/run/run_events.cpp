@@ -59,7 +59,8 @@ void StateEvents::finish(const StepState& st, RunSummary& summary) {
                   st.downhill_mps, st.forward_mps, sliding_.began_s());
     summary.warnings.emplace_back(line);
   }
-  if (summary.stop_reason == "rollover" || summary.stop_reason == "numerical trouble") {
+  if (summary.stop_reason == "rollover" || summary.stop_reason == "ground contact" ||
+      summary.stop_reason == "numerical trouble") {
     std::snprintf(line, sizeof line, "the run ended in %s at %.3f s", summary.stop_reason.c_str(), summary.end_time_s);
     summary.warnings.emplace_back(line);
   }

@@ -42,8 +42,10 @@ void measure(StepState& st, const Simulation& simulation, std::optional<PathFoll
   st.rear_slip = 0.5 * (tractor.wheel(Wheel::rear_left).forces().slip + tractor.wheel(Wheel::rear_right).forces().slip);
   st.rear_rim_speed_mps = 0.5 * simulation.compiled().rear_tyre.unloaded_radius_m *
                           (tractor.wheel_speed_radps(Wheel::rear_left) + tractor.wheel_speed_radps(Wheel::rear_right));
-  for (Wheel w : vehicle::all_wheels)
-    st.wheel_load_N[w] = tractor.wheel(w).in_contact() ? tractor.wheel(w).forces().force_tyre_frame.z() : 0.0;
+  for (Wheel w : vehicle::all_wheels) {
+    st.in_contact[w] = tractor.wheel(w).in_contact();
+    st.wheel_load_N[w] = st.in_contact[w] ? tractor.wheel(w).forces().force_tyre_frame.z() : 0.0;
+  }
   st.memory = simulation.soil_state() != nullptr;
   for (Wheel w : vehicle::all_wheels) {
     st.rut_left_m[w] = tractor.wheel(w).rut_left_m();
@@ -173,7 +175,8 @@ RunSummary run_loop(Simulation& simulation, const std::vector<RunObserver*>& obs
     StopRequest stop;
     if (!running) {
       stop.stop = true;
-      summary.stop_reason = tractor.events().count(sim::EventKind::rollover) > 0 ? "rollover" : "numerical trouble";
+      summary.stop_reason =
+          tractor.events().count(sim::EventKind::frame_ground_contact) > 0 ? "ground contact" : "numerical trouble";
     }
     for (RunObserver* o : observers) o->after_step(st, summary, stop);
 

@@ -69,6 +69,7 @@ struct StepState {
   double rear_slip = 0.0;                       // mean of the rear wheels' slip
   double rear_rim_speed_mps = 0.0;              // mean of the rear wheels' spin times their unloaded radius
   vehicle::PerWheel<double> wheel_load_N{};     // Fz in the tyre frame; 0 out of contact
+  vehicle::PerWheel<bool> in_contact{};         // each wheel on the ground
   // Terrain memory: whether the run keeps it, and the rut each wheel leaves behind it (NaN before
   // its first on soft soil, or without memory).
   bool memory = false;

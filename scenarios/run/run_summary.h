@@ -30,7 +30,7 @@ struct PassSummary {
 
 struct RunSummary {
   std::string scenario;
-  std::string stop_reason = "end of time";  // end of time, stall, rollover, off course, cone hit, interrupted, numerical trouble
+  std::string stop_reason = "end of time";  // end of time, stall, rollover, off course, cone hit, interrupted, numerical trouble, ground contact
   bool interrupted = false;
   double end_time_s = 0.0;
   std::vector<SummaryEvent> events;

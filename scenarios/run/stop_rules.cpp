@@ -39,10 +39,14 @@ void StopRules::after_step(const StepState& st, RunSummary& summary, StopRequest
   const double now = st.time_s;
   const bool left_unloaded = !t.wheel(Wheel::front_left).in_contact() && !t.wheel(Wheel::rear_left).in_contact();
   const bool right_unloaded = !t.wheel(Wheel::front_right).in_contact() && !t.wheel(Wheel::rear_right).in_contact();
-  if (!stop.stop && (std::abs(st.roll_rad) > rules_.rollover_roll_rad || left_unloaded || right_unloaded)) {
+  if (!stop.stop && !rolled_over_ && (std::abs(st.roll_rad) > rules_.rollover_roll_rad || left_unloaded || right_unloaded)) {
     summary.events.push_back({"rollover", now, std::nullopt, st.roll_rad, "roll angle, rad"});
-    summary.stop_reason = "rollover";
-    stop.stop = true;
+    rolled_over_ = true;
+    // Asked to, the run goes on to the hull's ground contact (the tractor stops itself there).
+    if (!rules_.rollover_to_ground_contact) {
+      summary.stop_reason = "rollover";
+      stop.stop = true;
+    }
   }
   if (rules_.stall && !stalled_) {
     const bool was_holding = stall_.holding();

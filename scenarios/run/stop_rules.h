@@ -24,7 +24,8 @@ class ConeObserver : public RunObserver {
 };
 
 // The stop conditions of the scenario's `stop` section, checked after every step in this order:
-// rollover (roll angle, or both wheels of one side unloaded), stall (forward speed below the
+// rollover (roll angle, or both wheels of one side unloaded; with stop.rollover_to_ground_contact
+// the event only, the run going on to the hull's ground contact), stall (forward speed below the
 // threshold while the rear wheels' mean slip is above theirs, held; records the stall metrics
 // with the state when the condition began, and the time it was detected), off course, and a cone hit.
 class StopRules : public RunObserver {
@@ -38,6 +39,7 @@ class StopRules : public RunObserver {
   const ConeObserver& cones_;
   HeldCondition stall_;
   bool stalled_ = false;
+  bool rolled_over_ = false;  // the rollover event is recorded once
   // When the stall condition began: the steer, the front wheels' slip angles, the rear slip.
   double began_steer_rad_ = 0.0, began_fl_alpha_rad_ = 0.0, began_fr_alpha_rad_ = 0.0, began_rear_slip_ = 0.0;
 };

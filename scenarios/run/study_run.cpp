@@ -220,7 +220,7 @@ void check_result_cells(const Study& st, const std::string& path, const CsvRecor
   const std::size_t keys = st.grid.size();
   auto at = [&](std::size_t i) { return path + ":" + std::to_string(rec.line) + ":" + std::to_string(rec.columns[i]); };
   static const std::vector<std::string> reasons = {"end of time", "stall",    "rollover",         "off course",
-                                                   "cone hit",    "interrupted", "numerical trouble"};
+                                                   "cone hit",    "interrupted", "numerical trouble", "ground contact"};
   if (!rec.ended)
     fail_at(at(rec.fields.size() - 1), st.metrics.empty() ? "stop_reason" : st.metrics.back(),
             rec.fields.back(), "the file ends inside its last row (no line end): the shard is cut; run it again");

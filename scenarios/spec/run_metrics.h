@@ -8,7 +8,7 @@
 
 namespace offroad::scenarios {
 
-inline constexpr std::array<std::string_view, 26> kRunMetrics = {
+inline constexpr std::array<std::string_view, 33> kRunMetrics = {
     "end_time_s",
     "distance_m",
     "final_x_m",
@@ -35,6 +35,13 @@ inline constexpr std::array<std::string_view, 26> kRunMetrics = {
     "fr_rut_depth_m",
     "rl_rut_depth_m",
     "rr_rut_depth_m",
+    "lift_off_time_s",
+    "lift_off_roll_rad",
+    "lift_off_lateral_acceleration_mps2",
+    "lift_off_speed_mps",
+    "lift_off_load_transfer_ratio",
+    "slide_off_time_s",
+    "critical_speed_mps",
 };
 
 inline constexpr std::array<std::string_view, 6> kStallMetrics = {

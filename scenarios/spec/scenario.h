@@ -88,6 +88,9 @@ struct StopSpec {
   double stall_hold_s = 1.0;         // ... for this long
   bool stop_on_stall = true;
   double rollover_roll_rad = 0.6108652381980153;  // 35 deg of roll, or the uphill wheels unloaded
+  // The roll rule records its rollover event and the run goes on, to the first ground contact of
+  // the tractor's hull (stop reason "ground contact"); off: the roll rule ends the run.
+  bool rollover_to_ground_contact = false;
   bool off_course = false;
   double off_course_m = 5.0;         // distance from the course centreline
   bool stop_on_cone_hit = false;

@@ -142,6 +142,7 @@ void read_stop(MapReader r, Scenario& s) {
   for (const char* key : {"enabled", "speed_below", "slip_above", "hold", "stop"}) read_listed(st, std::string("stop.stall.") + key, s);
   st.finish();
   read_listed(r, "stop.rollover_roll", s);
+  read_listed(r, "stop.rollover_to_ground_contact", s);
   s.stop.off_course = r.has("off_course");
   read_listed(r, "stop.off_course", s);
   read_listed(r, "stop.cone_hit", s);

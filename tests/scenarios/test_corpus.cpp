@@ -166,7 +166,7 @@ TEST(Corpus, MergeChecksEveryCell) {
       {"shard_bad_cell.csv", "FILE:2:21: error: distance_m = 'abc': must be empty or a number as offroad sweep writes it"},
       {"shard_bad_reason.csv",
        "FILE:2:7: error: stop_reason = 'finished': must be a stop reason of a run (end of time, stall, rollover, off course, "
-       "cone hit, interrupted, numerical trouble)"},
+       "cone hit, interrupted, numerical trouble, ground contact)"},
   };
   for (const MergeCase& c : cases) {
     const std::string shard = kCorpus + c.shard;
