@@ -132,10 +132,95 @@ TEST(Metrics, EachMetricOfAScriptedRunIsItsHandWorkedValue) {
   EXPECT_NEAR(r.metric("fr_rut_depth_m"), (499 * 0.03 + 500 * 0.05) / 999.0, 1e-12);
   EXPECT_NEAR(r.metric("rl_rut_depth_m"), 0.01, 1e-12);
   EXPECT_TRUE(std::isnan(r.metric("rr_rut_depth_m")));
-  ASSERT_EQ(r.undefined.size(), 1u);
+  // Every wheel stays on the ground, and the rear axle moves atan(0.5 / 2) = 14 deg off its
+  // heading, below the slide-off angle: no lift-off, no slide-off, no critical speed.
+  ASSERT_EQ(r.undefined.size(), 8u);
   EXPECT_TRUE(has_undefined(r, "rr_rut_depth_m", "the wheel left no rut on soft soil (it did not roll on one)"));
+  for (const char* m : {"lift_off_time_s", "lift_off_roll_rad", "lift_off_lateral_acceleration_mps2", "lift_off_speed_mps",
+                        "lift_off_load_transfer_ratio"})
+    EXPECT_TRUE(has_undefined(r, m, "no wheel lifted off the ground")) << m;
+  EXPECT_TRUE(has_undefined(r, "slide_off_time_s", "the tractor did not slide"));
+  EXPECT_TRUE(has_undefined(r, "critical_speed_mps", "no wheel lifted off and the tractor did not slide"));
   ASSERT_EQ(r.metrics.size(), kRunMetrics.size());
   for (std::size_t i = 0; i < kRunMetrics.size(); ++i) EXPECT_EQ(r.metrics[i].first, kRunMetrics[i]);
+}
+
+// The stability metrics on a script: a turn at yaw rate 0.5 rad/s with the speed rising 1 m/s per
+// second from 1 m/s; the left wheels' loads fall linearly from 10 kN at t = 0 to 0 at t = 4 s while
+// the right wheels' rise by as much, and the rear left leaves the ground at step 301 (t = 3.01 s).
+// At that state: speed 4.01 m/s, centripetal acceleration 0.5 x 5.01, roll 0.1 t, the load
+// transfer ratio (F_right - F_left) / (F_right + F_left) with the rear left off the ground. The
+// rear axle moves along the heading, then from t = 6 s at 40 deg off it (a slide-off): the
+// critical speed is the lift-off's, the first of the two.
+TEST(Metrics, LiftOffAndSlideOffAreTheStateAtTheirFirstStep) {
+  const Scenario s = ten_seconds();
+  MetricsObserver metrics(s);
+  Eigen::Vector2d rear(0.0, 0.0);
+  auto script = [&](StepState& st) {
+    const double t = st.time_s;
+    const double speed = 1.0 + t;
+    st.speed_over_ground_mps = speed;
+    st.forward_mps = speed;
+    st.yaw_rate_radps = 0.5;
+    st.roll_rad = 0.1 * t;
+    st.heading_rad = 0.3;
+    const double off = t > 6.0 - 1e-9 ? 40.0 * kPi / 180.0 : 0.0;
+    rear += speed * kDt * Eigen::Vector2d(std::cos(0.3 + off), std::sin(0.3 + off));
+    st.rear_axle_xy = rear;
+    const double left = std::max(0.0, 10e3 * (1.0 - t / 4.0));
+    for (Wheel w : offroad::vehicle::all_wheels) {
+      const bool is_left = offroad::vehicle::is_left(w);
+      st.in_contact[w] = !(w == Wheel::rear_left && std::lround(t / kDt) >= 301);
+      st.wheel_load_N[w] = !st.in_contact[w] ? 0.0 : is_left ? left : 20e3 - left;
+    }
+  };
+  const RunSummary r = scripted_run(1000, script, {&metrics});
+  const double t = 3.01;
+  // At 3.01 s the front left carries 10 kN (1 - 3.01/4) = 2475 N, the rear left nothing, each right
+  // wheel 20 kN - 2475 N.
+  const double fl = 2475.0, right = 2.0 * (20e3 - fl);
+  EXPECT_NEAR(r.metric("lift_off_time_s"), t, 1e-9);
+  EXPECT_NEAR(r.metric("lift_off_roll_rad"), 0.1 * t, 1e-12);
+  EXPECT_NEAR(r.metric("lift_off_speed_mps"), 1.0 + t, 1e-12);
+  EXPECT_NEAR(r.metric("lift_off_lateral_acceleration_mps2"), 0.5 * (1.0 + t), 1e-12);
+  EXPECT_NEAR(r.metric("lift_off_load_transfer_ratio"), (right - fl) / (right + fl), 1e-9);
+  EXPECT_NEAR(r.metric("slide_off_time_s"), 6.0, 1e-9);
+  EXPECT_NEAR(r.metric("critical_speed_mps"), 1.0 + t, 1e-12);
+}
+
+// With the wheels all down, the slide-off alone gives the critical speed.
+TEST(Metrics, WithoutALiftOffTheCriticalSpeedIsTheSlideOffs) {
+  const Scenario s = ten_seconds();
+  MetricsObserver metrics(s);
+  Eigen::Vector2d rear(0.0, 0.0);
+  auto script = [&](StepState& st) {
+    const double t = st.time_s;
+    st.speed_over_ground_mps = 2.0 + 0.5 * t;
+    st.heading_rad = 0.0;
+    // 25 deg off the heading until 3 s (below the slide-off angle), 35 deg after.
+    const double off = (t > 3.0 + 1e-9 ? 35.0 : 25.0) * kPi / 180.0;
+    rear += 2.0 * kDt * Eigen::Vector2d(std::cos(off), std::sin(off));
+    st.rear_axle_xy = rear;
+    for (Wheel w : offroad::vehicle::all_wheels) {
+      st.in_contact[w] = true;
+      st.wheel_load_N[w] = 5e3;
+    }
+  };
+  const RunSummary r = scripted_run(1000, script, {&metrics});
+  EXPECT_NEAR(r.metric("slide_off_time_s"), 3.01, 1e-9);
+  EXPECT_NEAR(r.metric("critical_speed_mps"), 2.0 + 0.5 * 3.01, 1e-12);
+  EXPECT_TRUE(std::isnan(r.metric("lift_off_time_s")));
+  EXPECT_DOUBLE_EQ(r.metric("max_load_transfer_ratio"), 0.0);
+}
+
+TEST(Metrics, LoadTransferRatioIsRightMinusLeftOverTheSum) {
+  offroad::vehicle::PerWheel<double> fz{};
+  fz[Wheel::front_left] = 1.0;
+  fz[Wheel::front_right] = 2.0;
+  fz[Wheel::rear_left] = 3.0;
+  fz[Wheel::rear_right] = 6.0;
+  EXPECT_DOUBLE_EQ(load_transfer_ratio(fz), (8.0 - 4.0) / 12.0);
+  EXPECT_DOUBLE_EQ(load_transfer_ratio(offroad::vehicle::PerWheel<double>{}), 0.0);
 }
 
 TEST(Metrics, CrabAngleOfATractorSlidingSidewaysIsNearMinus90DegNotZero) {
