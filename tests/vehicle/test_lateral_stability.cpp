@@ -158,6 +158,7 @@ TEST(LateralStability, TheInnerRearWheelLiftsAtTheStabilityTrianglesLateralAccel
   // rad) and the centrifugal force's forward part (the turn's centre is not beside the centre of
   // mass) both tip, the push at the hitch (0.15 m below the pivot) holds, and the chassis's
   // product of inertia (the axle's mass taken out of it) gives a gyroscopic pitch moment.
-  // Measured: 3.0 % above (6.674 against 6.478 m/s^2).
+  // Measured: 3.0 % above (6.674 against 6.478 m/s^2); their sum is not worked out here, so the
+  // tolerance is the size of the terms, not a fit to the figure.
   EXPECT_NEAR(ay_lift, expected, 0.05 * expected);
 }
