@@ -60,7 +60,7 @@ TEST_P(ShippedScenarioDump, RunsTheSameFromItsDumpInAnotherFolder) {
 INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarioDump,
                          ::testing::Values("lane_change", "lane_change_soil", "sideslope", "stall_in_turn",
                                            "steady_circle", "step_steer", "brake_in_turn", "road_to_field",
-                                           "multi_pass", "rut_following"));
+                                           "multi_pass", "rut_following", "slope_turn"));
 
 TEST(ScenarioDump, OverridesAndTheTractorsOwnAreWrittenIntoTheDump) {
   const std::vector<Override> overrides = {
