@@ -113,3 +113,11 @@ TEST(Rollover, WithoutGroundContactAskedForTheRolloverRuleEndsTheRun) {
   EXPECT_EQ(first_of(r, "frame ground contact"), nullptr);
   EXPECT_NEAR(first_of(r, "rollover")->time_s, r.end_time_s, 1e-9);
 }
+
+TEST(Rollover, TheShippedSlopeTurnMapChecksWithEveryCase) {
+  const fs::path dir = scratch_dir("check-slope-turn-map");
+  const std::string path = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/studies/slope_turn_map.yaml";
+  const auto r = offroad::testing::run_offroad("check '" + path + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, path + ": ok (study 'slope_turn_map', 42 cases)\n");
+}
