@@ -99,8 +99,9 @@ TEST(FieldReader, EveryBoundOfTheTractorFileIsRefusedJustOutside) {
   const int probes = expect_every_bound_refused(vehicle::kTractorSpecFields, scenarios::load_tractor("default-2wd"),
                                                 "tractor", tractor_loader("default-2wd"));
   // Body 8, two axles 4 each, front axle 9, engine 13, driveline 7, brakes 4, steering 3, hitch 1,
-  // low speed 3: a bound each for > 0 and >= 0, two for a range.
-  EXPECT_EQ(probes, 8 + 2 * 4 + 9 + 13 + 7 + 4 + 3 + 1 + 3);
+  // low speed 3, hull 6 (a width and a height of each of its three parts): a bound each for > 0 and
+  // >= 0, two for a range.
+  EXPECT_EQ(probes, 8 + 2 * 4 + 9 + 13 + 7 + 4 + 3 + 1 + 3 + 6);
 }
 
 // The messages written out from the rules as the lists state them: what a user reads.
