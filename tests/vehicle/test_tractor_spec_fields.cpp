@@ -53,7 +53,7 @@ TEST(TractorSpecFields, TheTractorRefusesWhatTheFileRefuses) {
       ++probes;
     }
   }
-  EXPECT_EQ(probes, 56);  // as many as the loader's test refuses (tests/scenarios/spec/test_field_reader.cpp)
+  EXPECT_EQ(probes, 62);  // as many as the loader's test refuses (tests/scenarios/spec/test_field_reader.cpp)
   vehicle::TractorSpec no_gears = base.tractor;
   no_gears.driveline.forward_ratios.clear();
   refused(no_gears, base.front_tyre, "Tractor: driveline.forward_ratios");

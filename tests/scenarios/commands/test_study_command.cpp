@@ -248,7 +248,9 @@ TEST(SweepCommand, BadStudiesAreOneLineErrorsAndWriteNothing) {
                "peak_yaw_rate_radps, max_roll_rad, max_pitch_rad, min_wheel_load_N, max_load_transfer_ratio, cones_hit, "
                "max_path_deviation_m, rms_path_deviation_m, second_half_crab_angle_rad, second_half_steer_rad, "
                "second_half_speed_mps, second_half_yaw_rate_radps, second_half_rear_slip, stalled, max_rut_depth_m, "
-               "fl_rut_depth_m, fr_rut_depth_m, rl_rut_depth_m, rr_rut_depth_m, stall_time_s, "
+               "fl_rut_depth_m, fr_rut_depth_m, rl_rut_depth_m, rr_rut_depth_m, lift_off_time_s, lift_off_roll_rad, "
+               "lift_off_lateral_acceleration_mps2, lift_off_speed_mps, lift_off_load_transfer_ratio, slide_off_time_s, "
+               "critical_speed_mps, stall_time_s, "
                "stall_detected_time_s, stall_steer_rad, stall_front_left_slip_angle_rad, stall_front_right_slip_angle_rad, stall_rear_slip)");
   for (const char* shard : {"0/3", "4/3", "2", "1/x"}) {
     expect_error(sweep("grid:\n  duration: [5 s]\n", std::string("--shard ") + shard), study, out,
