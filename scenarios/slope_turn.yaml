@@ -1,6 +1,6 @@
 kind: scenario
 name: slope_turn
-description: "Turning uphill from along the contour on a 10 deg slope of firm sandy loam: steer held at 25 deg, speed ramped from 1 to 9 m/s over 160 s until the tractor lifts a wheel, overturns to its first ground contact, or slides"
+description: "Mowing on a slope: the default tractor with a 2.4 m mounted mower at work turns uphill from along the contour of a 10 deg slope of firm sandy loam: steer held at 25 deg, speed ramped from 1 to 9 m/s over 160 s until the tractor lifts a wheel, overturns to its first ground contact, or slides"
 tractor: default-2wd
 terrain:
   shape: plane
@@ -13,6 +13,7 @@ initial:
   heading: 0 deg
   speed: 1 m/s
 duration: 170 s
+implement: mower-2.4m             # 480 kg on the three-point hitch, mowing (lift 0): 1.2 kN of draft
 drivers:
   speed:
     target:

@@ -36,10 +36,10 @@ void MetricsObserver::after_step(const StepState& st, RunSummary&, StopRequest&)
   // acceleration there is the turn's centripetal one, speed over ground times yaw rate (> 0 to the
   // left), the figure field studies of overturns quote.
   if (last_contact_ && std::isnan(lift_off_[0])) {
-    bool lifted = false;
-    for (vehicle::Wheel w : vehicle::all_wheels) lifted = lifted || ((*last_contact_)[w] && !st.in_contact[w]);
-    if (lifted)
-      lift_off_ = {st.time_s, st.roll_rad, st.speed_over_ground_mps * st.yaw_rate_radps, st.speed_over_ground_mps, ltr};
+    for (vehicle::Wheel w : vehicle::all_wheels)
+      if ((*last_contact_)[w] && !st.in_contact[w] && std::isnan(lift_off_[0]))  // the first in wheel order
+        lift_off_ = {st.time_s, st.roll_rad, st.speed_over_ground_mps * st.yaw_rate_radps, st.speed_over_ground_mps, ltr,
+                     static_cast<double>(vehicle::event_number(w))};
   }
   last_contact_ = st.in_contact;
   // Slide-off: the rear axle's velocity over the step against the heading.
@@ -125,6 +125,7 @@ void MetricsObserver::finish(const StepState& st, RunSummary& summary) {
       lift_off_[2],
       lift_off_[3],
       lift_off_[4],
+      lift_off_[5],
       slide_off_time_,
       // The first of lift-off and slide-off.
       std::isnan(slide_off_time_) || (!std::isnan(lift_off_[0]) && lift_off_[0] <= slide_off_time_) ? lift_off_[3]
@@ -162,7 +163,7 @@ void MetricsObserver::finish(const StepState& st, RunSummary& summary) {
   if (std::isnan(lift_off_[0]))
     for (std::string_view m : {run_metric("lift_off_time_s"), run_metric("lift_off_roll_rad"),
                                run_metric("lift_off_lateral_acceleration_mps2"), run_metric("lift_off_speed_mps"),
-                               run_metric("lift_off_load_transfer_ratio")})
+                               run_metric("lift_off_load_transfer_ratio"), run_metric("lift_off_wheel")})
       summary.undefined.emplace_back(std::string(m), "no wheel lifted off the ground");
   if (std::isnan(slide_off_time_))
     summary.undefined.emplace_back(std::string(run_metric("slide_off_time_s")), "the tractor did not slide");

@@ -58,7 +58,7 @@ class MetricsObserver : public RunObserver {
   // load transfer ratio) and the first slide-off's time and speed; NaN until they happen.
   std::optional<vehicle::PerWheel<bool>> last_contact_;
   std::optional<Eigen::Vector2d> last_rear_axle_;
-  std::array<double, 5> lift_off_;
+  std::array<double, 6> lift_off_;  // time, roll, centripetal acceleration, speed, LTR, wheel
   double slide_off_time_ = std::numeric_limits<double>::quiet_NaN();
   double slide_off_speed_ = std::numeric_limits<double>::quiet_NaN();
 };

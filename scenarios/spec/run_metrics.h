@@ -8,7 +8,7 @@
 
 namespace offroad::scenarios {
 
-inline constexpr std::array<std::string_view, 33> kRunMetrics = {
+inline constexpr std::array<std::string_view, 34> kRunMetrics = {
     "end_time_s",
     "distance_m",
     "final_x_m",
@@ -40,6 +40,7 @@ inline constexpr std::array<std::string_view, 33> kRunMetrics = {
     "lift_off_lateral_acceleration_mps2",
     "lift_off_speed_mps",
     "lift_off_load_transfer_ratio",
+    "lift_off_wheel",
     "slide_off_time_s",
     "critical_speed_mps",
 };

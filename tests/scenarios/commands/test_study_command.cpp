@@ -235,7 +235,7 @@ TEST(SweepCommand, BadStudiesAreOneLineErrorsAndWriteNothing) {
   // A grid key that the scenario file does not have; the error names the study's value.
   expect_error(sweep("grid:\n  inputs.drawbar_pul: [6 kN, 7 kN]\n"), study, out,
                "FILE:5:24: error: inputs.drawbar_pul = '6 kN': unknown key (known: brake_left, brake_right, diff_lock, "
-               "drawbar_pull, front_drive, gear, parking_brake, service_brake, steer, throttle)");
+               "drawbar_pull, front_drive, front_lift, gear, lift, parking_brake, service_brake, steer, throttle)");
   // Every case is checked before any runs: the bad value is the last case's.
   expect_error(sweep("grid:\n  inputs.drawbar_pull: [6 kN, 7 kN, 8 kNN]\n"), study, out,
                "FILE:5:37: error: inputs.drawbar_pull = '8 kNN': unknown unit 'kNN' (a number with an optional unit of a "
@@ -249,7 +249,7 @@ TEST(SweepCommand, BadStudiesAreOneLineErrorsAndWriteNothing) {
                "max_path_deviation_m, rms_path_deviation_m, second_half_crab_angle_rad, second_half_steer_rad, "
                "second_half_speed_mps, second_half_yaw_rate_radps, second_half_rear_slip, stalled, max_rut_depth_m, "
                "fl_rut_depth_m, fr_rut_depth_m, rl_rut_depth_m, rr_rut_depth_m, lift_off_time_s, lift_off_roll_rad, "
-               "lift_off_lateral_acceleration_mps2, lift_off_speed_mps, lift_off_load_transfer_ratio, slide_off_time_s, "
+               "lift_off_lateral_acceleration_mps2, lift_off_speed_mps, lift_off_load_transfer_ratio, lift_off_wheel, slide_off_time_s, "
                "critical_speed_mps, stall_time_s, "
                "stall_detected_time_s, stall_steer_rad, stall_front_left_slip_angle_rad, stall_front_right_slip_angle_rad, stall_rear_slip)");
   for (const char* shard : {"0/3", "4/3", "2", "1/x"}) {

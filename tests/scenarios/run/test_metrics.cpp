@@ -134,10 +134,10 @@ TEST(Metrics, EachMetricOfAScriptedRunIsItsHandWorkedValue) {
   EXPECT_TRUE(std::isnan(r.metric("rr_rut_depth_m")));
   // Every wheel stays on the ground, and the rear axle moves atan(0.5 / 2) = 14 deg off its
   // heading, below the slide-off angle: no lift-off, no slide-off, no critical speed.
-  ASSERT_EQ(r.undefined.size(), 8u);
+  ASSERT_EQ(r.undefined.size(), 9u);
   EXPECT_TRUE(has_undefined(r, "rr_rut_depth_m", "the wheel left no rut on soft soil (it did not roll on one)"));
   for (const char* m : {"lift_off_time_s", "lift_off_roll_rad", "lift_off_lateral_acceleration_mps2", "lift_off_speed_mps",
-                        "lift_off_load_transfer_ratio"})
+                        "lift_off_load_transfer_ratio", "lift_off_wheel"})
     EXPECT_TRUE(has_undefined(r, m, "no wheel lifted off the ground")) << m;
   EXPECT_TRUE(has_undefined(r, "slide_off_time_s", "the tractor did not slide"));
   EXPECT_TRUE(has_undefined(r, "critical_speed_mps", "no wheel lifted off and the tractor did not slide"));
@@ -184,6 +184,7 @@ TEST(Metrics, LiftOffAndSlideOffAreTheStateAtTheirFirstStep) {
   EXPECT_NEAR(r.metric("lift_off_speed_mps"), 1.0 + t, 1e-12);
   EXPECT_NEAR(r.metric("lift_off_lateral_acceleration_mps2"), 0.5 * (1.0 + t), 1e-12);
   EXPECT_NEAR(r.metric("lift_off_load_transfer_ratio"), (right - fl) / (right + fl), 1e-9);
+  EXPECT_EQ(r.metric("lift_off_wheel"), 2.0);  // the rear left: fl 0, fr 1, rl 2, rr 3
   EXPECT_NEAR(r.metric("slide_off_time_s"), 6.0, 1e-9);
   EXPECT_NEAR(r.metric("critical_speed_mps"), 1.0 + t, 1e-12);
 }

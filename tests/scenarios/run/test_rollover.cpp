@@ -1,7 +1,8 @@
-// A rollover run to the hull's first ground contact (the shipped slope_turn: the tractor turning
-// uphill from along the contour of a 10 deg slope with its speed ramped): it ends with named
-// events in their order and every number it writes is finite; without
-// stop.rollover_to_ground_contact the same run ends at the rollover rule.
+// A rollover run to the hull's first ground contact (the shipped slope_turn with its mower taken
+// off: the tractor alone turning uphill from along the contour of a 10 deg slope with its speed
+// ramped; with the mower it slides first): it ends with named events in their order and every
+// number it writes is finite; without stop.rollover_to_ground_contact the same run ends at the
+// rollover rule.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,7 +56,7 @@ TEST(Rollover, SlopeTurnRunsToTheHullsGroundContactWithNamedEventsAndFiniteValue
   const fs::path dir = scratch_dir("rollover-slope-turn");
   RunOptions options;
   options.out_dir = (dir / "out").string();
-  const RunSummary r = run_scenario(compile_scenario(shipped_scenario("slope_turn"), {}), options);
+  const RunSummary r = run_scenario(compile_scenario(shipped_scenario("slope_turn"), {{"implement", ""}}), options);
   ASSERT_EQ(r.stop_reason, "ground contact");
   // In order: a wheel lifts, the rollover rule fires, the chassis passes 60 deg, the hull touches.
   const SummaryEvent* lift = first_of(r, "wheel lift-off");
@@ -107,17 +108,20 @@ TEST(Rollover, SlopeTurnRunsToTheHullsGroundContactWithNamedEventsAndFiniteValue
 
 TEST(Rollover, WithoutGroundContactAskedForTheRolloverRuleEndsTheRun) {
   const RunSummary r = run_scenario(
-      compile_scenario(shipped_scenario("slope_turn"), {{"stop.rollover_to_ground_contact", "false"}}), RunOptions{});
+      compile_scenario(shipped_scenario("slope_turn"), {{"implement", ""}, {"stop.rollover_to_ground_contact", "false"}}),
+      RunOptions{});
   ASSERT_EQ(r.stop_reason, "rollover");
   ASSERT_NE(first_of(r, "rollover"), nullptr);
   EXPECT_EQ(first_of(r, "frame ground contact"), nullptr);
   EXPECT_NEAR(first_of(r, "rollover")->time_s, r.end_time_s, 1e-9);
 }
 
-TEST(Rollover, TheShippedSlopeTurnMapChecksWithEveryCase) {
+TEST(Rollover, TheShippedSlopeTurnMapsCheckWithEveryCase) {
   const fs::path dir = scratch_dir("check-slope-turn-map");
-  const std::string path = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/studies/slope_turn_map.yaml";
-  const auto r = offroad::testing::run_offroad("check '" + path + "'", dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, path + ": ok (study 'slope_turn_map', 42 cases)\n");
+  for (const std::string name : {"slope_turn_map", "slope_turn_map_tractor"}) {
+    const std::string path = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/studies/" + name + ".yaml";
+    const auto r = offroad::testing::run_offroad("check '" + path + "'", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, path + ": ok (study '" + name + "', 42 cases)\n");
+  }
 }
