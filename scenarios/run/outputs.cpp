@@ -7,6 +7,7 @@
 
 #include "scenarios/io/output_file.h"
 #include "scenarios/io/yaml_writer.h"
+#include "scenarios/run/metrics.h"
 
 namespace offroad::scenarios {
 
@@ -41,6 +42,7 @@ std::string timeseries_header(const vehicle::Tractor& tractor) {
   // A mounted implement's lift and draft, only when there is one (other runs keep their columns).
   if (tractor.implement(vehicle::Mount::rear) != nullptr) h += ",lift_m,implement_draft_N,implement_vertical_N";
   if (tractor.implement(vehicle::Mount::front) != nullptr) h += ",front_lift_m";
+  h += ",load_transfer_ratio";  // appended: the columns before it keep their places
   return h;
 }
 
@@ -71,6 +73,7 @@ void TimeSeriesWriter::on_row(const StepState& st) {
   if (const vehicle::MountedImplement* rear = t.implement(vehicle::Mount::rear))
     for (double q : {rear->lift_m(), rear->draft_N(), rear->vertical_force_N()}) put(row_, q);
   if (const vehicle::MountedImplement* front = t.implement(vehicle::Mount::front)) put(row_, front->lift_m());
+  put(row_, load_transfer_ratio(st.wheel_load_N));
   row_ += '\n';
   file_.write(row_);
   ++rows_;

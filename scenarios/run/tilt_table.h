@@ -56,7 +56,7 @@ class TiltTableObserver : public RunObserver {
   void finish(const StepState& st, RunSummary& summary) override;
 
   std::optional<double> lift_off_angle_rad() const { return lift_off_; }
-  std::optional<vehicle::Wheel> lift_off_wheel() const { return lift_off_wheel_; }
+  std::optional<vehicle::Wheel> unloaded_wheel() const { return lift_off_wheel_; }
   std::optional<double> overturn_angle_rad() const { return overturn_; }
   std::optional<double> slide_angle_rad() const { return slide_; }
   double creep_m() const { return creep_m_; }

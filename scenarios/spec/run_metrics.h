@@ -8,7 +8,7 @@
 
 namespace offroad::scenarios {
 
-inline constexpr std::array<std::string_view, 26> kRunMetrics = {
+inline constexpr std::array<std::string_view, 34> kRunMetrics = {
     "end_time_s",
     "distance_m",
     "final_x_m",
@@ -35,6 +35,14 @@ inline constexpr std::array<std::string_view, 26> kRunMetrics = {
     "fr_rut_depth_m",
     "rl_rut_depth_m",
     "rr_rut_depth_m",
+    "lift_off_time_s",
+    "lift_off_roll_rad",
+    "lift_off_lateral_acceleration_mps2",
+    "lift_off_speed_mps",
+    "lift_off_load_transfer_ratio",
+    "lift_off_wheel",
+    "slide_off_time_s",
+    "critical_speed_mps",
 };
 
 inline constexpr std::array<std::string_view, 6> kStallMetrics = {
@@ -50,7 +58,7 @@ inline constexpr std::array<std::string_view, 6> kStallMetrics = {
 // metrics, in every tilt table run; angles are the platform's, the wheel a number 0-3 (fl, fr, rl, rr).
 inline constexpr std::array<std::string_view, 6> kTiltTableMetrics = {
     "lift_off_angle_rad",
-    "lift_off_wheel",
+    "unloaded_wheel",
     "overturn_angle_rad",
     "slide_angle_rad",
     "creep_before_lift_off_m",

@@ -7,7 +7,7 @@ set:
 grid:
   tractor.ballast.front_weights: [0 kg, 300 kg, 600 kg]
   tractor.rear.track: [1.4 m, 1.5 m, 1.6 m, 1.7 m, 1.8 m, 1.9 m, 2.0 m, 2.1 m]
-metrics: [overturn_angle_rad, lift_off_angle_rad, lift_off_wheel, slide_angle_rad, creep_before_lift_off_m, end_time_s]
+metrics: [overturn_angle_rad, lift_off_angle_rad, unloaded_wheel, slide_angle_rad, creep_before_lift_off_m, end_time_s]
 plot:
   x: tractor.rear.track
   y: overturn_angle_rad

@@ -9,7 +9,7 @@ set:
 grid:
   tractor.ballast.front_weights: [0 kg, 300 kg, 600 kg]
   tractor.rear.track: [1.4 m, 1.5 m, 1.6 m, 1.7 m, 1.8 m, 1.9 m, 2.0 m, 2.1 m]
-metrics: [slide_angle_rad, overturn_angle_rad, lift_off_angle_rad, lift_off_wheel, creep_before_lift_off_m, end_time_s]
+metrics: [slide_angle_rad, overturn_angle_rad, lift_off_angle_rad, unloaded_wheel, creep_before_lift_off_m, end_time_s]
 # With the plough the default tractor on its spoke tyres slides before it tips in every case (the
 # rear tyres carry about 12.5 kN each, beyond their 9.5 kN rated load): the plot is the slide angle;
 # the overturn angle with the plough is the closed form's (tests/scenarios/run/test_tilt_table.cpp).

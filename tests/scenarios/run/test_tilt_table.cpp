@@ -143,7 +143,7 @@ TEST(TiltTable, TheUphillRearWheelUnloadsAndTheTractorOverturnsAtTheStabilityTri
 
   const RunSummary r = run_scenario(c, RunOptions{});
   EXPECT_EQ(r.stop_reason, "overturn");
-  EXPECT_EQ(r.metric("lift_off_wheel"), 2.0);  // rl: the uphill rear wheel
+  EXPECT_EQ(r.metric("unloaded_wheel"), 2.0);  // rl: the uphill rear wheel
   EXPECT_NEAR(deg(r, "lift_off_angle_rad"), first, 1.0);
   EXPECT_NEAR(deg(r, "overturn_angle_rad"), first, 1.0);
   EXPECT_GE(deg(r, "overturn_angle_rad"), deg(r, "lift_off_angle_rad"));
@@ -286,7 +286,7 @@ TEST(TiltTable, MetricsComeAfterTheRunMetricsOnlyOnATiltTable) {
     return std::string("(defined)");
   };
   EXPECT_EQ(why("overturn_angle_rad"), "the platform did not tilt far enough (terrain.tilt_max, or the run's duration)");
-  EXPECT_EQ(why("lift_off_wheel"), "no wheel unloaded");
+  EXPECT_EQ(why("unloaded_wheel"), "no wheel unloaded");
   EXPECT_EQ(why("creep_before_lift_off_m"), "(defined)");
   const RunSummary flat = run_scenario(
       compile_scenario(shipped_scenario("tilt_table"), with(kStiff, {{"terrain.shape", "flat"}, {"duration", "0.1 s"}})), RunOptions{});
@@ -331,7 +331,7 @@ TEST(TiltTable, TheShippedScenarioOverturnsTheDefaultTractorBelowTheRigidClosedF
   // The uphill rear wheel unloads and leaves the platform, then the front uphill wheel, then it is over.
   EXPECT_EQ(kinds, (std::vector<std::string>{"wheel unloaded", "wheel lift-off", "wheel lift-off", "overturn"}));
   EXPECT_TRUE(r.warnings.empty());
-  EXPECT_EQ(r.metric("lift_off_wheel"), 2.0);
+  EXPECT_EQ(r.metric("unloaded_wheel"), 2.0);
   // The default tyres' compliance lowers the angles (the chassis leans towards the valley on them;
   // 1.8 deg in tests/vehicle/test_tilt_table.cpp), it cannot raise them.
   const double rigid = first_stage_deg(c);
@@ -363,7 +363,7 @@ TEST(TiltTable, TheOverturnMapFollowsTheStabilityTriangleOverTheRearTrack) {
     const RunSummary r = run_scenario(c, o);
     const double rigid = first_stage_deg(c), overturn = deg(r, "overturn_angle_rad");
     EXPECT_EQ(r.stop_reason, "overturn") << track;
-    EXPECT_EQ(r.metric("lift_off_wheel"), 2.0) << track;
+    EXPECT_EQ(r.metric("unloaded_wheel"), 2.0) << track;
     EXPECT_LT(overturn, rigid) << track;
     EXPECT_GT(overturn, rigid - 2.5) << track;
     EXPECT_GT(overturn, last) << track;
