@@ -8,6 +8,7 @@ add_library(offroad_vehicle STATIC
   soil_memory.cpp
   tractor.cpp
   tractor_spec_fields.cpp
+  trailer.cpp
 )
 target_include_directories(offroad_vehicle PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offroad_vehicle PUBLIC offroad_sim offroad_tyre PkgConfig::ODE)

@@ -491,6 +491,12 @@ bool Tractor::finish_step() {
   return true;
 }
 
+Eigen::Vector3d Tractor::hitch_world() const {
+  dVector3 p;
+  dBodyGetRelPointPos(chassis_, hitch_local_.x(), hitch_local_.y(), hitch_local_.z(), p);
+  return vec(p);
+}
+
 Eigen::Vector3d Tractor::position() const { return vec(dBodyGetPosition(chassis_)); }
 Eigen::Vector3d Tractor::velocity() const { return vec(dBodyGetLinearVel(chassis_)); }
 Eigen::Vector3d Tractor::angular_velocity() const { return vec(dBodyGetAngularVel(chassis_)); }

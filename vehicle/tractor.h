@@ -85,6 +85,8 @@ class Tractor {
   double steer_angle_rad() const { return steering_.angle_rad(); }
   WheelSteer wheel_steer() const { return wheel_steer_; }
 
+  dBodyID chassis_body() const { return chassis_; }  // for a joint to it (a trailer's hitch)
+  Eigen::Vector3d hitch_world() const;       // the drawbar hitch point (spec hitch_x_m, hitch_height_m)
   Eigen::Vector3d position() const;          // of the chassis body's centre of mass
   Eigen::Vector3d cg_position() const;       // of the whole tractor
   Eigen::Vector3d velocity() const;          // of the chassis centre of mass
