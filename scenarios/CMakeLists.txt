@@ -32,6 +32,7 @@ target_link_libraries(offroad_io PUBLIC offroad_render yaml-cpp)
 add_library(offroad_spec STATIC
   spec/parameter_files.cpp
   spec/tractor_file.cpp
+  spec/trailer_file.cpp
   spec/timeline.cpp
   spec/course.cpp
   spec/scenario_file.cpp

@@ -42,7 +42,7 @@ struct TrailerSpec {
 
   // The axle: tyre, model, map, track, wheel spin inertia, vertical damping (as a tractor axle's).
   AxleSpec axle{"13.6-38-estimate", nullptr, TyreMapMode::automatic, 1.80, 25.0, 0.15};
-  double brake_torque_max_Nm = 4000.0;  // each wheel, full brake input; >= 0
+  double brake_torque_max_Nm = 8000.0;  // each wheel, full brake input; >= 0
   double brake_lock_speed_radps = 1e-5;  // a held wheel creeps at most this fast; in [1e-9, 1]
 };
 

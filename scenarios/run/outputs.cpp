@@ -26,7 +26,7 @@ void put(std::string& row, double v) {
 
 }  // namespace
 
-std::string timeseries_header() {
+std::string timeseries_header(bool trailer) {
   std::string h =
       "time_s,x_m,y_m,z_m,heading_rad,forward_speed_mps,lateral_speed_mps,yaw_rate_radps,lateral_acceleration_mps2,"
       "roll_rad,pitch_rad,steer_rad,engine_speed_radps,throttle,gear,drawbar_N,path_deviation_m";
@@ -38,12 +38,22 @@ std::string timeseries_header() {
       h += q;
     }
   }
+  if (trailer) {
+    h += ",hitch_pull_N,hitch_lateral_N,hitch_vertical_N,articulation_rad,trailer_x_m,trailer_y_m";
+    for (vehicle::TrailerWheel w : vehicle::all_trailer_wheels)
+      for (const char* q : {"slip", "slip_angle_rad", "Fx_N", "Fy_N", "Fz_N", "sinkage_m", "brake_torque_Nm"}) {
+        h += ",";
+        h += vehicle::name(w);
+        h += "_";
+        h += q;
+      }
+  }
   return h;
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const Simulation& simulation, const std::string& path)
-    : tractor_(simulation.tractor()), file_(path) {
-  file_.write(timeseries_header());
+    : tractor_(simulation.tractor()), trailer_(simulation.trailer()), file_(path) {
+  file_.write(timeseries_header(trailer_ != nullptr));
   file_.write("\n");
 }
 
@@ -64,6 +74,18 @@ void TimeSeriesWriter::on_row(const StepState& st) {
     for (double q : {f.slip, f.slip_angle_rad, contact ? f.force_tyre_frame.x() : 0.0, contact ? f.force_tyre_frame.y() : 0.0,
                      contact ? f.force_tyre_frame.z() : 0.0, contact ? f.mz_Nm : 0.0, f.sinkage_m})
       put(row_, q);
+  }
+  if (trailer_ != nullptr) {
+    for (double q : {st.hitch_pull_N, st.hitch_lateral_N, st.hitch_vertical_N, st.articulation_rad, st.trailer_axle_xy.x(),
+                     st.trailer_axle_xy.y()})
+      put(row_, q);
+    for (vehicle::TrailerWheel w : vehicle::all_trailer_wheels) {
+      const vehicle::WheelForces& f = trailer_->wheel(w).forces();
+      const bool contact = trailer_->wheel(w).in_contact();
+      for (double q : {f.slip, f.slip_angle_rad, contact ? f.force_tyre_frame.x() : 0.0, contact ? f.force_tyre_frame.y() : 0.0,
+                       contact ? f.force_tyre_frame.z() : 0.0, f.sinkage_m, trailer_->brake_torque_Nm(w)})
+        put(row_, q);
+    }
   }
   row_ += '\n';
   file_.write(row_);

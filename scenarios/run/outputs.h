@@ -12,8 +12,9 @@
 
 namespace offroad::scenarios {
 
-// Columns of the time series, in order (docs/scenarios.md, "Outputs").
-std::string timeseries_header();
+// Columns of the time series, in order (docs/scenarios.md, "Outputs"); a run with a trailer has
+// the trailer's columns after the tractor's (a run without one has exactly the tractor's).
+std::string timeseries_header(bool trailer = false);
 
 class TimeSeriesWriter : public RunObserver {
  public:
@@ -24,6 +25,7 @@ class TimeSeriesWriter : public RunObserver {
 
  private:
   const vehicle::Tractor& tractor_;
+  const vehicle::Trailer* trailer_;
   render::TemporaryFile file_;
   std::string row_;  // one line, its capacity reused
   long rows_ = 0;

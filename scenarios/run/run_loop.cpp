@@ -49,6 +49,19 @@ void measure(StepState& st, const Simulation& simulation, std::optional<PathFoll
     st.rut_left_m[w] = tractor.wheel(w).rut_left_m();
     st.rolling_resistance_N[w] = tractor.wheel(w).in_contact() ? tractor.wheel(w).forces().rolling_resistance_N : 0.0;
   }
+  if (const vehicle::Trailer* trailer = simulation.trailer()) {
+    st.trailer = trailer;
+    const Eigen::Vector3d f = trailer->hitch_force_world();
+    Eigen::Vector3d along(st.rotation(0, 0), st.rotation(1, 0), 0.0);
+    if (along.squaredNorm() > 1e-12) along.normalize();
+    const Eigen::Vector3d across(-along.y(), along.x(), 0.0);
+    st.hitch_pull_N = f.dot(along);
+    st.hitch_lateral_N = f.dot(across);
+    st.hitch_vertical_N = f.z();
+    st.articulation_rad = trailer->articulation_angle_rad();
+    const Eigen::Vector3d a = trailer->axle_centre_world();
+    st.trailer_axle_xy = Eigen::Vector2d(a.x(), a.y());
+  }
   st.has_course = course_line.has_value();
   st.path_deviation_m = 0.0;
   if (course_line) {
@@ -94,6 +107,21 @@ Simulation::Simulation(const CompiledScenario& compiled, vehicle::TyreMapCache* 
     soil_state_ = std::make_unique<sim::SoilState>(compiled.scenario.terrain.cell_size_m);
     tractor_.set_soil_state(soil_state_.get());
   }
+  if (compiled.has_trailer) {
+    trailer_ = std::make_unique<vehicle::Trailer>(world_, terrain_, compiled.trailer, compiled.trailer_tyre, tractor_, maps);
+    trailer_->set_soil_state(soil_state_.get());
+  }
+}
+
+bool Simulation::step(const vehicle::TractorControls& controls, double trailer_brake) {
+  if (!trailer_) return tractor_.step(controls);
+  if (tractor_.stopped() || trailer_->stopped()) return false;
+  tractor_.apply_forces(controls);
+  trailer_->apply_forces(trailer_brake);
+  world_.step();
+  const bool tractor_running = tractor_.finish_step();
+  const bool trailer_running = trailer_->finish_step();
+  return tractor_running && trailer_running;
 }
 
 ScenarioControls::ScenarioControls(const CompiledScenario& compiled, vehicle::Tractor& tractor)
@@ -127,6 +155,7 @@ const vehicle::TractorControls& ScenarioControls::at(double time, double dt) {
   c.drive.parking_brake = in.parking_brake.at(time) > 0.5;
   c.drive.diff_lock = in.diff_lock.at(time) > 0.5;
   c.drive.front_drive = in.front_drive.at(time) > 0.5;
+  trailer_brake_ = in.trailer_brake.at(time);
   if (!in.drawbar_pull_N.empty()) {
     drawbar_.pull_N = in.drawbar_pull_N.at(time);
     if (drawbar_.kind == vehicle::DrawbarKind::none) drawbar_.kind = vehicle::DrawbarKind::constant;
@@ -167,13 +196,15 @@ RunSummary run_loop(Simulation& simulation, const std::vector<RunObserver*>& obs
     st.time_s = time;
     for (RunObserver* o : observers) o->before_step(st, summary);
 
-    const bool running = tractor.step(*st.controls);
+    const bool running = simulation.step(*st.controls, controls.trailer_brake());
     st.time_s = time + dt;
     measure(st, simulation, course_line);
     StopRequest stop;
     if (!running) {
       stop.stop = true;
-      summary.stop_reason = tractor.events().count(sim::EventKind::rollover) > 0 ? "rollover" : "numerical trouble";
+      const bool rolled = tractor.events().count(sim::EventKind::rollover) > 0 ||
+                          (simulation.trailer() != nullptr && simulation.trailer()->events().count(sim::EventKind::rollover) > 0);
+      summary.stop_reason = rolled ? "rollover" : "numerical trouble";
     }
     for (RunObserver* o : observers) o->after_step(st, summary, stop);
 
@@ -198,6 +229,14 @@ RunSummary run_loop(Simulation& simulation, const std::vector<RunObserver*>& obs
   for (const sim::RunEvent& e : tractor.events().events())
     summary.events.push_back({std::string(sim::to_string(e.kind)), e.time_s, vehicle::event_wheel(e.wheel), e.value,
                               std::string(e.what)});
+  // The trailer's own events: its wheels named in the text, so that none is taken for a tractor wheel.
+  if (const vehicle::Trailer* trailer = simulation.trailer())
+    for (const sim::RunEvent& e : trailer->events().events()) {
+      const auto w = vehicle::trailer_event_wheel(e.wheel);
+      summary.events.push_back({std::string(sim::to_string(e.kind)), e.time_s, std::nullopt, e.value,
+                                (w ? std::string("trailer wheel ") + vehicle::name(*w) + ": " : std::string()) +
+                                    std::string(e.what)});
+    }
   std::stable_sort(summary.events.begin(), summary.events.end(),
                    [](const SummaryEvent& a, const SummaryEvent& b) { return a.time_s < b.time_s; });
   for (RunObserver* o : observers) o->close(summary);

@@ -26,6 +26,7 @@
 #include "sim/world.h"
 #include "sim/soil_state.h"
 #include "vehicle/tractor.h"
+#include "vehicle/trailer.h"
 #include "vehicle/wheel_ground.h"
 
 namespace offroad::scenarios {
@@ -40,14 +41,22 @@ class Simulation {
   const sim::Terrain& terrain() const { return terrain_; }
   vehicle::Tractor& tractor() { return tractor_; }
   const vehicle::Tractor& tractor() const { return tractor_; }
+  // The trailer on the tractor's hitch (the scenario's `trailer:`), else nullptr.
+  vehicle::Trailer* trailer() { return trailer_.get(); }
+  const vehicle::Trailer* trailer() const { return trailer_.get(); }
   // The soil's memory (terrain.memory on and a soft soil somewhere), else nullptr.
   const sim::SoilState* soil_state() const { return soil_state_.get(); }
+
+  // One step of everything: the tractor alone is Tractor::step; with a trailer, both bodies' forces,
+  // the one world step, both checks. False once either has stopped the run.
+  bool step(const vehicle::TractorControls& controls, double trailer_brake);
 
  private:
   const CompiledScenario& compiled_;
   sim::Terrain terrain_;
   sim::World world_;
   vehicle::Tractor tractor_;
+  std::unique_ptr<vehicle::Trailer> trailer_;
   std::unique_ptr<sim::SoilState> soil_state_;
 };
 
@@ -77,6 +86,14 @@ struct StepState {
   bool has_course = false;                      // a course centreline to measure against
   double path_deviation_m = 0.0;                // from it, > 0 left; 0 without one
   double lateral_acceleration_mps2 = 0.0;       // over the last row interval (updated at rows)
+  // With a trailer (else null and zeros): the hitch's force on the trailer along and across the
+  // tractor's heading (> 0: the tractor pulls it forward, to its left) and vertical (> 0: the
+  // tractor carries it), the articulation (Trailer::articulation_angle_rad), and the trailer axle's
+  // centre.
+  const vehicle::Trailer* trailer = nullptr;
+  double hitch_pull_N = 0.0, hitch_lateral_N = 0.0, hitch_vertical_N = 0.0;
+  double articulation_rad = 0.0;
+  Eigen::Vector2d trailer_axle_xy = Eigen::Vector2d::Zero();
 };
 
 struct StopRequest {
@@ -100,6 +117,7 @@ class ScenarioControls {
  public:
   ScenarioControls(const CompiledScenario& compiled, vehicle::Tractor& tractor);
   const vehicle::TractorControls& at(double time_s, double dt_s);
+  double trailer_brake() const { return trailer_brake_; }  // of the last at(): inputs.trailer_brake
 
  private:
   const Scenario& s_;
@@ -109,6 +127,7 @@ class ScenarioControls {
   int default_gear_ = 1;
   vehicle::DrawbarSpec drawbar_;
   vehicle::TractorControls controls_;
+  double trailer_brake_ = 0.0;
 };
 
 // The rear axle's centre (x, y) and the chassis heading, roll and pitch: the measures the metrics,

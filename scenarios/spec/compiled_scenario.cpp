@@ -12,6 +12,7 @@
 #include "tyre/model_registry.h"
 #include "tyre/tyre_map.h"
 #include "vehicle/tractor.h"
+#include "vehicle/trailer.h"
 
 namespace offroad::scenarios {
 
@@ -153,6 +154,7 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
                 s.terrain.slope_rad, s.terrain.uphill_azimuth_rad, s.initial.x_m, s.initial.y_m, s.initial.heading_rad,
                 s.initial.speed_mps, s.time_step_s);
   key += terrain + s.terrain.heightfield_file;
+  if (c.has_trailer) key += "\ntrailer " + override_key(s.trailer, s.trailer_overrides);
   for (const ZoneSpec& z : s.terrain.zones) {
     key += "\n" + z.soil;
     for (const Eigen::Vector2d& p : z.polygon) {
@@ -172,6 +174,19 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
     const vehicle::Placement at{s.initial.x_m, s.initial.y_m, s.initial.heading_rad, s.initial.speed_mps};
     const vehicle::Tractor tractor(world, ground, spec, c.front_tyre, c.rear_tyre, at);
     probe_extremes(c, tractor);
+    if (c.has_trailer) {
+      vehicle::TrailerSpec trailer = c.trailer;
+      trailer.axle.tyre_map = vehicle::TyreMapMode::off;
+      try {
+        const vehicle::Trailer built(world, ground, trailer, c.trailer_tyre, tractor);
+      } catch (const std::exception& e) {
+        std::string why = e.what();
+        if (why.rfind("Trailer: ", 0) == 0) why = why.substr(9);
+        throw InputError(s.trailer_origin.where, s.trailer_origin.key, s.trailer,
+                         "the trailer cannot be built: " + why + " (tyre '" + c.trailer_tyre.name + "' on soil '" +
+                             c.soils.front().name + "')");
+      }
+    }
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -247,6 +262,26 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
   c.tractor = t->second.tractor;
   c.front_tyre = t->second.front_tyre;
   c.rear_tyre = t->second.rear_tyre;
+  const TrailerWithTyre* trailer = nullptr;
+  if (!s.trailer.empty()) {
+    const std::string trailer_key = override_key(s.trailer, s.trailer_overrides);
+    auto tr = cache.trailers.find(trailer_key);
+    if (tr == cache.trailers.end()) {
+      try {
+        tr = cache.trailers.emplace(trailer_key, load_trailer_with_tyre(s.trailer, s.trailer_overrides, &s.trailer_origin)).first;
+      } catch (const InputError& e) {
+        throw at_override_origin(e, s.trailer_overrides, "trailer", "trailer_set");
+      }
+    }
+    trailer = &tr->second;
+    c.has_trailer = true;
+    c.trailer = trailer->trailer;
+    c.trailer_tyre = trailer->tyre;
+  } else if (!s.trailer_overrides.empty()) {
+    const Override& o = s.trailer_overrides.front();
+    throw InputError(o.where.empty() ? std::string("offroad") : o.where, o.where.empty() ? "--set trailer." + o.path : o.path,
+                     o.value, "needs a trailer: the scenario names none");
+  }
   dry_build(c, cache);
   // A terrain with memory needs every soft soil's unloading-reloading line (tyre/repetitive_loading.h).
   if (s.terrain.memory)
@@ -265,6 +300,10 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
   add_sources(c.sources, "tractor", t->second.tractor_files, cache);
   add_sources(c.sources, "front tyre", t->second.front_tyre_files, cache);
   add_sources(c.sources, "rear tyre", t->second.rear_tyre_files, cache);
+  if (trailer != nullptr) {
+    add_sources(c.sources, "trailer", trailer->trailer_files, cache);
+    add_sources(c.sources, "trailer tyre", trailer->tyre_files, cache);
+  }
   for (const std::string& name : names) add_sources(c.sources, "soil", cache.soil_files.at(name), cache);
   if (s.terrain.shape == TerrainSpec::Shape::heightfield) add_sources(c.sources, "heightfield", {s.terrain.heightfield_file}, cache);
   return c;

@@ -18,10 +18,12 @@
 #include "scenarios/io/yaml_reader.h"
 #include "scenarios/spec/scenario.h"
 #include "scenarios/spec/tractor_file.h"
+#include "scenarios/spec/trailer_file.h"
 #include "sim/terrain.h"
 #include "tyre/soil.h"
 #include "tyre/tyre_spec.h"
 #include "vehicle/tractor_spec.h"
+#include "vehicle/trailer_spec.h"
 
 namespace offroad::scenarios {
 
@@ -42,6 +44,9 @@ struct CompiledScenario {
   std::shared_ptr<const sim::Heightfield> heightfield;  // terrain shape heightfield: the decoded file
   vehicle::TractorSpec tractor;
   tyre::TyreSpec front_tyre, rear_tyre;
+  bool has_trailer = false;          // the scenario names a trailer; then these are it and its tyre
+  vehicle::TrailerSpec trailer;
+  tyre::TyreSpec trailer_tyre;
 
   // The terrain the run drives on, made from the above (no file is read).
   sim::Terrain terrain() const;
@@ -52,6 +57,7 @@ struct CompiledScenario {
 struct CompileCache {
   std::map<std::string, tyre::Soil> soils;                           // by name as written
   std::map<std::string, TractorWithTyres> tractors;                  // by name and overrides
+  std::map<std::string, TrailerWithTyre> trailers;                   // by name and overrides
   std::map<std::string, std::shared_ptr<const sim::Heightfield>> heightfields;  // by file and scaling
   std::map<std::string, bool> dry_builds;                            // by everything the build reads
   std::map<std::string, std::vector<std::string>> soil_files;        // by name as written: the file, its bases

@@ -3,6 +3,7 @@
 #include "scenarios/spec/compiled_scenario.h"
 #include "scenarios/spec/field_reader.h"
 #include "scenarios/spec/tractor_file.h"
+#include "scenarios/spec/trailer_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,8 +24,8 @@ std::string folder_of(std::string_view kind) { return kind == "scenario" ? std::
 
 // The document's kind, checked against what the caller expects ("" accepts any shipped kind).
 std::string read_kind(MapReader& reader, std::string_view expected) {
-  const std::vector<std::string_view> kinds = {"soil", "tyre", "tractor", "scenario"};
-  if (!reader.has("kind")) reader.fail("kind", "(missing)", "required key, one of soil, tyre, tractor, scenario");
+  const std::vector<std::string_view> kinds = {"soil", "tyre", "tractor", "trailer", "scenario"};
+  if (!reader.has("kind")) reader.fail("kind", "(missing)", "required key, one of soil, tyre, tractor, trailer, scenario");
   const std::string kind = reader.choice("kind", kinds, "");
   if (!expected.empty() && kind != expected) reader.fail("kind", kind, "must be " + std::string(expected) + " here");
   return kind;
@@ -250,6 +251,7 @@ std::string check_file(const std::string& path) {
     check_tractor_file(path);
     return "tractor '" + name + "'";
   }
+  if (kind == "trailer") return "trailer '" + load_trailer_with_tyre(path).trailer.name + "'";
   // A scenario is checked by compiling it, as a run would.
   return "scenario '" + compile_scenario(path).scenario.name + "'";
 }

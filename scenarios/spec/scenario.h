@@ -48,6 +48,7 @@ struct InitialState {
 struct InputTimelines {
   Timeline steer_rad, throttle, gear, brake_left, brake_right, service_brake, parking_brake, diff_lock, drawbar_pull_N;
   Timeline front_drive;  // > 0.5 engages the front axle drive (a tractor with front_drive_available)
+  Timeline trailer_brake;  // 0..1 of the trailer's brake capacity (a scenario with a trailer)
 };
 
 struct SpeedDriverSpec {
@@ -108,6 +109,9 @@ struct Scenario {
   std::string tractor = "default-2wd";
   Origin tractor_origin;
   std::vector<Override> tractor_overrides;  // from the file's `tractor_set` and --set tractor.*
+  std::string trailer;                      // trailer file name or path; empty: no trailer
+  Origin trailer_origin;
+  std::vector<Override> trailer_overrides;  // from the file's `trailer_set` and --set trailer.*
   TerrainSpec terrain;
   InitialState initial;
   double duration_s = 10.0;

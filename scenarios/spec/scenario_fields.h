@@ -54,6 +54,8 @@ inline constexpr Field<S> kFields[] = {
      .meaning = "names the output folder out/NAME: letters, digits, '.', '_', '-', not starting with '.'"},
     {.key = "description", .at = tyre::text<&S::description>(), .meaning = "free text"},
     {.key = "tractor", .at = tyre::text<&S::tractor>(), .meaning = "tractor file name (scenarios/tractors) or path"},
+    {.key = "trailer", .at = tyre::text<&S::trailer>(),
+     .meaning = "trailer file name (scenarios/trailers) or path, on the tractor's drawbar hitch; absent: no trailer"},
     {.section = "terrain", .key = "shape", .at = tyre::choice<&S::terrain, &TerrainSpec::shape>(),
      .choices = &choices_of<kShapes>, .meaning = "the ground's shape"},
     {.section = "terrain", .key = "slope", .at = tyre::quantity<&S::terrain, &TerrainSpec::slope_rad>(),

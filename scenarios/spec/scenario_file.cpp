@@ -182,6 +182,10 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
   read_listed(r, "tractor", s);
   s.tractor_origin = {r.where("tractor"), "tractor"};
   r.section("tractor_set");  // its keys go to the tractor file (load_scenario), checked there
+  read_listed(r, "trailer", s);
+  s.trailer_origin = {r.where("trailer"), "trailer"};
+  r.section("trailer_set");  // its keys go to the trailer file, likewise
+  if (s.trailer.empty() && r.has("trailer_set")) r.fail("trailer_set", "(a mapping)", "needs a trailer: the scenario names none");
   read_terrain(r.section("terrain"), s, folder);
 
   MapReader init = r.section("initial");
@@ -203,6 +207,9 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
   s.inputs.diff_lock = read_timeline(in, "diff_lock", dim::none, Rule::between(0.0, 1.0));
   s.inputs.drawbar_pull_N = read_timeline(in, "drawbar_pull", dim::force, Rule::non_negative());
   s.inputs.front_drive = read_timeline(in, "front_drive", dim::none, Rule::between(0.0, 1.0));
+  s.inputs.trailer_brake = read_timeline(in, "trailer_brake", dim::none, Rule::between(0.0, 1.0));
+  if (s.trailer.empty() && !s.inputs.trailer_brake.empty())
+    in.fail("trailer_brake", "(a brake input)", "needs a trailer: the scenario names none");
   in.finish();
 
   MapReader drivers = r.section("drivers");
@@ -244,32 +251,45 @@ Scenario read_scenario(MapReader& r, const std::string& folder) {
 
 ScenarioOverrides split_scenario_overrides(const std::vector<Override>& overrides) {
   ScenarioOverrides split;
-  for (const Override& o : overrides) (o.path.rfind("tractor.", 0) == 0 ? split.tractor : split.own).push_back(o);
+  for (const Override& o : overrides) {
+    if (o.path.rfind("tractor.", 0) == 0) split.tractor.push_back(o);
+    else if (o.path.rfind("trailer.", 0) == 0) split.trailer.push_back(o);
+    else split.own.push_back(o);
+  }
   for (Override& o : split.tractor) o.path = o.path.substr(8);
+  for (Override& o : split.trailer) o.path = o.path.substr(8);
   return split;
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   YAML::Node root = load_yaml_file(path);
   if (!root.IsMap()) throw InputError(path + ":1:1", "expected a mapping of keys at the top level");
-  const auto [own, tractor] = split_scenario_overrides(overrides);
+  const auto [own, tractor, trailer] = split_scenario_overrides(overrides);
   apply_overrides(root, own);
   MapReader r(root, path, "", "");
   if (!r.has("kind")) r.fail("kind", "(missing)", "required key: scenario");
   r.choice("kind", {"scenario"}, "scenario");
-  // tractor_set: dotted keys of the tractor file set by the scenario (before the command line's).
-  std::vector<Override> from_file;
-  if (r.is_mapping("tractor_set")) {
-    const YAML::Node& const_root = root;
-    for (const auto& kv : const_root["tractor_set"]) {
-      const YAML::Mark m = kv.second.Mark();
-      from_file.push_back({kv.first.Scalar(), kv.second.Scalar(),
-                           path + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1)});
+  // tractor_set, trailer_set: dotted keys of the tractor (trailer) file set by the scenario (before
+  // the command line's).
+  auto set_section = [&](const char* section) {
+    std::vector<Override> from_file;
+    if (r.is_mapping(section)) {
+      const YAML::Node& const_root = root;
+      for (const auto& kv : const_root[section]) {
+        const YAML::Mark m = kv.second.Mark();
+        from_file.push_back({kv.first.Scalar(), kv.second.Scalar(),
+                             path + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1)});
+      }
     }
-  }
+    return from_file;
+  };
+  const std::vector<Override> tractor_from_file = set_section("tractor_set");
+  const std::vector<Override> trailer_from_file = set_section("trailer_set");
   Scenario s = read_scenario(r, std::filesystem::path(path).parent_path().string());
-  s.tractor_overrides = from_file;
+  s.tractor_overrides = tractor_from_file;
   s.tractor_overrides.insert(s.tractor_overrides.end(), tractor.begin(), tractor.end());
+  s.trailer_overrides = trailer_from_file;
+  s.trailer_overrides.insert(s.trailer_overrides.end(), trailer.begin(), trailer.end());
   // Front drive engaged on a tractor that has none: caught here, where the input's place is known.
   double engaged_at = 0.0;
   if (s.inputs.front_drive.exceeds(0.5, &engaged_at)) {

@@ -19,8 +19,9 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
 
 // --set tractor.KEY goes to the tractor file (its path without "tractor."); everything else
 // overrides the scenario file.
+// --set trailer.KEY goes to the trailer file likewise.
 struct ScenarioOverrides {
-  std::vector<Override> own, tractor;
+  std::vector<Override> own, tractor, trailer;
 };
 ScenarioOverrides split_scenario_overrides(const std::vector<Override>& overrides);
 

@@ -263,7 +263,7 @@ TEST(ListAndCheck, CheckNamesWhatItValidated) {
   write_text(dir / "nokind.yaml", "name: x\n");
   const auto bad = run_offroad("check '" + (dir / "nokind.yaml").string() + "'", dir);
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_EQ(bad.err, (dir / "nokind.yaml").string() + ":1:1: error: kind = '(missing)': required key, one of soil, tyre, tractor, scenario\n");
+  EXPECT_EQ(bad.err, (dir / "nokind.yaml").string() + ":1:1: error: kind = '(missing)': required key, one of soil, tyre, tractor, trailer, scenario\n");
 }
 
 TEST(TyreProfile, WritesOneRowPerSpokeInContact) {
