@@ -46,6 +46,10 @@ inline constexpr auto kList = std::to_array<Field<TrailerSpec>>({
      .dimension = dim::inertia, .range = Range::positive(), .meaning = "of the empty trailer about its centre of mass"},
     {.section = "empty", .key = "yaw_inertia", .at = tyre::quantity<&S::empty_yaw_inertia_kg_m2>(),
      .dimension = dim::inertia, .range = Range::positive(), .meaning = "of the empty trailer about its centre of mass"},
+    {.section = "drawbar", .key = "length", .at = tyre::quantity<&S::drawbar_length_m>(), .dimension = dim::length,
+     .range = Range::positive(), .symbol = "l", .meaning = "hitch eye ahead of the axle, horizontal"},
+    {.section = "drawbar", .key = "eye_height", .at = tyre::quantity<&S::hitch_eye_height_m>(), .dimension = dim::length,
+     .range = Range::non_negative(), .meaning = "hitch eye above the ground, trailer level"},
     {.section = "payload", .key = "mass", .at = tyre::quantity<&S::payload_mass_kg>(), .dimension = dim::mass,
      .range = Range::non_negative(), .meaning = "the load carried (0: empty)"},
     {.section = "payload", .key = "cg_ahead_of_axle", .at = tyre::quantity<&S::payload_cg_ahead_of_axle_m>(),
@@ -58,10 +62,6 @@ inline constexpr auto kList = std::to_array<Field<TrailerSpec>>({
      .range = Range::non_negative(), .meaning = "the box across"},
     {.section = "payload", .key = "height", .at = tyre::quantity<&S::payload_height_m>(), .dimension = dim::length,
      .range = Range::non_negative(), .meaning = "the box's height"},
-    {.section = "drawbar", .key = "length", .at = tyre::quantity<&S::drawbar_length_m>(), .dimension = dim::length,
-     .range = Range::positive(), .symbol = "l", .meaning = "hitch eye ahead of the axle, horizontal"},
-    {.section = "drawbar", .key = "eye_height", .at = tyre::quantity<&S::hitch_eye_height_m>(), .dimension = dim::length,
-     .range = Range::non_negative(), .meaning = "hitch eye above the ground, trailer level"},
     {.section = "axle", .key = "tyre", .at = tyre::text<&S::axle, &A::tyre>(),
      .meaning = "tyre file name (scenarios/tyres) or path; a relative path is looked for beside the trailer file first"},
     {.section = "axle", .key = "tyre_model", .at = tyre_model_access(), .choices = tractor_spec_fields::tyre_models,
@@ -91,7 +91,9 @@ constexpr double loaded_cg_ahead_of_axle_m(const TrailerSpec& t) {
 
 inline constexpr tyre::Constraint<TrailerSpec> kConstraints[] = {
     // Outside, one of the static loads (axle or hitch) would pull instead of push.
-    {"drawbar.length", "must put the hitch eye ahead of the loaded trailer's centre of mass, which must lie ahead of the axle",
+    // Reported at the payload's centre, the value a file most often moves (read after the drawbar and
+    // the empty trailer).
+    {"payload.cg_ahead_of_axle", "must put the loaded trailer's centre of mass ahead of the axle and behind the hitch eye",
      [](const TrailerSpec& t) {
        const double c = loaded_cg_ahead_of_axle_m(t);
        return c > 0.0 && c < t.drawbar_length_m;

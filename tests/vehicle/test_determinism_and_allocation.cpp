@@ -11,6 +11,7 @@
 
 #include <ode/ode.h>
 
+#include "trailer_test_support.h"
 #include "vehicle_test_support.h"
 
 namespace {
@@ -160,6 +161,45 @@ TEST(Allocation, FrontDriveEngagedMidRunAllocatesNothingAndRepeatsBitForBit) {
       EXPECT_EQ(g_news.load() - news, 0) << "operator new calls in 5000 steps";
       EXPECT_EQ(g_ode_allocs.load() - ode, 0) << "ODE allocations in 5000 steps";
     }
+    return h;
+  };
+  EXPECT_EQ(run(true), run(false));
+}
+
+// The tractor with the shipped trailer (its tyres mapped, the default), through the manoeuvre with
+// the trailer's brakes on part way: no allocation once warm, bit-identical repeats, nothing NaN.
+TEST(Allocation, TractorWithTrailerAllocatesNothingAndRepeatsBitForBit) {
+  const vehicle::TrailerSpec trailer = shipped_trailer().trailer;
+  auto run = [&](bool count) {
+    TrailerRig rig(sim::Terrain::flat({table41_soil()}), default_tractor().tractor, &trailer, vehicle::Placement{0, 0, 0.3, 1.0});
+    auto brake = [](int i) { return i > 4500 && i < 5000 ? 0.7 : 0.0; };
+    for (int i = 0; i < 200; ++i) rig.step(controls_at(i), brake(i));
+    const long news = g_news.load(), ode = g_ode_allocs.load();
+    std::uint64_t h = 1469598103934665603ull;
+    bool finite = true;
+    auto mix = [&](double x) {
+      finite = finite && std::isfinite(x);
+      unsigned char b[sizeof(double)];
+      std::memcpy(b, &x, sizeof x);
+      for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+    };
+    for (int i = 200; i < 5200; ++i) {
+      EXPECT_TRUE(rig.step(controls_at(i), brake(i))) << i;
+      for (int k = 0; k < 3; ++k) {
+        mix(rig.tractor->position()[k]);
+        mix(rig.trailer->position()[k]);
+        mix(rig.trailer->hitch_force_world()[k]);
+      }
+      for (vehicle::TrailerWheel w : vehicle::all_trailer_wheels) {
+        mix(rig.trailer->wheel_speed_radps(w));
+        mix(rig.trailer->wheel(w).forces().force_tyre_frame.x());
+      }
+    }
+    if (count) {
+      EXPECT_EQ(g_news.load() - news, 0) << "operator new calls in 5000 steps";
+      EXPECT_EQ(g_ode_allocs.load() - ode, 0) << "ODE allocations in 5000 steps";
+    }
+    EXPECT_TRUE(finite);
     return h;
   };
   EXPECT_EQ(run(true), run(false));

@@ -26,7 +26,7 @@ std::vector<fs::path> shipped(const std::string& folder) {
 }  // namespace
 
 TEST(ShippedFiles, EverySoilTyreAndTractorFileValidatesAndIsNamedLikeItsFile) {
-  for (const std::string folder : {"soils", "tyres", "tractors"}) {
+  for (const std::string folder : {"soils", "tyres", "tractors", "trailers"}) {
     const auto files = shipped(folder);
     EXPECT_FALSE(files.empty()) << folder;
     for (const fs::path& f : files) {

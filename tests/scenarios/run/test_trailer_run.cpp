@@ -1,0 +1,94 @@
+// A scenario with a trailer (scenarios/trailer_turn.yaml): it runs, twice to the same bytes, with
+// the trailer's columns after the tractor's and finite values; a run without a trailer keeps the
+// tractor's columns exactly; and the trailer's keys refuse what they must, with one line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scenarios/run/outputs.h"
+#include "tests/scenarios/command.h"
+
+namespace fs = std::filesystem;
+using namespace offroad;
+using offroad::testing::read_text;
+using offroad::testing::run_offroad;
+using offroad::testing::scratch_dir;
+using offroad::testing::shell_word;
+using offroad::testing::write_text;
+
+namespace {
+const std::string kTrailerTurn = std::string(OFFROAD_SOURCE_DIR) + "/scenarios/trailer_turn.yaml";
+}  // namespace
+
+TEST(TrailerRun, TheShippedTrailerTurnRunsTwiceToTheSameBytes) {
+  const fs::path dir = scratch_dir("trailer-run");
+  std::string series[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = dir / ("out" + std::to_string(k));
+    const auto r = run_offroad("run " + shell_word(kTrailerTurn) + " --out " + shell_word(out.string()) + " --quiet --no-plots", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    series[k] = read_text(out / "timeseries.csv");
+  }
+  EXPECT_EQ(series[0], series[1]);
+  std::istringstream in(series[0]);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header, scenarios::timeseries_header(true));
+  EXPECT_EQ(header.rfind(scenarios::timeseries_header(false) + ",hitch_pull_N,", 0), 0u);
+  const auto columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',') + 1);
+  int rows = 0;
+  double last_pull = 0.0, braked_pull = 0.0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), columns);
+    for (double x : v) ASSERT_TRUE(std::isfinite(x)) << line;
+    const std::size_t pull = columns - 20;  // hitch_pull_N: 6 trailer columns and 2 x 7 wheel columns from the end
+    if (v[0] > 29.0 && v[0] < 30.0) last_pull = v[pull];  // the trailer brakes at 30 s
+    if (v[0] > 31.0 && v[0] < 32.0) braked_pull = v[pull];
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3600);
+  // The tractor pulls the trailer (rolling resistance on the loam) and pulls harder once it brakes.
+  EXPECT_GT(last_pull, 0.0);
+  EXPECT_GT(braked_pull, last_pull + 1000.0);
+}
+
+TEST(TrailerRun, ARunWithoutATrailerKeepsTheTractorsColumns) {
+  const std::string h = scenarios::timeseries_header(false);
+  EXPECT_EQ(h.find("hitch"), std::string::npos);
+  EXPECT_EQ(h.find("tl_"), std::string::npos);
+  EXPECT_EQ(h.substr(h.size() - std::string("rr_sinkage_m").size()), "rr_sinkage_m");
+}
+
+TEST(TrailerRun, TrailerKeysWithoutATrailerAndABadTrailerAreOneLine) {
+  const fs::path dir = scratch_dir("trailer-bad");
+  const fs::path file = dir / "s.yaml";
+  auto expect_bad = [&](const std::string& text, const std::string& args, const std::string& message) {
+    write_text(file, text);
+    const fs::path out = dir / "out";
+    const auto r = run_offroad("run " + shell_word(file.string()) + args + " --out " + shell_word(out.string()) + " --quiet --no-plots", dir);
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_EQ(r.err, message + "\n") << text;
+    EXPECT_FALSE(fs::exists(out));
+  };
+  const std::string base = "kind: scenario\nname: t\nduration: 1 s\n";
+  expect_bad(base + "trailer_set:\n  payload.mass: 1 t\n", "",
+             file.string() + ":5:3: error: trailer_set = '(a mapping)': needs a trailer: the scenario names none");
+  expect_bad(base + "inputs:\n  trailer_brake: 0.5\n", "",
+             file.string() + ":5:18: error: inputs.trailer_brake = '(a brake input)': needs a trailer: the scenario names none");
+  expect_bad(base, " --set trailer.payload.mass=1t",
+             "offroad: error: --set trailer.payload.mass = '1t': needs a trailer: the scenario names none");
+  // The payload's centre moved behind the axle, so far that the loaded centre of mass is too: at the
+  // key that set it, in the scenario.
+  expect_bad(base + "trailer: farm-trailer-5t\ntrailer_set:\n  payload.cg_ahead_of_axle: -1.5 m\n", "",
+             file.string() +
+                 ":6:29: error: trailer_set.payload.cg_ahead_of_axle = '-1.5 m': must put the loaded trailer's centre of mass ahead of "
+                 "the axle and behind the hitch eye");
+}
