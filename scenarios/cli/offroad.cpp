@@ -95,13 +95,13 @@ int main(int argc, char** argv) {
   validate->add_option("--out", validate_options.out_dir, "output folder")->capture_default_str();
 
   std::string list_what;
-  CLI::App* list = app.add_subcommand("list", "list the shipped soils, tyres, tractors or scenarios, or the tyre models");
-  list->add_option("what", list_what, "soils, tyres, tractors, scenarios or models")
+  CLI::App* list = app.add_subcommand("list", "list the shipped soils, tyres, tractors, trailers or scenarios, or the tyre models");
+  list->add_option("what", list_what, "soils, tyres, tractors, trailers, scenarios or models")
       ->required()
-      ->check(CLI::IsMember({"soils", "tyres", "tractors", "scenarios", "models"}));
+      ->check(CLI::IsMember({"soils", "tyres", "tractors", "trailers", "scenarios", "models"}));
 
   std::string check_path;
-  CLI::App* check = app.add_subcommand("check", "validate a YAML file (soil, tyre, tractor, scenario, study)");
+  CLI::App* check = app.add_subcommand("check", "validate a YAML file (soil, tyre, tractor, trailer, scenario, study)");
   check->add_option("file", check_path, "the YAML file")->required();
   bool check_dump = false;
   check->add_flag("--dump", check_dump,

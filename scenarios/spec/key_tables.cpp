@@ -11,6 +11,7 @@
 #include "tyre/soil_fields.h"
 #include "tyre/tyre_spec_fields.h"
 #include "vehicle/tractor_spec_fields.h"
+#include "vehicle/trailer_spec_fields.h"
 
 namespace offroad::scenarios {
 
@@ -144,6 +145,7 @@ struct Kind {
 const Kind kKinds[] = {{"soil", "tyre/soil_fields.h", &soil_key_table},
                        {"tyre", "tyre/tyre_spec_fields.h", &tyre_key_table},
                        {"tractor", "vehicle/tractor_spec_fields.h", &tractor_key_table},
+                       {"trailer", "vehicle/trailer_spec_fields.h", &trailer_key_table},
                        {"scenario", "scenarios/spec/scenario_fields.h", &scenario_key_table},
                        {"study", "scenarios/spec/study_fields.h", &study_key_table}};
 
@@ -168,6 +170,8 @@ std::string soil_key_table() {
 std::string tyre_key_table() { return table(tyre::kTyreSpecFields, tyre::TyreSpec{}); }
 
 std::string tractor_key_table() { return table(vehicle::kTractorSpecFields, vehicle::TractorSpec{}); }
+
+std::string trailer_key_table() { return table(vehicle::kTrailerSpecFields, vehicle::TrailerSpec{}); }
 
 std::string scenario_key_table() { return table(kScenarioFields, Scenario{}); }
 

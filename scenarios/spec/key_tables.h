@@ -13,11 +13,12 @@ namespace offroad::scenarios {
 std::string soil_key_table();
 std::string tyre_key_table();
 std::string tractor_key_table();
+std::string trailer_key_table();
 std::string scenario_key_table();  // the keys of a single value (scenarios/spec/scenario_fields.h)
 std::string study_key_table();     // the same of a study file (scenarios/spec/study_fields.h)
 
 // The line before a generated table in the docs, and the line after it.
-std::string key_table_begin(std::string_view kind);  // kind: soil, tyre, tractor, scenario, study
+std::string key_table_begin(std::string_view kind);  // kind: soil, tyre, tractor, trailer, scenario, study
 inline constexpr std::string_view kKeyTableEnd = "<!-- end of generated key table -->";
 
 // `markdown` with the text between each kind's begin line and the end line after it replaced by

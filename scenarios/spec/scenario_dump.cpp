@@ -96,28 +96,41 @@ std::string dump_scenario(const std::string& path, const std::vector<Override>& 
     for (std::size_t i = 0; i < s.terrain.zones.size(); ++i)
       zones[i]["soil"] = absolute_path(resolve_parameter_file(s.terrain.zones[i].soil, "soil"));
   }
-  // The tractor's overrides in force, each path once with its last value, in the order first set; a
-  // tyre named there by its resolved file (a relative path would not resolve from the dump's folder).
-  std::vector<std::string> order;
-  std::map<std::string, std::string> last;
-  for (const Override& o : s.tractor_overrides) {
-    if (last.find(o.path) == last.end()) order.push_back(o.path);
-    last[o.path] = o.value;
-  }
+  if (c.has_trailer)
+    root["trailer"] = std::find_if(c.sources.begin(), c.sources.end(), [](const SourceFile& f) { return f.role == "trailer"; })->path;
+  // The tractor's (trailer's) overrides in force, each path once with its last value, in the order
+  // first set; a tyre named there by its resolved file (a relative path would not resolve from the
+  // dump's folder).
+  struct Set {
+    std::vector<std::string> order;
+    std::map<std::string, std::string> last;
+  };
+  auto in_force = [](const std::vector<Override>& overrides) {
+    Set set;
+    for (const Override& o : overrides) {
+      if (set.last.find(o.path) == set.last.end()) set.order.push_back(o.path);
+      set.last[o.path] = o.value;
+    }
+    return set;
+  };
+  Set tractor_set = in_force(s.tractor_overrides), trailer_set = in_force(s.trailer_overrides);
   for (const SourceFile& f : c.sources) {
-    if (f.role == "front tyre" && last.count("front.tyre")) last["front.tyre"] = f.path;
-    if (f.role == "rear tyre" && last.count("rear.tyre")) last["rear.tyre"] = f.path;
+    if (f.role == "front tyre" && tractor_set.last.count("front.tyre")) tractor_set.last["front.tyre"] = f.path;
+    if (f.role == "rear tyre" && tractor_set.last.count("rear.tyre")) tractor_set.last["rear.tyre"] = f.path;
+    if (f.role == "trailer tyre" && trailer_set.last.count("axle.tyre")) trailer_set.last["axle.tyre"] = f.path;
   }
-  // The document again with tractor_set right after tractor, so that a dump of the dump is the dump.
+  // The document again with tractor_set right after tractor (trailer_set after trailer), so that a
+  // dump of the dump is the dump.
   YAML::Node ordered(YAML::NodeType::Map);
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
-    if (key == "tractor_set") continue;
+    if (key == "tractor_set" || key == "trailer_set") continue;
     ordered[key] = kv.second;
-    if (key == "tractor" && !order.empty()) {
-      YAML::Node set(YAML::NodeType::Map);
-      for (const std::string& p : order) set[p] = last[p];
-      ordered["tractor_set"] = set;
+    const Set* set = key == "tractor" ? &tractor_set : key == "trailer" ? &trailer_set : nullptr;
+    if (set != nullptr && !set->order.empty()) {
+      YAML::Node node(YAML::NodeType::Map);
+      for (const std::string& p : set->order) node[p] = set->last.at(p);
+      ordered[key + "_set"] = node;
     }
   }
   root.reset(ordered);

@@ -235,7 +235,7 @@ TEST(SweepCommand, BadStudiesAreOneLineErrorsAndWriteNothing) {
   // A grid key that the scenario file does not have; the error names the study's value.
   expect_error(sweep("grid:\n  inputs.drawbar_pul: [6 kN, 7 kN]\n"), study, out,
                "FILE:5:24: error: inputs.drawbar_pul = '6 kN': unknown key (known: brake_left, brake_right, diff_lock, "
-               "drawbar_pull, front_drive, gear, parking_brake, service_brake, steer, throttle)");
+               "drawbar_pull, front_drive, gear, parking_brake, service_brake, steer, throttle, trailer_brake)");
   // Every case is checked before any runs: the bad value is the last case's.
   expect_error(sweep("grid:\n  inputs.drawbar_pull: [6 kN, 7 kN, 8 kNN]\n"), study, out,
                "FILE:5:37: error: inputs.drawbar_pull = '8 kNN': unknown unit 'kNN' (a number with an optional unit of a "

@@ -189,7 +189,7 @@ TEST(RunCommand, BadScenarioInputIsOneLineAndWritesNothing) {
   const std::string base = read_text(shipped("step_steer"));
   struct Case { std::string change_from, change_to, message; };
   const Case cases[] = {
-      {"duration: 8 s", "duration: 8 s\ncolour: red", "FILE:11:1: error: colour = 'red': unknown key (known: course, description, drawbar, drivers, duration, initial, inputs, kind, name, output_rate, stop, terrain, time_step, tractor, tractor_set, video)"},
+      {"duration: 8 s", "duration: 8 s\ncolour: red", "FILE:11:1: error: colour = 'red': unknown key (known: course, description, drawbar, drivers, duration, initial, inputs, kind, name, output_rate, stop, terrain, time_step, tractor, tractor_set, trailer, trailer_set, video)"},
       {"duration: 8 s", "duration: -8 s", "FILE:10:11: error: duration = '-8 s': must be in (0 s, 3600 s]"},
       {"duration: 8 s", "duration: 8 m", "FILE:10:11: error: duration = '8 m': unit is a length (m), expected a time (s) (a number with an optional unit of a time (s))"},
       {"  soil: concrete-dry", "  soil: marsh", "FILE:7:9: error: terrain.soil = 'marsh': unknown soil (known: asphalt-dry, asphalt-wet, clayey-soil-38-thailand, clayey-soil-55-thailand, concrete-dry, concrete-wet, dry-sand-lll, grenville-loam-24, heavy-clay-25-wes, heavy-clay-40-wes, lean-clay-22-wes, lean-clay-32-wes, lete-sand, north-gower-clayey-loam-46, rubicon-sandy-loam-43, sandy-loam-11-michigan, sandy-loam-15-lll, sandy-loam-22-lll, sandy-loam-23-michigan, sandy-loam-26-hanamoto, sandy-loam-32-hanamoto, sandy-loam-table-4.1, snow-sweden, snow-us, snow-us-harrison, upland-sandy-loam-51; or a path to a .yaml file)"},

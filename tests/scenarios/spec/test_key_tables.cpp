@@ -11,6 +11,7 @@
 #include "tyre/soil_fields.h"
 #include "tyre/tyre_spec_fields.h"
 #include "vehicle/tractor_spec_fields.h"
+#include "vehicle/trailer_spec_fields.h"
 
 using namespace offroad;
 using offroad::testing::read_text;
@@ -28,7 +29,8 @@ int rows(const std::string& table) {
 TEST(KeyTables, TheCommittedDocsHoldTheTablesOfTheLists) {
   const std::string doc = read_text(std::string(OFFROAD_SOURCE_DIR) + "/docs/scenarios.md");
   const std::pair<const char*, std::string> tables[] = {
-      {"soil", scenarios::soil_key_table()}, {"tyre", scenarios::tyre_key_table()}, {"tractor", scenarios::tractor_key_table()}};
+      {"soil", scenarios::soil_key_table()}, {"tyre", scenarios::tyre_key_table()}, {"tractor", scenarios::tractor_key_table()},
+      {"trailer", scenarios::trailer_key_table()}};
   for (const auto& [kind, table] : tables)
     EXPECT_NE(doc.find(scenarios::key_table_begin(kind) + "\n" + table + std::string(scenarios::kKeyTableEnd)), std::string::npos)
         << kind << ": the docs differ from the list; run build/bin/offroad-key-tables docs/scenarios.md";
@@ -39,6 +41,7 @@ TEST(KeyTables, OneRowPerListedKeyWithItsRule) {
   EXPECT_EQ(rows(scenarios::soil_key_table()), static_cast<int>(tyre::kSoilFields.fields.size()));
   EXPECT_EQ(rows(scenarios::tyre_key_table()), static_cast<int>(tyre::kTyreSpecFields.fields.size()));
   EXPECT_EQ(rows(scenarios::tractor_key_table()), static_cast<int>(vehicle::kTractorSpecFields.fields.size()));
+  EXPECT_EQ(rows(scenarios::trailer_key_table()), static_cast<int>(vehicle::kTrailerSpecFields.fields.size()));
   // Rows written out from the lists as they stand.
   const std::string tyre = scenarios::tyre_key_table();
   EXPECT_NE(tyre.find("| spoke.spacing | `rad` | 1.5 deg | [0.18 deg, 10 deg] | d theta, section 5.3 | "), std::string::npos);
