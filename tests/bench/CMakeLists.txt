@@ -5,8 +5,8 @@ add_executable(bench_tyre ${TYRE_BENCHES})
 target_link_libraries(bench_tyre PRIVATE offroad_tyre offroad_scenarios benchmark::benchmark_main)
 
 # The vehicle run benchmark (real-time factor per tyre model; the terrain memory's read and write per
-# wheel per step); reads the shipped tractor file.
-add_executable(bench_vehicle bench_vehicle.cpp bench_soil_memory.cpp)
+# wheel per step; the tractor with a trailer against it alone); reads the shipped tractor and trailer files.
+add_executable(bench_vehicle bench_vehicle.cpp bench_soil_memory.cpp bench_trailer.cpp)
 target_link_libraries(bench_vehicle PRIVATE offroad_vehicle offroad_scenarios benchmark::benchmark_main)
 
 add_executable(bench_render bench_render.cpp)
