@@ -253,6 +253,7 @@ struct Renderer::PartCache {
     PartMesh mesh;
   };
   std::deque<Sized> wheels, wheel_casters, bodies, beams;  // a deque: a frame's placed parts point into it
+  std::deque<Sized> trailer_boxes;  // by length and width (one trailer a run: its heights stay)
   PartMesh implement;
 
   // The mesh for sizes (a, b), built by `make` the first time.
@@ -523,6 +524,37 @@ void Renderer::place_tractor(const TractorView& t) {
     implement.translation() = t.hitch_world;
     placed_.push_back({&parts_->implement, &parts_->implement, implement});
   }
+}
+
+void Renderer::place_trailer(const TrailerView& t) {
+  if (!t.present) return;
+  const double length = t.box_front_m - t.box_rear_m;
+  // The box's mesh in its own frame (its rear, its middle, its bottom), placed at the trailer's.
+  const PartMesh* box = &parts_->get(parts_->trailer_boxes, length, t.box_width_m, [&] {
+    PartMesh m;
+    m.box(Eigen::Vector3d(0.0, -0.5 * t.box_width_m, 0.0), Eigen::Vector3d(length, 0.5 * t.box_width_m, t.box_top_m - t.box_bottom_m),
+          {0.55f, 0.2f, 0.12f});
+    return m;
+  });
+  placed_.push_back({box, box, t.body_world * Eigen::Translation3d(t.box_rear_m, 0.0, t.box_bottom_m)});
+  for (const WheelView& w : t.wheels) {
+    const PartMesh* wheel =
+        &parts_->get(parts_->wheels, w.radius_m, w.width_m, [&] { return make_wheel(w.radius_m, w.width_m); });
+    const PartMesh* caster = &parts_->get(parts_->wheel_casters, w.radius_m, w.width_m,
+                                          [&] { return make_wheel_caster(w.radius_m, w.width_m); });
+    placed_.push_back({wheel, caster, wheel_pose(w)});
+  }
+}
+
+void Renderer::draw_trailer_drawbar(const TrailerView& t) const {
+  if (!t.present) return;
+  const Eigen::Vector3d from = t.body_world * Eigen::Vector3d(t.box_front_m, 0.0, t.box_bottom_m);
+  glLineWidth(4.0f);
+  glColor3f(0.1f, 0.1f, 0.1f);
+  glBegin(GL_LINES);
+  glVertex3d(from.x(), from.y(), from.z());
+  glVertex3d(t.eye_world.x(), t.eye_world.y(), t.eye_world.z());
+  glEnd();
 }
 
 void Renderer::draw_tractor(bool casters) const {
@@ -807,6 +839,7 @@ void Renderer::render_unfiltered(const SceneView& scene, const Camera& camera, F
   glEnableClientState(GL_NORMAL_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
   place_tractor(scene.tractor);
+  place_trailer(scene.trailer);
   shadow_area_.setEmpty();
   if (sun_->shadows()) shadow_pass(scene.tractor);
 
@@ -857,6 +890,7 @@ void Renderer::render_unfiltered(const SceneView& scene, const Camera& camera, F
   draw_tractor(false);
   sun_->end_lit();
   draw_drawbar(scene.tractor);
+  draw_trailer_drawbar(scene.trailer);
   if (scene.force_arrows) draw_force_arrows(scene.tractor);
   check_gl("drawing the scene");
   context_.read_frame(out);

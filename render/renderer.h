@@ -93,6 +93,8 @@ class Renderer {
   void draw_sky(const Camera& camera) const;
   void draw_ground(const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection, const Camera& camera);
   void place_tractor(const TractorView& t);  // fills placed_
+  void place_trailer(const TrailerView& t);  // adds to placed_
+  void draw_trailer_drawbar(const TrailerView& t) const;
   void draw_tractor(bool casters) const;  // the casters' meshes for the shadow pass
   void draw_drawbar(const TractorView& t) const;
   void shadow_pass(const TractorView& t);  // and sets shadow_area_

@@ -3,6 +3,7 @@
 // simulation objects and never changes them.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,18 @@ struct TractorView {
   double drawbar_pull_N = 0.0;
 };
 
+// A trailer on the tractor's hitch, drawn as a box on two wheels and a drawbar line to the eye.
+struct TrailerView {
+  bool present = false;
+  // Trailer frame: origin at the middle of the axle (between the wheel centres), x forward, y left, z up.
+  Eigen::Isometry3d body_world = Eigen::Isometry3d::Identity();
+  double box_rear_m = -1.8, box_front_m = 1.8;  // the box along x
+  double box_width_m = 1.9;
+  double box_bottom_m = 0.2, box_top_m = 1.2;   // above the axle centre
+  std::array<WheelView, 2> wheels;              // left, right
+  Eigen::Vector3d eye_world = Eigen::Vector3d::Zero();
+};
+
 struct ConeView {
   Eigen::Vector3d base_world = Eigen::Vector3d::Zero();
   bool hit = false;
@@ -50,6 +63,7 @@ struct ConeView {
 struct SceneView {
   double time_s = 0.0;
   TractorView tractor;
+  TrailerView trailer;
   std::vector<ConeView> cones;
   std::vector<Eigen::Vector3d> course_world;  // a polyline drawn on the ground (e.g. the path)
   std::vector<std::string> hud_lines;         // top left, one a line

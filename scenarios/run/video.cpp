@@ -71,6 +71,9 @@ void VideoObserver::before_step(const StepState& st, const RunSummary& summary) 
 
 void VideoObserver::after_step(const StepState& st, RunSummary&, StopRequest&) {
   for (Wheel w : vehicle::all_wheels) spin_angle_[w] += sim_.tractor().wheel_speed_radps(w) * st.dt_s;
+  if (const vehicle::Trailer* trailer = sim_.trailer())
+    for (vehicle::TrailerWheel w : vehicle::all_trailer_wheels)
+      trailer_spin_angle_[vehicle::index(w)] += trailer->wheel_speed_radps(w) * st.dt_s;
 }
 
 void VideoObserver::finish(const StepState&, RunSummary& summary) { summary.frames = frames_; }
@@ -130,6 +133,39 @@ void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
   tv.hitch_world = tv.chassis_world * Eigen::Vector3d(c.tractor.hitch_x_m, 0.0,
                                                       c.tractor.hitch_height_m - c.rear_tyre.unloaded_radius_m);
   tv.drawbar_pull_N = -tractor.drawbar_force_N();
+  if (const vehicle::Trailer* trailer = sim_.trailer()) {
+    // The trailer: its body frame at the axle's middle, a box over the payload's length (or the
+    // drawbar's half when it carries none) and a little narrower than the track, its two wheels.
+    render::TrailerView& trv = view_.trailer;
+    const vehicle::TrailerSpec& ts = c.trailer;
+    trv.present = true;
+    const Eigen::Matrix3d r = trailer->rotation();
+    trv.body_world.linear() = r;
+    trv.body_world.translation() = trailer->axle_centre_world();
+    const double length = ts.payload_length_m > 0.0 ? ts.payload_length_m : 0.5 * ts.drawbar_length_m;
+    trv.box_rear_m = ts.payload_cg_ahead_of_axle_m - 0.5 * length;
+    trv.box_front_m = ts.payload_cg_ahead_of_axle_m + 0.5 * length;
+    trv.box_width_m = std::max(ts.payload_width_m, ts.axle.track_m - c.trailer_tyre.section_width_m - 0.1);
+    trv.box_bottom_m = c.trailer_tyre.unloaded_radius_m * 0.4;
+    trv.box_top_m = trv.box_bottom_m + std::max(0.5, ts.payload_height_m + 0.2);
+    trv.eye_world = trailer->position() + r * (Eigen::Vector3d(ts.drawbar_length_m, 0.0, ts.hitch_eye_height_m) - trailer->mass().cg_m);
+    for (vehicle::TrailerWheel i : vehicle::all_trailer_wheels) {
+      const vehicle::WheelGround& w = trailer->wheel(i);
+      render::WheelView& wv = trv.wheels[vehicle::index(i)];
+      wv.centre_world = w.geometry().centre_world;
+      wv.forward_world = r.col(0);
+      wv.axle_left_world = r.col(1);
+      wv.radius_m = c.trailer_tyre.unloaded_radius_m;
+      wv.width_m = c.trailer_tyre.section_width_m;
+      wv.spin_angle_rad = trailer_spin_angle_[vehicle::index(i)];
+      wv.in_contact = w.in_contact();
+      wv.contact_world = w.geometry().point_world;
+      wv.force_world = sim::tyre_to_world(w.geometry().frame, w.forces().force_tyre_frame);
+      wv.sinkage_m = w.forces().sinkage_m;
+      wv.slip = w.forces().slip;
+      wv.slip_angle_rad = w.forces().slip_angle_rad;
+    }
+  }
   for (std::size_t k = 0; k < cones_.hit().size(); ++k) view_.cones[k].hit = cones_.hit()[k];
   view_.time_s = st.time_s;
   // The ruts as the soil keeps them (nullptr without memory: the renderer paints bands); the

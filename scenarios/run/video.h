@@ -47,6 +47,7 @@ class VideoObserver : public RunObserver {
   render::Frame frame_;
   render::SceneView view_;
   vehicle::PerWheel<double> spin_angle_{};
+  std::array<double, 2> trailer_spin_angle_{};
   double frame_dt_ = 1.0 / 30.0;
   double next_frame_t_ = 0.0;
   int frames_ = 0;
