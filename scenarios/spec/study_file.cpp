@@ -57,14 +57,15 @@ Dimension metric_dimension(std::string_view name) {
 // Errors of the scenario and the files it names place a value that an override gave at the
 // override ("--set inputs.drawbar_pull"); in a study it came from the study file, so the error
 // moves to that position. The tractor file's reader names its keys without the "tractor." that
-// routed them there; the moved error names the key as the study file wrote it.
+// routed them there (the trailer file's likewise without "trailer."); the moved error names the key as
+// the study file wrote it.
 InputError relocated(const InputError& e, const std::vector<StudySetting>& settings) {
   if (starts_with(e.where(), "--set ")) {
     const std::string label = e.where().substr(6);
     for (const StudySetting& s : settings) {
       if (s.key != label && !starts_with(s.key, label + ".")) continue;
-      const bool tractor_key = starts_with(label, "tractor.") && e.key() == label.substr(8);
-      return e.moved_to(s.where, tractor_key ? std::optional<std::string>(label) : std::nullopt);
+      const bool file_key = (starts_with(label, "tractor.") || starts_with(label, "trailer.")) && e.key() == label.substr(8);
+      return e.moved_to(s.where, file_key ? std::optional<std::string>(label) : std::nullopt);
     }
   }
   return e;
