@@ -1,6 +1,6 @@
 # scenarios/: the top layer, in four libraries with one-way dependencies (docs/architecture.md):
 #   io        format plumbing: units, strict YAML, value lists, checked output files, signals, gnuplot
-#   spec      the file specs and their compiler: soil, tyre, tractor, scenario and study files
+#   spec      the file specs and their compiler: soil, tyre, tractor, trailer, scenario and study files
 #   run       the run loop, its observers, drivers, studies' case runner, the steady pull
 #   commands  the offroad commands and their plots, the validation claims and report
 # The shipped YAML (soils/, tyres/, tractors/, studies/ and the scenarios) stays here, where users look.

@@ -182,9 +182,9 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
       } catch (const std::exception& e) {
         std::string why = e.what();
         if (why.rfind("Trailer: ", 0) == 0) why = why.substr(9);
-        throw InputError(s.trailer_origin.where, s.trailer_origin.key, s.trailer,
-                         "the trailer cannot be built: " + why + " (tyre '" + c.trailer_tyre.name + "' on soil '" +
-                             c.soils.front().name + "')");
+        why = "the trailer cannot be built: " + why + " (tyre '" + c.trailer_tyre.name + "' on soil '" + c.soils.front().name + "')";
+        if (s.trailer_origin.key.empty()) throw InputError(s.trailer_origin.where, why);
+        throw InputError(s.trailer_origin.where, s.trailer_origin.key, s.trailer, why);
       }
     }
   } catch (const InputError&) {
@@ -210,6 +210,23 @@ void check_tractor_file(const std::string& path) {
   c.rear_tyre = t.rear_tyre;
   c.scenario.tractor = path;
   c.scenario.tractor_origin = {path, ""};  // the file itself: no key to name
+  c.soils.push_back(load_soil(c.scenario.terrain.soil));
+  CompileCache cache;
+  dry_build(c, cache);
+}
+
+void check_trailer_file(const std::string& path) {
+  CompiledScenario c;
+  const TractorWithTyres t = load_tractor_with_tyres(c.scenario.tractor);
+  const TrailerWithTyre trailer = load_trailer_with_tyre(path);
+  c.tractor = t.tractor;
+  c.front_tyre = t.front_tyre;
+  c.rear_tyre = t.rear_tyre;
+  c.has_trailer = true;
+  c.trailer = trailer.trailer;
+  c.trailer_tyre = trailer.tyre;
+  c.scenario.trailer = path;
+  c.scenario.trailer_origin = {path, ""};  // the file itself: no key to name
   c.soils.push_back(load_soil(c.scenario.terrain.soil));
   CompileCache cache;
   dry_build(c, cache);

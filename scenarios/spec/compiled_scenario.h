@@ -71,6 +71,10 @@ inline constexpr std::size_t kMaxZoneVertices = 1000;
 // dry-built at rest on flat ground of the default soil. Throws InputError.
 void check_tractor_file(const std::string& path);
 
+// A trailer file checked alone: its tyre loaded and the trailer dry-built at rest behind the default
+// tractor on flat ground of the default soil. Throws InputError.
+void check_trailer_file(const std::string& path);
+
 // Throws InputError.
 CompiledScenario compile_scenario(const std::string& path, const std::vector<Override>& overrides = {},
                                   CompileCache* cache = nullptr);

@@ -251,7 +251,11 @@ std::string check_file(const std::string& path) {
     check_tractor_file(path);
     return "tractor '" + name + "'";
   }
-  if (kind == "trailer") return "trailer '" + load_trailer_with_tyre(path).trailer.name + "'";
+  if (kind == "trailer") {
+    const std::string name = load_trailer(path).name;
+    check_trailer_file(path);
+    return "trailer '" + name + "'";
+  }
   // A scenario is checked by compiling it, as a run would.
   return "scenario '" + compile_scenario(path).scenario.name + "'";
 }
