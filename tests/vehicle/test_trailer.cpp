@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "tests/support/field_checks.h"
 #include "tests/support/towed.h"
 #include "tests/vehicle/trailer_test_support.h"
 #include "tyre/model_registry.h"
@@ -63,6 +64,7 @@ Eigen::Vector2d rear_axle_centre(const vehicle::Tractor& t) {
 }  // namespace
 
 TEST(TrailerSpecFields, ListIsWellFormedAndTheShippedFileIsTheDefaults) {
+  expect_well_formed(vehicle::kTrailerSpecFields, vehicle::TrailerSpec{});
   // The spec's defaults are the shipped file's, key by key (trailer_spec.h says so).
   const vehicle::TrailerSpec shipped = shipped_trailer().trailer, defaults;
   for (const tyre::Field<vehicle::TrailerSpec>& f : vehicle::kTrailerSpecFields.fields) {
@@ -272,4 +274,41 @@ TEST(Trailer, BrakesSlowTheCombinationAndALockedWheelSlipsMinusOne) {
     EXPECT_LT(std::abs(rig.trailer->wheel_speed_radps(w)), 1e-3) << vehicle::name(w);
     EXPECT_NEAR(rig.trailer->wheel(w).forces().slip, -1.0, 1e-3) << vehicle::name(w);
   }
+}
+
+// The Trailer's constructor refuses what the trailer file refuses, at the same bounds, naming the
+// key, before it builds anything: every bound of every quantity (the nearest value outside it), the
+// balance rule, and a tyre outside its file's rules.
+TEST(TrailerSpecFields, TheTrailerRefusesWhatTheFileRefuses) {
+  const vehicle::TrailerSpec base = shipped_trailer().trailer;
+  const sim::Terrain flat = sim::Terrain::flat({shipped_soil("sandy-loam-table-4.1")});
+  vehicle::TractorSpec tractor = spec_with_model("jurkat-brady");
+  auto refused = [&](const vehicle::TrailerSpec& spec, const tyre::TyreSpec& tyre, const std::string& label) {
+    sim::World world{sim::WorldParams{}};
+    const vehicle::Tractor t(world, flat, tractor, default_tractor().front_tyre, default_tractor().rear_tyre);
+    try {
+      vehicle::Trailer trailer(world, flat, spec, tyre, t);
+      ADD_FAILURE() << label << ": built";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(label), std::string::npos) << e.what();
+    }
+  };
+  int probes = 0;
+  for (const tyre::Field<vehicle::TrailerSpec>& f : vehicle::kTrailerSpecFields.fields) {
+    if (f.at.type != tyre::FieldType::quantity) continue;
+    for (const BoundProbe& p : bound_probes(tyre::range_of(vehicle::kTrailerSpecFields, f, base))) {
+      if (p.allowed) continue;
+      vehicle::TrailerSpec spec = base;
+      f.at.set_number(spec, p.value);
+      refused(spec, shipped_trailer().tyre, "Trailer: " + tyre::label_of(f) + " = ");
+      ++probes;
+    }
+  }
+  EXPECT_EQ(probes, 19);
+  vehicle::TrailerSpec behind = base;
+  behind.payload_cg_ahead_of_axle_m = -2.0;  // the loaded centre of mass behind the axle
+  refused(behind, shipped_trailer().tyre, "Trailer: payload.cg_ahead_of_axle");
+  tyre::TyreSpec bad_tyre = shipped_trailer().tyre;
+  bad_tyre.rated_load_N = 0.0;
+  refused(base, bad_tyre, "Trailer: tyre: rated_load (W) = 0: must be > 0");
 }

@@ -92,3 +92,20 @@ TEST(TrailerRun, TrailerKeysWithoutATrailerAndABadTrailerAreOneLine) {
                  ":6:29: error: trailer_set.payload.cg_ahead_of_axle = '-1.5 m': must put the loaded trailer's centre of mass ahead of "
                  "the axle and behind the hitch eye");
 }
+
+// A trailer file is read as strictly as the other kinds: a value outside its rule and an unknown
+// key, each one line at its place, exit status 2.
+TEST(TrailerRun, ABadTrailerFileIsOneLineAtItsPlace) {
+  const fs::path dir = scratch_dir("trailer-file");
+  const fs::path file = dir / "t.yaml";
+  auto expect_bad = [&](const std::string& text, const std::string& message) {
+    write_text(file, text);
+    const auto r = run_offroad("check " + shell_word(file.string()), dir);
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_EQ(r.err, file.string() + message + "\n") << text;
+    EXPECT_EQ(r.out, "");
+  };
+  expect_bad("kind: trailer\nname: t\nbase: farm-trailer-5t\naxle:\n  track: -1 m\n", ":5:10: error: axle.track = '-1 m': must be > 0 m");
+  expect_bad("kind: trailer\nname: t\nwheels: 2\n",
+             ":3:1: error: wheels = '2': unknown key (known: axle, brakes, description, drawbar, empty, kind, name, payload, source)");
+}
