@@ -33,6 +33,7 @@ add_library(offroad_spec STATIC
   spec/parameter_files.cpp
   spec/tractor_file.cpp
   spec/trailer_file.cpp
+  spec/implement_file.cpp
   spec/timeline.cpp
   spec/course.cpp
   spec/scenario_file.cpp

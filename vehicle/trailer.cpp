@@ -49,16 +49,20 @@ TrailerMass loaded_mass(const TrailerSpec& s) {
   return out;
 }
 
+double static_hitch_load_N(const TrailerSpec& spec, double g) {
+  const TrailerMass m = loaded_mass(spec);
+  return m.mass_kg * g * m.cg_m.x() / spec.drawbar_length_m;
+}
+
 Trailer::Trailer(sim::World& world, const sim::Terrain& terrain, const TrailerSpec& spec, const tyre::TyreSpec& tyre,
                  const Tractor& tractor, TyreMapCache* maps)
     : world_(world), terrain_(terrain), spec_(checked(spec, tyre)), mass_(loaded_mass(spec)), events_(1024) {
   const double g = world.gravity().norm();
   const double l = spec.drawbar_length_m;
-  const double c = mass_.cg_m.x();
   // The trailer's moment balance about the hitch eye and the axle, on level ground at rest: the
   // ground carries m g (l - c) / l on the axle, the hitch m g c / l.
-  static_hitch_load_ = mass_.mass_kg * g * c / l;
-  static_wheel_load_ = 0.5 * mass_.mass_kg * g * (l - c) / l;
+  static_hitch_load_ = vehicle::static_hitch_load_N(spec, g);
+  static_wheel_load_ = 0.5 * (mass_.mass_kg * g - static_hitch_load_);
   const int soils = static_cast<int>(terrain.soils().size());
 
   const tyre::ModelInfo& info = tyre_model_of(spec.axle);

@@ -55,4 +55,10 @@ struct TrailerMass {
 };
 TrailerMass loaded_mass(const TrailerSpec& spec);
 
+// The loaded trailer's moment balance at rest on level ground under gravity g: the hitch eye carries
+// m g c / l (c the centre of mass ahead of the axle, l the drawbar length), the axle the rest. The
+// tractor's static start takes the first (vehicle::Equipment::hitch_static_load_N), the trailer's
+// the second.
+double static_hitch_load_N(const TrailerSpec& spec, double g);
+
 }  // namespace offroad::vehicle

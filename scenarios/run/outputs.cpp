@@ -26,7 +26,19 @@ void put(std::string& row, double v) {
 
 }  // namespace
 
-std::string timeseries_header(bool trailer) {
+std::string trailer_columns() {
+  std::string h = ",hitch_pull_N,hitch_lateral_N,hitch_vertical_N,articulation_rad,trailer_x_m,trailer_y_m";
+  for (vehicle::TrailerWheel w : vehicle::all_trailer_wheels)
+    for (const char* q : {"slip", "slip_angle_rad", "Fx_N", "Fy_N", "Fz_N", "sinkage_m", "brake_torque_Nm"}) {
+      h += ",";
+      h += vehicle::name(w);
+      h += "_";
+      h += q;
+    }
+  return h;
+}
+
+std::string timeseries_header(const vehicle::Tractor& tractor, const vehicle::Trailer* trailer) {
   std::string h =
       "time_s,x_m,y_m,z_m,heading_rad,forward_speed_mps,lateral_speed_mps,yaw_rate_radps,lateral_acceleration_mps2,"
       "roll_rad,pitch_rad,steer_rad,engine_speed_radps,throttle,gear,drawbar_N,path_deviation_m";
@@ -38,22 +50,16 @@ std::string timeseries_header(bool trailer) {
       h += q;
     }
   }
-  if (trailer) {
-    h += ",hitch_pull_N,hitch_lateral_N,hitch_vertical_N,articulation_rad,trailer_x_m,trailer_y_m";
-    for (vehicle::TrailerWheel w : vehicle::all_trailer_wheels)
-      for (const char* q : {"slip", "slip_angle_rad", "Fx_N", "Fy_N", "Fz_N", "sinkage_m", "brake_torque_Nm"}) {
-        h += ",";
-        h += vehicle::name(w);
-        h += "_";
-        h += q;
-      }
-  }
+  // A mounted implement's lift and draft, only when there is one (other runs keep their columns).
+  if (tractor.implement(vehicle::Mount::rear) != nullptr) h += ",lift_m,implement_draft_N,implement_vertical_N";
+  if (tractor.implement(vehicle::Mount::front) != nullptr) h += ",front_lift_m";
+  if (trailer != nullptr) h += trailer_columns();
   return h;
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const Simulation& simulation, const std::string& path)
     : tractor_(simulation.tractor()), trailer_(simulation.trailer()), file_(path) {
-  file_.write(timeseries_header(trailer_ != nullptr));
+  file_.write(timeseries_header(tractor_, trailer_));
   file_.write("\n");
 }
 
@@ -75,6 +81,9 @@ void TimeSeriesWriter::on_row(const StepState& st) {
                      contact ? f.force_tyre_frame.z() : 0.0, contact ? f.mz_Nm : 0.0, f.sinkage_m})
       put(row_, q);
   }
+  if (const vehicle::MountedImplement* rear = t.implement(vehicle::Mount::rear))
+    for (double q : {rear->lift_m(), rear->draft_N(), rear->vertical_force_N()}) put(row_, q);
+  if (const vehicle::MountedImplement* front = t.implement(vehicle::Mount::front)) put(row_, front->lift_m());
   if (trailer_ != nullptr) {
     for (double q : {st.hitch_pull_N, st.hitch_lateral_N, st.hitch_vertical_N, st.articulation_rad, st.trailer_axle_xy.x(),
                      st.trailer_axle_xy.y()})

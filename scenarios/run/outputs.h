@@ -12,9 +12,11 @@
 
 namespace offroad::scenarios {
 
-// Columns of the time series, in order (docs/scenarios.md, "Outputs"); a run with a trailer has
-// the trailer's columns after the tractor's (a run without one has exactly the tractor's).
-std::string timeseries_header(bool trailer = false);
+// Columns of the time series, in order (docs/scenarios.md, "Outputs"): the tractor's, a mounted
+// implement's when it carries one, and a trailer's when there is one (other runs keep their columns).
+std::string timeseries_header(const vehicle::Tractor& tractor, const vehicle::Trailer* trailer = nullptr);
+// The trailer's columns, as they end the header of a run with a trailer (each after a comma).
+std::string trailer_columns();
 
 class TimeSeriesWriter : public RunObserver {
  public:

@@ -11,6 +11,7 @@
 #include "sim/world.h"
 #include "tyre/model_registry.h"
 #include "tyre/tyre_map.h"
+#include "scenarios/spec/implement_file.h"
 #include "vehicle/tractor.h"
 #include "vehicle/trailer.h"
 
@@ -155,6 +156,10 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
                 s.initial.speed_mps, s.time_step_s);
   key += terrain + s.terrain.heightfield_file;
   if (c.has_trailer) key += "\ntrailer " + override_key(s.trailer, s.trailer_overrides);
+  // The implements by their place in the scenario (each loaded once per compile) and starting lift.
+  char lifts[64];
+  std::snprintf(lifts, sizeof lifts, "\n%.17g %.17g", s.inputs.lift_m.at(0.0), s.inputs.front_lift_m.at(0.0));
+  key += "\n" + s.implements.rear + "\n" + s.implements.front + lifts;
   for (const ZoneSpec& z : s.terrain.zones) {
     key += "\n" + z.soil;
     for (const Eigen::Vector2d& p : z.polygon) {
@@ -172,7 +177,7 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
     wp.step_s = s.time_step_s;
     sim::World world(wp);
     const vehicle::Placement at{s.initial.x_m, s.initial.y_m, s.initial.heading_rad, s.initial.speed_mps};
-    const vehicle::Tractor tractor(world, ground, spec, c.front_tyre, c.rear_tyre, at);
+    const vehicle::Tractor tractor(world, ground, spec, c.front_tyre, c.rear_tyre, at, nullptr, c.equipment());
     probe_extremes(c, tractor);
     if (c.has_trailer) {
       vehicle::TrailerSpec trailer = c.trailer;
@@ -230,6 +235,17 @@ void check_trailer_file(const std::string& path) {
   c.soils.push_back(load_soil(c.scenario.terrain.soil));
   CompileCache cache;
   dry_build(c, cache);
+}
+
+vehicle::Equipment CompiledScenario::equipment() const {
+  vehicle::Equipment e;
+  if (rear_implement) e.rear_implement = &*rear_implement;
+  if (front_implement) e.front_implement = &*front_implement;
+  e.rear_initial_lift_m = scenario.inputs.lift_m.at(0.0);
+  e.front_initial_lift_m = scenario.inputs.front_lift_m.at(0.0);
+  // The trailer's nose on the hitch, under the world's gravity (sim::WorldParams, as the run's).
+  if (has_trailer) e.hitch_static_load_N = vehicle::static_hitch_load_N(trailer, sim::WorldParams{}.gravity_mps2.norm());
+  return e;
 }
 
 sim::Terrain CompiledScenario::terrain() const {
@@ -299,6 +315,11 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
     throw InputError(o.where.empty() ? std::string("offroad") : o.where, o.where.empty() ? "--set trailer." + o.path : o.path,
                      o.value, "needs a trailer: the scenario names none");
   }
+  std::vector<std::string> rear_implement_files, front_implement_files;
+  if (!s.implements.rear.empty())
+    c.rear_implement = load_implement(s.implements.rear, &s.implements.rear_origin, &rear_implement_files);
+  if (!s.implements.front.empty())
+    c.front_implement = load_implement(s.implements.front, &s.implements.front_origin, &front_implement_files);
   dry_build(c, cache);
   // A terrain with memory needs every soft soil's unloading-reloading line (tyre/repetitive_loading.h).
   if (s.terrain.memory)
@@ -321,6 +342,8 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
     add_sources(c.sources, "trailer", trailer->trailer_files, cache);
     add_sources(c.sources, "trailer tyre", trailer->tyre_files, cache);
   }
+  if (c.rear_implement) add_sources(c.sources, "implement", rear_implement_files, cache);
+  if (c.front_implement) add_sources(c.sources, "front implement", front_implement_files, cache);
   for (const std::string& name : names) add_sources(c.sources, "soil", cache.soil_files.at(name), cache);
   if (s.terrain.shape == TerrainSpec::Shape::heightfield) add_sources(c.sources, "heightfield", {s.terrain.heightfield_file}, cache);
   return c;

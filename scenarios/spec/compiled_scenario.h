@@ -11,6 +11,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "sim/terrain.h"
 #include "tyre/soil.h"
 #include "tyre/tyre_spec.h"
+#include "vehicle/tractor.h"
 #include "vehicle/tractor_spec.h"
 #include "vehicle/trailer_spec.h"
 
@@ -47,6 +49,10 @@ struct CompiledScenario {
   bool has_trailer = false;          // the scenario names a trailer; then these are it and its tyre
   vehicle::TrailerSpec trailer;
   tyre::TyreSpec trailer_tyre;
+  std::optional<vehicle::ImplementSpec> rear_implement, front_implement;  // the scenario's implements
+
+  // What the tractor carries (implements at their starting lift), for its constructor.
+  vehicle::Equipment equipment() const;
 
   // The terrain the run drives on, made from the above (no file is read).
   sim::Terrain terrain() const;

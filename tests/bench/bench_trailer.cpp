@@ -48,8 +48,10 @@ void run(benchmark::State& state, const char* model, vehicle::TyreMapMode map, b
   for (auto _ : state) {
     state.PauseTiming();
     auto world = std::make_unique<sim::World>();
+    vehicle::Equipment equipment;
+    if (with_trailer) equipment.hitch_static_load_N = vehicle::static_hitch_load_N(trailer_spec, world->gravity().norm());
     auto tractor = std::make_unique<vehicle::Tractor>(*world, terrain, spec, base.front_tyre, base.rear_tyre,
-                                                      vehicle::Placement{0, 0, 0, 2.0}, &maps);
+                                                      vehicle::Placement{0, 0, 0, 2.0}, &maps, equipment);
     std::unique_ptr<vehicle::Trailer> trailer;
     if (with_trailer) trailer = std::make_unique<vehicle::Trailer>(*world, terrain, trailer_spec, trailer_file.tyre, *tractor, &maps);
     state.ResumeTiming();

@@ -69,7 +69,9 @@ TEST(TrailerSpecFields, ListIsWellFormedAndTheShippedFileIsTheDefaults) {
   const vehicle::TrailerSpec shipped = shipped_trailer().trailer, defaults;
   for (const tyre::Field<vehicle::TrailerSpec>& f : vehicle::kTrailerSpecFields.fields) {
     if (f.at.type == tyre::FieldType::text) {
-      if (f.at.text != nullptr) EXPECT_EQ(f.at.text(shipped), f.at.text(defaults)) << f.dotted();
+      if (f.at.text != nullptr) {
+        EXPECT_EQ(f.at.text(shipped), f.at.text(defaults)) << f.dotted();
+      }
     } else {
       EXPECT_EQ(f.at.number(shipped), f.at.number(defaults)) << f.dotted();
     }

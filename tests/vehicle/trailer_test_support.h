@@ -25,8 +25,11 @@ struct TrailerRig {
   TrailerRig(sim::Terrain t, const vehicle::TractorSpec& spec, const vehicle::TrailerSpec* trailer_spec,
              const vehicle::Placement& p = {}, sim::WorldParams wp = {})
       : world(wp), terrain(std::move(t)) {
+    // The tractor's static start carries the trailer's nose (the trailer's own moment balance).
+    vehicle::Equipment equipment;
+    if (trailer_spec != nullptr) equipment.hitch_static_load_N = vehicle::static_hitch_load_N(*trailer_spec, world.gravity().norm());
     tractor = std::make_unique<vehicle::Tractor>(world, terrain, spec, default_tractor().front_tyre,
-                                                 default_tractor().rear_tyre, p);
+                                                 default_tractor().rear_tyre, p, nullptr, equipment);
     if (trailer_spec != nullptr)
       trailer = std::make_unique<vehicle::Trailer>(world, terrain, *trailer_spec, shipped_trailer().tyre, *tractor);
   }

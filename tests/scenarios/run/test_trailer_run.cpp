@@ -37,8 +37,21 @@ TEST(TrailerRun, TheShippedTrailerTurnRunsTwiceToTheSameBytes) {
   std::istringstream in(series[0]);
   std::string header, line;
   std::getline(in, header);
-  EXPECT_EQ(header, scenarios::timeseries_header(true));
-  EXPECT_EQ(header.rfind(scenarios::timeseries_header(false) + ",hitch_pull_N,", 0), 0u);
+  // The tractor's columns as a run without the trailer writes them, then the trailer's.
+  const fs::path alone_file = dir / "alone.yaml";
+  std::string alone = read_text(kTrailerTurn);
+  alone.replace(alone.find("trailer: farm-trailer-5t\n"), std::string("trailer: farm-trailer-5t\n").size(), "");
+  alone.replace(alone.find("inputs:"), alone.find("course:") - alone.find("inputs:"), "");
+  write_text(alone_file, alone + "\n");
+  const auto r = run_offroad("run " + shell_word(alone_file.string()) + " --set duration=0.1s --out " + shell_word((dir / "alone").string()) +
+                                 " --quiet --no-plots",
+                             dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream alone_series(read_text(dir / "alone" / "timeseries.csv"));
+  std::string alone_header;
+  std::getline(alone_series, alone_header);
+  EXPECT_EQ(alone_header.find("hitch"), std::string::npos);
+  EXPECT_EQ(header, alone_header + scenarios::trailer_columns());
   const auto columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',') + 1);
   int rows = 0;
   double last_pull = 0.0, braked_pull = 0.0;
@@ -58,13 +71,6 @@ TEST(TrailerRun, TheShippedTrailerTurnRunsTwiceToTheSameBytes) {
   // The tractor pulls the trailer (rolling resistance on the loam) and pulls harder once it brakes.
   EXPECT_GT(last_pull, 0.0);
   EXPECT_GT(braked_pull, last_pull + 1000.0);
-}
-
-TEST(TrailerRun, ARunWithoutATrailerKeepsTheTractorsColumns) {
-  const std::string h = scenarios::timeseries_header(false);
-  EXPECT_EQ(h.find("hitch"), std::string::npos);
-  EXPECT_EQ(h.find("tl_"), std::string::npos);
-  EXPECT_EQ(h.substr(h.size() - std::string("rr_sinkage_m").size()), "rr_sinkage_m");
 }
 
 TEST(TrailerRun, TrailerKeysWithoutATrailerAndABadTrailerAreOneLine) {
