@@ -1,6 +1,6 @@
 kind: scenario
 name: trailer_turn
-description: "The default tractor with a loaded 5 t farm trailer on sandy loam: a 12 m left circle at 6 km/h, then the trailer brakes at t = 30 s"
+description: "The default tractor with a loaded 5 t farm trailer on sandy loam: a 12 m left circle at 6 km/h, then at t = 30 s neutral and the trailer's brakes alone stop the combination"
 tractor: default-2wd
 trailer: farm-trailer-5t
 terrain:
@@ -20,6 +20,9 @@ drivers:
     preview: 2 m
     gain: 2/s
 inputs:
+  gear:
+    interpolation: step
+    keys: [[0 s, 5], [30 s, 0]]               # neutral at 30 s: only the trailer brakes
   trailer_brake:
     interpolation: step
     keys: [[0 s, 0], [30 s, 0.6]]

@@ -3,6 +3,7 @@
 // tractor's columns exactly; and the trailer's keys refuse what they must, with one line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -52,25 +53,47 @@ TEST(TrailerRun, TheShippedTrailerTurnRunsTwiceToTheSameBytes) {
   std::getline(alone_series, alone_header);
   EXPECT_EQ(alone_header.find("hitch"), std::string::npos);
   EXPECT_EQ(header, alone_header + scenarios::trailer_columns());
-  const auto columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',') + 1);
+  std::vector<std::string> names;
+  {
+    std::stringstream cells(header);
+    std::string name;
+    while (std::getline(cells, name, ',')) names.push_back(name);
+  }
+  auto column = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(at, names.end()) << name;
+    return static_cast<std::size_t>(at - names.begin());
+  };
+  const std::size_t speed = column("forward_speed_mps"), pull = column("hitch_pull_N"), brake = column("tl_brake_torque_Nm");
   int rows = 0;
-  double last_pull = 0.0, braked_pull = 0.0;
+  double pull_before = 0.0, pull_braking = 0.0, speed_before = 0.0, speed_after = 0.0, brake_torque = 0.0;
   while (std::getline(in, line)) {
     std::vector<double> v;
     std::stringstream cells(line);
     std::string cell;
     while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
-    ASSERT_EQ(v.size(), columns);
+    ASSERT_EQ(v.size(), names.size());
     for (double x : v) ASSERT_TRUE(std::isfinite(x)) << line;
-    const std::size_t pull = columns - 20;  // hitch_pull_N: 6 trailer columns and 2 x 7 wheel columns from the end
-    if (v[0] > 29.0 && v[0] < 30.0) last_pull = v[pull];  // the trailer brakes at 30 s
-    if (v[0] > 31.0 && v[0] < 32.0) braked_pull = v[pull];
+    // At 30 s the tractor goes to neutral and the trailer brakes at 0.6.
+    if (v[0] > 29.0 && v[0] < 30.0) {
+      pull_before = v[pull];
+      speed_before = v[speed];
+    }
+    if (v[0] > 30.05 && v[0] < 30.3) {
+      pull_braking = std::max(pull_braking, v[pull]);
+      brake_torque = v[brake];
+    }
+    if (v[0] > 32.0) speed_after = std::max(speed_after, std::abs(v[speed]));  // the largest once stopped
     ++rows;
   }
   EXPECT_EQ(rows, 3600);
-  // The tractor pulls the trailer (rolling resistance on the loam) and pulls harder once it brakes.
-  EXPECT_GT(last_pull, 0.0);
-  EXPECT_GT(braked_pull, last_pull + 1000.0);
+  // The tractor pulls the rolling trailer (rolling resistance on the loam), then, coasting, drags the
+  // braked one harder until the combination stops and is held there.
+  EXPECT_GT(pull_before, 1000.0);
+  EXPECT_GT(speed_before, 1.5);
+  EXPECT_GT(pull_braking, pull_before + 1000.0);
+  EXPECT_LT(brake_torque, -1000.0);  // against the wheel's forward spin
+  EXPECT_LT(speed_after, 0.05);
 }
 
 TEST(TrailerRun, TrailerKeysWithoutATrailerAndABadTrailerAreOneLine) {
