@@ -1,12 +1,13 @@
 #include "vehicle/implement.h"
 
+#include "vehicle/ode_eigen.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace offroad::vehicle {
 
 namespace {
-Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 }  // namespace
 
 double implement_draft_N(const ImplementSpec& spec, double lift_m, double speed_mps) {
@@ -16,6 +17,15 @@ double implement_draft_N(const ImplementSpec& spec, double lift_m, double speed_
   // scaled the same way, so that lifting the tool always lightens it.
   const double depth = std::max(working - lift_m, 0.0);
   return draft_N(spec.draft, speed_mps) * depth / working;
+}
+
+Eigen::Vector3d implement_box_size(const ImplementSpec& spec) {
+  // A box of sides a, b, c: I_x = m (b^2 + c^2)/12, and so on; so a^2 = 6 (I_y + I_z - I_x)/m.
+  const double ix = spec.roll_inertia_kg_m2, iy = spec.pitch_inertia_kg_m2, iz = spec.yaw_inertia_kg_m2;
+  auto side = [&](double sum_of_others, double own) {
+    return std::max(std::sqrt(std::max(6.0 * (sum_of_others - own) / spec.mass_kg, 0.0)), 0.05);
+  };
+  return {side(iy + iz, ix), side(ix + iz, iy), side(ix + iy, iz)};
 }
 
 ImplementPlacement implement_placement(const ImplementSpec& spec, const LinkageSpec& linkage, Mount mount) {
@@ -112,11 +122,7 @@ void MountedImplement::apply(double lift_command_m, const DraftControl& control,
 Eigen::Vector3d MountedImplement::position() const { return vec(dBodyGetPosition(body_)); }
 Eigen::Vector3d MountedImplement::velocity() const { return vec(dBodyGetLinearVel(body_)); }
 Eigen::Matrix3d MountedImplement::rotation() const {
-  const dReal* m = dBodyGetRotation(body_);
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i * 4 + j];
-  return r;
+  return rotation_of(body_);
 }
 
 }  // namespace offroad::vehicle

@@ -9,13 +9,13 @@
 
 #include "tyre/model_registry.h"
 #include "tyre/tyre_spec_fields.h"
+#include "vehicle/ode_eigen.h"
 #include "vehicle/tractor_spec_fields.h"
 
 namespace offroad::vehicle {
 
 namespace {
 
-Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 
 // Parallel-axis term: inertia of a point mass m at offset d about the origin.
 Eigen::Matrix3d point_inertia(double m, const Eigen::Vector3d& d) {
@@ -102,10 +102,10 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   const double rear_axle_load = weight - front_axle_load;
   if (!(front_axle_load > 0.0))
     throw std::invalid_argument("Tractor: what it carries lifts its front axle off level ground (front axle load " +
-                                std::to_string(front_axle_load) + " N): add front ballast");
+                                std::to_string(std::lround(front_axle_load)) + " N): add front ballast");
   if (!(rear_axle_load > 0.0))
     throw std::invalid_argument("Tractor: what it carries lifts its rear axle off level ground (rear axle load " +
-                                std::to_string(rear_axle_load) + " N)");
+                                std::to_string(std::lround(rear_axle_load)) + " N)");
   static_load_ = {{0.5 * front_axle_load, 0.5 * front_axle_load, 0.5 * rear_axle_load, 0.5 * rear_axle_load}};
 
   // Tyre models per axle and soil; slow ones tabulated.
@@ -241,6 +241,13 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   wheel_local_[Wheel::rear_left] = Eigen::Vector3d(0.0, tr, ride_height[Wheel::rear_left]) - chassis_cg_vehicle_;
   wheel_local_[Wheel::rear_right] = Eigen::Vector3d(0.0, -tr, ride_height[Wheel::rear_right]) - chassis_cg_vehicle_;
   hitch_local_ = Eigen::Vector3d(spec.hitch_x_m, 0.0, spec.hitch_height_m) - chassis_cg_vehicle_;
+  {
+    int k = 0;
+    for (const HullPoint* part : {&spec.hull.bonnet, &spec.hull.mudguards, &spec.hull.rops})
+      for (double side : {1.0, -1.0})
+        hull_local_[static_cast<std::size_t>(k++)] =
+            Eigen::Vector3d(part->x_m, 0.5 * side * part->width_m, part->height_m) - chassis_cg_vehicle_;
+  }
   for (Wheel w : all_wheels) coupling_[w].inertia_kg_m2 = inertia_[w];
 
   start_in_static_equilibrium(origin, r, placement.forward_speed_mps == 0.0);
@@ -526,8 +533,25 @@ bool Tractor::finish_step() {
       return false;
     }
   const double tilt = tilt_from_normal_rad();
-  if (tilt > kRolloverTiltRad) {
+  if (tilt > kRolloverTiltRad && !rolled_over_) {
     events_.record({sim::EventKind::rollover, -1, t, tilt, "chassis tilt"});
+    rolled_over_ = true;
+  }
+  // The hull against the ground: the first point at or below it ends the run (the deepest, when
+  // two reach it in the same step). Tested against the ground plane under the point.
+  int deepest = -1;
+  double depth = 0.0;
+  for (int k = 0; k < kHullPoints; ++k) {
+    const Eigen::Vector3d q = hull_point_world(k);
+    const sim::GroundPoint g = terrain_.query(q.x(), q.y());
+    const double below = -(q - Eigen::Vector3d(q.x(), q.y(), g.height_m)).dot(g.normal_world);
+    if (below >= 0.0 && (deepest < 0 || below > depth)) {
+      deepest = k;
+      depth = below;
+    }
+  }
+  if (deepest >= 0) {
+    events_.record({sim::EventKind::frame_ground_contact, -1, t, depth, kHullPartNames[deepest]});
     stopped_ = true;
     return false;
   }
@@ -540,6 +564,13 @@ Eigen::Vector3d Tractor::hitch_world() const {
   return vec(p);
 }
 
+Eigen::Vector3d Tractor::hull_point_world(int k) const {
+  const Eigen::Vector3d& l = hull_local_[static_cast<std::size_t>(k)];
+  dVector3 p;
+  dBodyGetRelPointPos(chassis_, l.x(), l.y(), l.z(), p);
+  return vec(p);
+}
+
 Eigen::Vector3d Tractor::position() const { return vec(dBodyGetPosition(chassis_)); }
 Eigen::Vector3d Tractor::velocity() const { return vec(dBodyGetLinearVel(chassis_)); }
 Eigen::Vector3d Tractor::angular_velocity() const { return vec(dBodyGetAngularVel(chassis_)); }
@@ -549,11 +580,7 @@ Eigen::Vector3d Tractor::cg_position() const {
 }
 
 Eigen::Matrix3d Tractor::rotation() const {
-  const dReal* m = dBodyGetRotation(chassis_);
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i * 4 + j];
-  return r;
+  return rotation_of(chassis_);
 }
 
 double Tractor::forward_speed_mps() const { return rotation().col(0).dot(velocity()); }

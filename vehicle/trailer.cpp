@@ -7,14 +7,13 @@
 #include <string_view>
 
 #include "tyre/model_registry.h"
+#include "vehicle/ode_eigen.h"
 #include "tyre/tyre_spec_fields.h"
 #include "vehicle/trailer_spec_fields.h"
 
 namespace offroad::vehicle {
 
 namespace {
-
-Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 
 Eigen::Matrix3d point_inertia(double m, const Eigen::Vector3d& d) {
   return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
@@ -297,8 +296,8 @@ double Trailer::heading_rad() const {
 }
 
 double Trailer::articulation_angle_rad() const {
-  const dReal* m = dBodyGetRotation(tractor_chassis_);
-  const double tractor_heading = std::atan2(m[4], m[0]);  // the chassis x axis: column 0 of the rotation
+  const Eigen::Vector3d x = rotation_of(tractor_chassis_).col(0);
+  const double tractor_heading = std::atan2(x.y(), x.x());
   double a = tractor_heading - heading_rad();
   while (a > std::numbers::pi) a -= 2.0 * std::numbers::pi;
   while (a <= -std::numbers::pi) a += 2.0 * std::numbers::pi;
@@ -308,13 +307,7 @@ double Trailer::articulation_angle_rad() const {
 Eigen::Vector3d Trailer::position() const { return vec(dBodyGetPosition(body_)); }
 Eigen::Vector3d Trailer::velocity() const { return vec(dBodyGetLinearVel(body_)); }
 
-Eigen::Matrix3d Trailer::rotation() const {
-  const dReal* m = dBodyGetRotation(body_);
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i * 4 + j];
-  return r;
-}
+Eigen::Matrix3d Trailer::rotation() const { return rotation_of(body_); }
 
 Eigen::Vector3d Trailer::axle_centre_world() const {
   const Eigen::Vector3d a = 0.5 * (wheel_local_[0] + wheel_local_[1]);

@@ -7,6 +7,7 @@
 
 #include "scenarios/io/output_file.h"
 #include "scenarios/io/yaml_writer.h"
+#include "scenarios/run/metrics.h"
 
 namespace offroad::scenarios {
 
@@ -53,6 +54,7 @@ std::string timeseries_header(const vehicle::Tractor& tractor, const vehicle::Tr
   // A mounted implement's lift and draft, only when there is one (other runs keep their columns).
   if (tractor.implement(vehicle::Mount::rear) != nullptr) h += ",lift_m,implement_draft_N,implement_vertical_N";
   if (tractor.implement(vehicle::Mount::front) != nullptr) h += ",front_lift_m";
+  h += ",load_transfer_ratio";  // appended: the columns before it keep their places
   if (trailer != nullptr) h += trailer_columns();
   return h;
 }
@@ -84,6 +86,7 @@ void TimeSeriesWriter::on_row(const StepState& st) {
   if (const vehicle::MountedImplement* rear = t.implement(vehicle::Mount::rear))
     for (double q : {rear->lift_m(), rear->draft_N(), rear->vertical_force_N()}) put(row_, q);
   if (const vehicle::MountedImplement* front = t.implement(vehicle::Mount::front)) put(row_, front->lift_m());
+  put(row_, load_transfer_ratio(st.wheel_load_N));
   if (trailer_ != nullptr) {
     for (double q : {st.hitch_pull_N, st.hitch_lateral_N, st.hitch_vertical_N, st.articulation_rad, st.trailer_axle_xy.x(),
                      st.trailer_axle_xy.y()})
