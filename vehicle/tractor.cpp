@@ -558,6 +558,12 @@ bool Tractor::finish_step() {
   return true;
 }
 
+Eigen::Vector3d Tractor::hitch_world() const {
+  dVector3 p;
+  dBodyGetRelPointPos(chassis_, hitch_local_.x(), hitch_local_.y(), hitch_local_.z(), p);
+  return vec(p);
+}
+
 Eigen::Vector3d Tractor::hull_point_world(int k) const {
   const Eigen::Vector3d& l = hull_local_[static_cast<std::size_t>(k)];
   dVector3 p;

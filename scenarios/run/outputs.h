@@ -12,8 +12,11 @@
 
 namespace offroad::scenarios {
 
-// Columns of the time series, in order (docs/scenarios.md, "Outputs").
-std::string timeseries_header(const vehicle::Tractor& tractor);
+// Columns of the time series, in order (docs/scenarios.md, "Outputs"): the tractor's, a mounted
+// implement's when it carries one, and a trailer's when there is one (other runs keep their columns).
+std::string timeseries_header(const vehicle::Tractor& tractor, const vehicle::Trailer* trailer = nullptr);
+// The trailer's columns, as they end the header of a run with a trailer (each after a comma).
+std::string trailer_columns();
 
 class TimeSeriesWriter : public RunObserver {
  public:
@@ -24,6 +27,7 @@ class TimeSeriesWriter : public RunObserver {
 
  private:
   const vehicle::Tractor& tractor_;
+  const vehicle::Trailer* trailer_;
   render::TemporaryFile file_;
   std::string row_;  // one line, its capacity reused
   long rows_ = 0;

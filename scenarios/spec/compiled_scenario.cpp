@@ -13,6 +13,7 @@
 #include "tyre/tyre_map.h"
 #include "scenarios/spec/implement_file.h"
 #include "vehicle/tractor.h"
+#include "vehicle/trailer.h"
 
 namespace offroad::scenarios {
 
@@ -154,6 +155,7 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
                 s.terrain.slope_rad, s.terrain.uphill_azimuth_rad, s.initial.x_m, s.initial.y_m, s.initial.heading_rad,
                 s.initial.speed_mps, s.time_step_s);
   key += terrain + s.terrain.heightfield_file;
+  if (c.has_trailer) key += "\ntrailer " + override_key(s.trailer, s.trailer_overrides);
   // The implements by their place in the scenario (each loaded once per compile) and starting lift.
   char lifts[64];
   std::snprintf(lifts, sizeof lifts, "\n%.17g %.17g", s.inputs.lift_m.at(0.0), s.inputs.front_lift_m.at(0.0));
@@ -177,6 +179,19 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
     const vehicle::Placement at{s.initial.x_m, s.initial.y_m, s.initial.heading_rad, s.initial.speed_mps};
     const vehicle::Tractor tractor(world, ground, spec, c.front_tyre, c.rear_tyre, at, nullptr, c.equipment());
     probe_extremes(c, tractor);
+    if (c.has_trailer) {
+      vehicle::TrailerSpec trailer = c.trailer;
+      trailer.axle.tyre_map = vehicle::TyreMapMode::off;
+      try {
+        const vehicle::Trailer built(world, ground, trailer, c.trailer_tyre, tractor);
+      } catch (const std::exception& e) {
+        std::string why = e.what();
+        if (why.rfind("Trailer: ", 0) == 0) why = why.substr(9);
+        why = "the trailer cannot be built: " + why + " (tyre '" + c.trailer_tyre.name + "' on soil '" + c.soils.front().name + "')";
+        if (s.trailer_origin.key.empty()) throw InputError(s.trailer_origin.where, why);
+        throw InputError(s.trailer_origin.where, s.trailer_origin.key, s.trailer, why);
+      }
+    }
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -214,12 +229,31 @@ void check_tractor_file(const std::string& path) {
   dry_build(c, cache);
 }
 
+void check_trailer_file(const std::string& path) {
+  CompiledScenario c;
+  const TractorWithTyres t = load_tractor_with_tyres(c.scenario.tractor);
+  const TrailerWithTyre trailer = load_trailer_with_tyre(path);
+  c.tractor = t.tractor;
+  c.front_tyre = t.front_tyre;
+  c.rear_tyre = t.rear_tyre;
+  c.has_trailer = true;
+  c.trailer = trailer.trailer;
+  c.trailer_tyre = trailer.tyre;
+  c.scenario.trailer = path;
+  c.scenario.trailer_origin = {path, ""};  // the file itself: no key to name
+  c.soils.push_back(load_soil(c.scenario.terrain.soil));
+  CompileCache cache;
+  dry_build(c, cache);
+}
+
 vehicle::Equipment CompiledScenario::equipment() const {
   vehicle::Equipment e;
   if (rear_implement) e.rear_implement = &*rear_implement;
   if (front_implement) e.front_implement = &*front_implement;
   e.rear_initial_lift_m = scenario.inputs.lift_m.at(0.0);
   e.front_initial_lift_m = scenario.inputs.front_lift_m.at(0.0);
+  // The trailer's nose on the hitch, under the world's gravity (sim::WorldParams, as the run's).
+  if (has_trailer) e.hitch_static_load_N = vehicle::static_hitch_load_N(trailer, sim::WorldParams{}.gravity_mps2.norm());
   return e;
 }
 
@@ -271,6 +305,26 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
   c.tractor = t->second.tractor;
   c.front_tyre = t->second.front_tyre;
   c.rear_tyre = t->second.rear_tyre;
+  const TrailerWithTyre* trailer = nullptr;
+  if (!s.trailer.empty()) {
+    const std::string trailer_key = override_key(s.trailer, s.trailer_overrides);
+    auto tr = cache.trailers.find(trailer_key);
+    if (tr == cache.trailers.end()) {
+      try {
+        tr = cache.trailers.emplace(trailer_key, load_trailer_with_tyre(s.trailer, s.trailer_overrides, &s.trailer_origin)).first;
+      } catch (const InputError& e) {
+        throw at_override_origin(e, s.trailer_overrides, "trailer", "trailer_set");
+      }
+    }
+    trailer = &tr->second;
+    c.has_trailer = true;
+    c.trailer = trailer->trailer;
+    c.trailer_tyre = trailer->tyre;
+  } else if (!s.trailer_overrides.empty()) {
+    const Override& o = s.trailer_overrides.front();
+    throw InputError(o.where.empty() ? std::string("offroad") : o.where, o.where.empty() ? "--set trailer." + o.path : o.path,
+                     o.value, "needs a trailer: the scenario names none");
+  }
   std::vector<std::string> rear_implement_files, front_implement_files;
   if (!s.implements.rear.empty())
     c.rear_implement = load_implement_named_in(s.implements.rear, path, s.implements.rear_origin, &rear_implement_files);
@@ -303,6 +357,10 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
   add_sources(c.sources, "tractor", t->second.tractor_files, cache);
   add_sources(c.sources, "front tyre", t->second.front_tyre_files, cache);
   add_sources(c.sources, "rear tyre", t->second.rear_tyre_files, cache);
+  if (trailer != nullptr) {
+    add_sources(c.sources, "trailer", trailer->trailer_files, cache);
+    add_sources(c.sources, "trailer tyre", trailer->tyre_files, cache);
+  }
   if (c.rear_implement) add_sources(c.sources, "implement", rear_implement_files, cache);
   if (c.front_implement) add_sources(c.sources, "front implement", front_implement_files, cache);
   for (const std::string& name : names) add_sources(c.sources, "soil", cache.soil_files.at(name), cache);

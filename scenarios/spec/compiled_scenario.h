@@ -19,11 +19,13 @@
 #include "scenarios/io/yaml_reader.h"
 #include "scenarios/spec/scenario.h"
 #include "scenarios/spec/tractor_file.h"
+#include "scenarios/spec/trailer_file.h"
 #include "sim/terrain.h"
 #include "tyre/soil.h"
 #include "tyre/tyre_spec.h"
 #include "vehicle/tractor.h"
 #include "vehicle/tractor_spec.h"
+#include "vehicle/trailer_spec.h"
 
 namespace offroad::scenarios {
 
@@ -44,6 +46,9 @@ struct CompiledScenario {
   std::shared_ptr<const sim::Heightfield> heightfield;  // terrain shape heightfield: the decoded file
   vehicle::TractorSpec tractor;
   tyre::TyreSpec front_tyre, rear_tyre;
+  bool has_trailer = false;          // the scenario names a trailer; then these are it and its tyre
+  vehicle::TrailerSpec trailer;
+  tyre::TyreSpec trailer_tyre;
   std::optional<vehicle::ImplementSpec> rear_implement, front_implement;  // the scenario's implements
 
   // What the tractor carries (implements at their starting lift), for its constructor.
@@ -58,6 +63,7 @@ struct CompiledScenario {
 struct CompileCache {
   std::map<std::string, tyre::Soil> soils;                           // by name as written
   std::map<std::string, TractorWithTyres> tractors;                  // by name and overrides
+  std::map<std::string, TrailerWithTyre> trailers;                   // by name and overrides
   std::map<std::string, std::shared_ptr<const sim::Heightfield>> heightfields;  // by file and scaling
   std::map<std::string, bool> dry_builds;                            // by everything the build reads
   std::map<std::string, std::vector<std::string>> soil_files;        // by name as written: the file, its bases
@@ -70,6 +76,10 @@ inline constexpr std::size_t kMaxZoneVertices = 1000;
 // A tractor file checked alone (`offroad check tractor.yaml`): its tyres loaded and the tractor
 // dry-built at rest on flat ground of the default soil. Throws InputError.
 void check_tractor_file(const std::string& path);
+
+// A trailer file checked alone: its tyre loaded and the trailer dry-built at rest behind the default
+// tractor on flat ground of the default soil. Throws InputError.
+void check_trailer_file(const std::string& path);
 
 // Throws InputError.
 CompiledScenario compile_scenario(const std::string& path, const std::vector<Override>& overrides = {},
