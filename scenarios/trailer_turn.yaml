@@ -31,3 +31,5 @@ course:
   start: [0 m, 0 m]
   radius: 12 m
   laps: 2
+video:
+  camera: top      # the chase camera stands behind the trailer, which hides the tractor
