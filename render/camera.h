@@ -14,6 +14,10 @@ struct Camera {
   Eigen::Vector3d eye_world{-8.0, -3.0, 4.0};
   Eigen::Vector3d target_world{0.0, 0.0, 0.5};
   double vertical_fov_deg = 45.0;
+  // What is up on the screen and the sky's zenith: the opposite of gravity. World z but on a tilt
+  // table, whose ground stays fixed while gravity turns (docs/models.md 13.3), so that the picture
+  // shows the platform tilted under a level sky.
+  Eigen::Vector3d up_world = Eigen::Vector3d::UnitZ();
 };
 
 enum class CameraMode { chase, side, top, fixed };

@@ -674,6 +674,11 @@ void Renderer::draw_sky(const Camera& camera) const {
   glDepthMask(GL_FALSE);
   glPushMatrix();
   glTranslated(camera.eye_world.x(), camera.eye_world.y(), camera.eye_world.z());
+  if (camera.up_world != Eigen::Vector3d::UnitZ()) {
+    // The dome's zenith turned onto the camera's up.
+    const Eigen::AngleAxisd turn(Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), camera.up_world));
+    glRotated(turn.angle() * 180.0 / kPi, turn.axis().x(), turn.axis().y(), turn.axis().z());
+  }
   glScaled(1000.0, 1000.0, 1000.0);
   // Every enabled array must cover the draw (a stale normal pointer is read past its end).
   glDisableClientState(GL_NORMAL_ARRAY);
@@ -876,9 +881,9 @@ void Renderer::render_unfiltered(const SceneView& scene, const Camera& camera, F
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(projection.data());
 
-  // View: look from the eye at the target with world z up.
+  // View: look from the eye at the target with the camera's up (world z but on a tilt table) up.
   const Eigen::Vector3d f = (camera.target_world - camera.eye_world).normalized();
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d up = camera.up_world;
   if (std::abs(f.dot(up)) > 0.999) up = Eigen::Vector3d::UnitY();  // looking straight down
   const Eigen::Vector3d side = f.cross(up).normalized();
   const Eigen::Vector3d u = side.cross(f);

@@ -189,14 +189,16 @@ void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
     view_.hud_lines.push_back(line);
   }
   if (sim_.scenario().terrain.shape == TerrainSpec::Shape::tilt_table) {
-    // The camera stays with the platform (the world), so the platform's angle is told, not shown.
+    // The picture is turned with gravity (render::Camera::up_world): the platform tilts under a
+    // level sky; its angle is told too.
     char tilt[64];
     std::snprintf(tilt, sizeof tilt, "tilt table %5.2f deg", st.platform_angle_rad / kDeg);
     view_.hud_lines.push_back(tilt);
   }
   if (cones_.hits() > 0) view_.hud_lines.push_back("cones hit: " + std::to_string(cones_.hits()));
   if (!summary.events.empty()) view_.hud_lines.push_back("last event: " + summary.events.back().kind);
-  const render::Camera cam = rig_->update(tv, frame_dt_);
+  render::Camera cam = rig_->update(tv, frame_dt_);
+  if (sim_.scenario().terrain.shape == TerrainSpec::Shape::tilt_table) cam.up_world = -sim_.gravity().normalized();
   // With a video only, the sink applies the edge filter on its own thread; PNG frames need the
   // finished picture here.
   if (sink_ && out_.frames_dir.empty()) renderer_->render_unfiltered(view_, cam, frame_);
