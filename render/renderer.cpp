@@ -513,13 +513,7 @@ void Renderer::place_tractor(const TractorView& t) {
     return m;
   });
   placed_.push_back({beam, beam, beam_pose});
-  for (const WheelView& w : t.wheels) {
-    const PartMesh* wheel =
-        &parts_->get(parts_->wheels, w.radius_m, w.width_m, [&] { return make_wheel(w.radius_m, w.width_m); });
-    const PartMesh* caster = &parts_->get(parts_->wheel_casters, w.radius_m, w.width_m,
-                                          [&] { return make_wheel_caster(w.radius_m, w.width_m); });
-    placed_.push_back({wheel, caster, wheel_pose(w)});
-  }
+  for (const WheelView& w : t.wheels) place_wheel(w);
   for (int k = 0; k < t.implement_count; ++k) {
     const ImplementView& iv = t.implements[static_cast<std::size_t>(k)];
     const Eigen::Vector3d half = 0.5 * iv.size;
@@ -540,6 +534,14 @@ void Renderer::place_tractor(const TractorView& t) {
   }
 }
 
+void Renderer::place_wheel(const WheelView& w) {
+  const PartMesh* wheel =
+      &parts_->get(parts_->wheels, w.radius_m, w.width_m, [&] { return make_wheel(w.radius_m, w.width_m); });
+  const PartMesh* caster = &parts_->get(parts_->wheel_casters, w.radius_m, w.width_m,
+                                        [&] { return make_wheel_caster(w.radius_m, w.width_m); });
+  placed_.push_back({wheel, caster, wheel_pose(w)});
+}
+
 void Renderer::place_trailer(const TrailerView& t) {
   if (!t.present) return;
   const double length = t.box_front_m - t.box_rear_m;
@@ -551,13 +553,7 @@ void Renderer::place_trailer(const TrailerView& t) {
     return m;
   });
   placed_.push_back({box, box, t.body_world * Eigen::Translation3d(t.box_rear_m, 0.0, t.box_bottom_m)});
-  for (const WheelView& w : t.wheels) {
-    const PartMesh* wheel =
-        &parts_->get(parts_->wheels, w.radius_m, w.width_m, [&] { return make_wheel(w.radius_m, w.width_m); });
-    const PartMesh* caster = &parts_->get(parts_->wheel_casters, w.radius_m, w.width_m,
-                                          [&] { return make_wheel_caster(w.radius_m, w.width_m); });
-    placed_.push_back({wheel, caster, wheel_pose(w)});
-  }
+  for (const WheelView& w : t.wheels) place_wheel(w);
 }
 
 void Renderer::draw_trailer_drawbar(const TrailerView& t) const {

@@ -94,6 +94,7 @@ class Renderer {
   void draw_ground(const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection, const Camera& camera);
   void place_tractor(const TractorView& t);  // fills placed_
   void place_trailer(const TrailerView& t);  // adds to placed_
+  void place_wheel(const WheelView& w);      // adds to placed_: the tyre and its caster mesh
   void draw_trailer_drawbar(const TrailerView& t) const;
   void draw_tractor(bool casters) const;  // the casters' meshes for the shadow pass
   void draw_drawbar(const TractorView& t) const;

@@ -99,6 +99,28 @@ std::array<std::string, 3> VideoObserver::hud_text(const StepState& st) const {
   return {l0, l1, l2};
 }
 
+namespace {
+
+// A wheel as the renderer draws it: where it is, which way it points (`axes`: its heading and its
+// axle, columns 0 and 1), its tyre's size, its spin and the ground's force on it.
+void fill_wheel_view(render::WheelView& wv, const vehicle::WheelGround& w, const Eigen::Matrix3d& axes,
+                     const tyre::TyreSpec& tyre, double spin_angle_rad) {
+  wv.centre_world = w.geometry().centre_world;
+  wv.forward_world = axes.col(0);
+  wv.axle_left_world = axes.col(1);
+  wv.radius_m = tyre.unloaded_radius_m;
+  wv.width_m = tyre.section_width_m;
+  wv.spin_angle_rad = spin_angle_rad;
+  wv.in_contact = w.in_contact();
+  wv.contact_world = w.geometry().point_world;
+  wv.force_world = sim::tyre_to_world(w.geometry().frame, w.forces().force_tyre_frame);
+  wv.sinkage_m = w.forces().sinkage_m;
+  wv.slip = w.forces().slip;
+  wv.slip_angle_rad = w.forces().slip_angle_rad;
+}
+
+}  // namespace
+
 void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
   const vehicle::Tractor& tractor = sim_.tractor();
   const CompiledScenario& c = sim_.compiled();
@@ -116,18 +138,8 @@ void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
     render::WheelView& wv = tv.wheels[i];
     const double angle = vehicle::wheel_angle_rad(steer, i);
     const Eigen::Matrix3d turned = rot * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    wv.centre_world = w.geometry().centre_world;
-    wv.forward_world = turned.col(0);
-    wv.axle_left_world = turned.col(1);
-    wv.radius_m = is_front(i) ? c.front_tyre.unloaded_radius_m : c.rear_tyre.unloaded_radius_m;
-    wv.width_m = is_front(i) ? c.front_tyre.section_width_m : c.rear_tyre.section_width_m;
-    wv.spin_angle_rad = spin_angle_[i];
-    wv.in_contact = w.in_contact();
-    wv.contact_world = w.geometry().point_world;
-    wv.force_world = sim::tyre_to_world(w.geometry().frame, w.forces().force_tyre_frame);
-    wv.sinkage_m = w.forces().sinkage_m;
-    wv.slip = w.forces().slip;
-    wv.slip_angle_rad = w.forces().slip_angle_rad;
+    const tyre::TyreSpec& tyre = is_front(i) ? c.front_tyre : c.rear_tyre;
+    fill_wheel_view(wv, w, turned, tyre, spin_angle_[i]);
   }
   tv.has_drawbar = tractor.drawbar().kind != vehicle::DrawbarKind::none;
   tv.hitch_world = tv.chassis_world * Eigen::Vector3d(c.tractor.hitch_x_m, 0.0,
@@ -160,18 +172,7 @@ void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
     for (vehicle::TrailerWheel i : vehicle::all_trailer_wheels) {
       const vehicle::WheelGround& w = trailer->wheel(i);
       render::WheelView& wv = trv.wheels[vehicle::index(i)];
-      wv.centre_world = w.geometry().centre_world;
-      wv.forward_world = r.col(0);
-      wv.axle_left_world = r.col(1);
-      wv.radius_m = c.trailer_tyre.unloaded_radius_m;
-      wv.width_m = c.trailer_tyre.section_width_m;
-      wv.spin_angle_rad = trailer_spin_angle_[vehicle::index(i)];
-      wv.in_contact = w.in_contact();
-      wv.contact_world = w.geometry().point_world;
-      wv.force_world = sim::tyre_to_world(w.geometry().frame, w.forces().force_tyre_frame);
-      wv.sinkage_m = w.forces().sinkage_m;
-      wv.slip = w.forces().slip;
-      wv.slip_angle_rad = w.forces().slip_angle_rad;
+      fill_wheel_view(wv, w, r, c.trailer_tyre, trailer_spin_angle_[vehicle::index(i)]);
     }
   }
   for (std::size_t k = 0; k < cones_.hit().size(); ++k) view_.cones[k].hit = cones_.hit()[k];

@@ -15,6 +15,7 @@
 #include "sim/world.h"
 #include "tests/support/shipped.h"
 #include "tyre/model_registry.h"
+#include "tests/bench/vehicle_manoeuvre.h"
 #include "vehicle/tractor.h"
 #include "vehicle/trailer.h"
 
@@ -22,15 +23,8 @@ namespace {
 
 using namespace offroad;
 
-constexpr double kRunSeconds = 20.0;
-
-vehicle::TractorControls controls_at(double t) {
-  vehicle::TractorControls c;
-  c.drive.gear = 5;
-  c.drive.throttle = 1.0;
-  c.steer_rad = t < 10.0 ? 0.0 : 0.25;  // straight, then a steady turn
-  return c;
-}
+using bench::controls_at;
+using bench::kRunSeconds;
 
 void run(benchmark::State& state, const char* model, vehicle::TyreMapMode map, bool with_trailer) {
   const scenarios::TractorWithTyres& base = offroad::test::shipped_tractor("default-2wd");

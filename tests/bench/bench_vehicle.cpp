@@ -13,21 +13,15 @@
 #include "sim/terrain.h"
 #include "sim/world.h"
 #include "tyre/model_registry.h"
+#include "tests/bench/vehicle_manoeuvre.h"
 #include "vehicle/tractor.h"
 
 namespace {
 
 using namespace offroad;
 
-constexpr double kRunSeconds = 20.0;
-
-vehicle::TractorControls controls_at(double t) {
-  vehicle::TractorControls c;
-  c.drive.gear = 5;
-  c.drive.throttle = 1.0;
-  c.steer_rad = t < 10.0 ? 0.0 : 0.25;  // straight, then a steady turn
-  return c;
-}
+using bench::controls_at;
+using bench::kRunSeconds;
 
 void run(benchmark::State& state, const char* model, vehicle::TyreMapMode map) {
   if (tyre::find_model(model) == nullptr) {
