@@ -4,21 +4,16 @@
 
 namespace offroad::vehicle {
 
-namespace {
-
-// The inertia about the origin of a point mass m at d, less its own inertia.
-Eigen::Matrix3d parallel_axis(double m, const Eigen::Vector3d& d) {
+Eigen::Matrix3d parallel_axis_inertia(double m, const Eigen::Vector3d& d) {
   return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
 }
-
-}  // namespace
 
 MassProperties combined(const MassProperties& a, const MassProperties& b) {
   MassProperties c;
   c.mass_kg = a.mass_kg + b.mass_kg;
   if (c.mass_kg <= 0.0) return c;
   c.cg = (a.mass_kg * a.cg + b.mass_kg * b.cg) / c.mass_kg;
-  c.inertia = a.inertia + parallel_axis(a.mass_kg, a.cg - c.cg) + b.inertia + parallel_axis(b.mass_kg, b.cg - c.cg);
+  c.inertia = a.inertia + parallel_axis_inertia(a.mass_kg, a.cg - c.cg) + b.inertia + parallel_axis_inertia(b.mass_kg, b.cg - c.cg);
   return c;
 }
 

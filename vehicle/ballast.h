@@ -20,6 +20,9 @@ struct MassProperties {
 // Two bodies as one.
 MassProperties combined(const MassProperties& a, const MassProperties& b);
 
+// The parallel-axis term: the inertia about a point of a mass m whose centre lies at d from it.
+Eigen::Matrix3d parallel_axis_inertia(double m, const Eigen::Vector3d& d);
+
 // The density of the cast iron of front weights: their block is a cube of this density, whose own
 // inertia (m s^2 / 6 about each axis) is added to its parallel-axis term.
 inline constexpr double kCastIronDensityKgPerM3 = 7200.0;

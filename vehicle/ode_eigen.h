@@ -3,6 +3,9 @@
 
 #include <ode/ode.h>
 
+#include <stdexcept>
+#include <string>
+
 #include <Eigen/Dense>
 
 namespace offroad::vehicle {
@@ -16,6 +19,18 @@ inline Eigen::Matrix3d rotation_of(dBodyID body) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r(i, j) = m[i * 4 + j];
   return r;
+}
+
+// A body's mass and its inertia about its centre (ODE keeps the centre at the body's origin).
+// Throws std::invalid_argument, naming `who`, for an inertia with a non-positive principal value.
+inline void set_body_mass(dBodyID body, double mass, const Eigen::Matrix3d& inertia, const std::string& who) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+  if (!(eig.eigenvalues().minCoeff() > 0.0))
+    throw std::invalid_argument(who + ": the inertias leave a body with a non-positive principal inertia");
+  dMass m;
+  dMassSetParameters(&m, mass, 0, 0, 0, inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1), inertia(0, 2),
+                     inertia(1, 2));
+  dBodySetMass(body, &m);
 }
 
 }  // namespace offroad::vehicle

@@ -16,12 +16,6 @@ namespace offroad::vehicle {
 
 namespace {
 
-
-// Parallel-axis term: inertia of a point mass m at offset d about the origin.
-Eigen::Matrix3d point_inertia(double m, const Eigen::Vector3d& d) {
-  return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-}
-
 void set_body_pose(dBodyID body, const Eigen::Vector3d& p, const Eigen::Matrix3d& r) {
   dMatrix3 m;
   for (int i = 0; i < 3; ++i) {
@@ -30,16 +24,6 @@ void set_body_pose(dBodyID body, const Eigen::Vector3d& p, const Eigen::Matrix3d
   }
   dBodySetPosition(body, p.x(), p.y(), p.z());
   dBodySetRotation(body, m);
-}
-
-void set_body_mass(dBodyID body, double mass, const Eigen::Matrix3d& inertia) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
-  if (!(eig.eigenvalues().minCoeff() > 0.0))
-    throw std::invalid_argument("Tractor: the inertias leave a body with a non-positive principal inertia");
-  dMass m;
-  dMassSetParameters(&m, mass, 0, 0, 0, inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1), inertia(0, 2),
-                     inertia(1, 2));
-  dBodySetMass(body, &m);
 }
 
 // The spec and its tyres within their files' rules (one copy of each rule: the field lists), checked
@@ -213,13 +197,13 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
   const Eigen::Matrix3d i_axle = Eigen::Vector3d(spec.front_axle.roll_inertia_kg_m2, spec.front_axle.pitch_inertia_kg_m2,
                                                  spec.front_axle.yaw_inertia_kg_m2).asDiagonal();
   // Chassis inertia about its own centre, so that the two bodies together have the spec's inertia.
-  const Eigen::Matrix3d i_chassis = i_total - (i_axle + point_inertia(m_axle, axle_cg_vehicle_ - cg)) -
-                                    point_inertia(mass_chassis_, chassis_cg_vehicle_ - cg);
+  const Eigen::Matrix3d i_chassis = i_total - (i_axle + parallel_axis_inertia(m_axle, axle_cg_vehicle_ - cg)) -
+                                    parallel_axis_inertia(mass_chassis_, chassis_cg_vehicle_ - cg);
 
   chassis_ = dBodyCreate(world.id());
   axle_ = dBodyCreate(world.id());
-  set_body_mass(chassis_, mass_chassis_, i_chassis);
-  set_body_mass(axle_, m_axle, i_axle);
+  set_body_mass(chassis_, mass_chassis_, i_chassis, "Tractor");
+  set_body_mass(axle_, m_axle, i_axle, "Tractor");
   set_body_pose(chassis_, to_world(chassis_cg_vehicle_), r);
   set_body_pose(axle_, to_world(axle_cg_vehicle_), r);
   const Eigen::Vector3d v0 = placement.forward_speed_mps * ex;

@@ -15,10 +15,6 @@ namespace offroad::vehicle {
 
 namespace {
 
-Eigen::Matrix3d point_inertia(double m, const Eigen::Vector3d& d) {
-  return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-}
-
 const TrailerSpec& checked(const TrailerSpec& spec, const tyre::TyreSpec& tyre) {
   tyre::check_fields(kTrailerSpecFields, spec, "Trailer");
   tyre::check_fields(tyre::kTyreSpecFields, tyre, "Trailer: tyre");
@@ -31,26 +27,23 @@ Wheel ground_wheel(TrailerWheel w) { return static_cast<Wheel>(event_number(w));
 
 }  // namespace
 
-TrailerMass loaded_mass(const TrailerSpec& s) {
-  TrailerMass out;
-  const double me = s.empty_mass_kg, mp = s.payload_mass_kg;
-  const Eigen::Vector3d ce(s.empty_cg_ahead_of_axle_m, 0.0, s.empty_cg_height_m);
-  const Eigen::Vector3d cp(s.payload_cg_ahead_of_axle_m, 0.0, s.payload_cg_height_m);
-  out.mass_kg = me + mp;
-  out.cg_m = (me * ce + mp * cp) / out.mass_kg;
-  const Eigen::Matrix3d i_empty =
-      Eigen::Vector3d(s.empty_roll_inertia_kg_m2, s.empty_pitch_inertia_kg_m2, s.empty_yaw_inertia_kg_m2).asDiagonal();
+MassProperties loaded_mass(const TrailerSpec& s) {
+  MassProperties empty, payload;
+  empty.mass_kg = s.empty_mass_kg;
+  empty.cg = Eigen::Vector3d(s.empty_cg_ahead_of_axle_m, 0.0, s.empty_cg_height_m);
+  empty.inertia = Eigen::Vector3d(s.empty_roll_inertia_kg_m2, s.empty_pitch_inertia_kg_m2, s.empty_yaw_inertia_kg_m2).asDiagonal();
+  payload.mass_kg = s.payload_mass_kg;
+  payload.cg = Eigen::Vector3d(s.payload_cg_ahead_of_axle_m, 0.0, s.payload_cg_height_m);
   // A uniform box a x b x c about its centre: m/12 (b^2 + c^2), m/12 (a^2 + c^2), m/12 (a^2 + b^2).
   const double a2 = s.payload_length_m * s.payload_length_m, b2 = s.payload_width_m * s.payload_width_m,
                c2 = s.payload_height_m * s.payload_height_m;
-  const Eigen::Matrix3d i_payload = (mp / 12.0) * Eigen::Vector3d(b2 + c2, a2 + c2, a2 + b2).asDiagonal().toDenseMatrix();
-  out.inertia_kg_m2 = i_empty + point_inertia(me, ce - out.cg_m) + i_payload + point_inertia(mp, cp - out.cg_m);
-  return out;
+  payload.inertia = (s.payload_mass_kg / 12.0) * Eigen::Vector3d(b2 + c2, a2 + c2, a2 + b2).asDiagonal().toDenseMatrix();
+  return combined(empty, payload);
 }
 
 double static_hitch_load_N(const TrailerSpec& spec, double g) {
-  const TrailerMass m = loaded_mass(spec);
-  return m.mass_kg * g * m.cg_m.x() / spec.drawbar_length_m;
+  const MassProperties m = loaded_mass(spec);
+  return m.mass_kg * g * m.cg.x() / spec.drawbar_length_m;
 }
 
 Trailer::Trailer(sim::World& world, const sim::Terrain& terrain, const TrailerSpec& spec, const tyre::TyreSpec& tyre,
@@ -124,17 +117,12 @@ Trailer::Trailer(sim::World& world, const sim::Terrain& terrain, const TrailerSp
   }
 
   const double half_track = 0.5 * spec.axle.track_m;
-  wheel_local_[index(TrailerWheel::left)] = Eigen::Vector3d(0.0, half_track, ride_height) - mass_.cg_m;
-  wheel_local_[index(TrailerWheel::right)] = Eigen::Vector3d(0.0, -half_track, ride_height) - mass_.cg_m;
-  eye_local_ = Eigen::Vector3d(l, 0.0, spec.hitch_eye_height_m) - mass_.cg_m;
+  wheel_local_[index(TrailerWheel::left)] = Eigen::Vector3d(0.0, half_track, ride_height) - mass_.cg;
+  wheel_local_[index(TrailerWheel::right)] = Eigen::Vector3d(0.0, -half_track, ride_height) - mass_.cg;
+  eye_local_ = Eigen::Vector3d(l, 0.0, spec.hitch_eye_height_m) - mass_.cg;
 
   body_ = dBodyCreate(world.id());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(mass_.inertia_kg_m2);
-  if (!(eig.eigenvalues().minCoeff() > 0.0)) throw std::invalid_argument("Trailer: the inertias leave a non-positive principal inertia");
-  const Eigen::Matrix3d& i = mass_.inertia_kg_m2;
-  dMass m;
-  dMassSetParameters(&m, mass_.mass_kg, 0, 0, 0, i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2), i(1, 2));
-  dBodySetMass(body_, &m);
+  set_body_mass(body_, mass_.mass_kg, mass_.inertia, "Trailer");
   start_pose(tractor);
 
   tractor_chassis_ = tractor.chassis_body();
@@ -156,7 +144,7 @@ void Trailer::start_pose(const Tractor& tractor) {
   Eigen::Vector3d heading(x.x(), x.y(), 0.0);
   heading.normalize();
   const double l = spec_.drawbar_length_m;
-  const double ride = wheel_local_[0].z() + mass_.cg_m.z();
+  const double ride = wheel_local_[0].z() + mass_.cg.z();
   const double d = spec_.hitch_eye_height_m - ride;  // eye above the axle centre, trailer level
   const double r = std::hypot(l, d), phi = std::atan2(d, l);
   Eigen::Vector2d under_axle(hitch.x() - l * heading.x(), hitch.y() - l * heading.y());
@@ -180,7 +168,7 @@ void Trailer::start_pose(const Tractor& tractor) {
   rot.col(2) = -std::sin(theta) * ex + std::cos(theta) * n;
   // The trailer frame's origin: the axle centre (0, 0, ride) sits at `ride` above the ground point.
   const Eigen::Vector3d origin = ground + ride * n - ride * rot.col(2);
-  const Eigen::Vector3d cg = origin + rot * mass_.cg_m;
+  const Eigen::Vector3d cg = origin + rot * mass_.cg;
   dMatrix3 m;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) m[i * 4 + j] = rot(i, j);

@@ -92,7 +92,7 @@ class Trailer {
   double heading_rad() const;
   dBodyID body() const { return body_; }
   const TrailerSpec& spec() const { return spec_; }
-  const TrailerMass& mass() const { return mass_; }
+  const MassProperties& mass() const { return mass_; }
   const tyre::TyreModel& direct_model(int soil) const { return *direct_models_[static_cast<std::size_t>(soil)]; }
 
  private:
@@ -101,7 +101,7 @@ class Trailer {
   sim::World& world_;
   const sim::Terrain& terrain_;
   TrailerSpec spec_;
-  TrailerMass mass_;
+  MassProperties mass_;
   dBodyID body_ = nullptr;
   dJointID hitch_ = nullptr;
   dBodyID tractor_chassis_ = nullptr;

@@ -11,6 +11,8 @@
 
 #include <Eigen/Dense>
 
+#include "vehicle/ballast.h"
+
 #include "vehicle/tractor_spec.h"
 
 namespace offroad::vehicle {
@@ -48,12 +50,7 @@ struct TrailerSpec {
 
 // The loaded trailer as one rigid body: mass, centre of mass (trailer frame) and inertia about it
 // (trailer axes): the empty trailer and the payload box joined with the parallel-axis theorem.
-struct TrailerMass {
-  double mass_kg = 0.0;
-  Eigen::Vector3d cg_m = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();
-};
-TrailerMass loaded_mass(const TrailerSpec& spec);
+MassProperties loaded_mass(const TrailerSpec& spec);
 
 // The loaded trailer's moment balance at rest on level ground under gravity g: the hitch eye carries
 // m g c / l (c the centre of mass ahead of the axle, l the drawbar length), the axle the rest. The

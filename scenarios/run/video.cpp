@@ -168,7 +168,7 @@ void VideoObserver::draw(const StepState& st, const RunSummary& summary) {
     trv.box_width_m = std::max(ts.payload_width_m, ts.axle.track_m - c.trailer_tyre.section_width_m - 0.1);
     trv.box_bottom_m = c.trailer_tyre.unloaded_radius_m * 0.4;
     trv.box_top_m = trv.box_bottom_m + std::max(0.5, ts.payload_height_m + 0.2);
-    trv.eye_world = trailer->position() + r * (Eigen::Vector3d(ts.drawbar_length_m, 0.0, ts.hitch_eye_height_m) - trailer->mass().cg_m);
+    trv.eye_world = trailer->position() + r * (Eigen::Vector3d(ts.drawbar_length_m, 0.0, ts.hitch_eye_height_m) - trailer->mass().cg);
     for (vehicle::TrailerWheel i : vehicle::all_trailer_wheels) {
       const vehicle::WheelGround& w = trailer->wheel(i);
       render::WheelView& wv = trv.wheels[vehicle::index(i)];

@@ -86,20 +86,20 @@ TEST(TrailerMass, PayloadJoinsByTheParallelAxisTheorem) {
   s.payload_length_m = s.payload_width_m = s.payload_height_m = 0.0;
   s.payload_cg_ahead_of_axle_m = s.empty_cg_ahead_of_axle_m;
   s.payload_cg_height_m = s.empty_cg_height_m;
-  vehicle::TrailerMass m = vehicle::loaded_mass(s);
+  vehicle::MassProperties m = vehicle::loaded_mass(s);
   EXPECT_DOUBLE_EQ(m.mass_kg, s.empty_mass_kg + s.payload_mass_kg);
-  EXPECT_NEAR(m.inertia_kg_m2(0, 0), s.empty_roll_inertia_kg_m2, 1e-9);
-  EXPECT_NEAR(m.inertia_kg_m2(1, 1), s.empty_pitch_inertia_kg_m2, 1e-9);
-  EXPECT_NEAR(m.inertia_kg_m2(2, 2), s.empty_yaw_inertia_kg_m2, 1e-9);
+  EXPECT_NEAR(m.inertia(0, 0), s.empty_roll_inertia_kg_m2, 1e-9);
+  EXPECT_NEAR(m.inertia(1, 1), s.empty_pitch_inertia_kg_m2, 1e-9);
+  EXPECT_NEAR(m.inertia(2, 2), s.empty_yaw_inertia_kg_m2, 1e-9);
 
   // Payload 1 m above the empty trailer's centre: pitch and roll gain m_e m_p / (m_e + m_p) (1 m)^2.
   s.payload_cg_height_m = s.empty_cg_height_m + 1.0;
   m = vehicle::loaded_mass(s);
   const double reduced = s.empty_mass_kg * s.payload_mass_kg / (s.empty_mass_kg + s.payload_mass_kg);
-  EXPECT_NEAR(m.inertia_kg_m2(0, 0), s.empty_roll_inertia_kg_m2 + reduced, 1e-9);
-  EXPECT_NEAR(m.inertia_kg_m2(1, 1), s.empty_pitch_inertia_kg_m2 + reduced, 1e-9);
-  EXPECT_NEAR(m.inertia_kg_m2(2, 2), s.empty_yaw_inertia_kg_m2, 1e-9);
-  EXPECT_NEAR(m.cg_m.z(), s.empty_cg_height_m + s.payload_mass_kg / (s.empty_mass_kg + s.payload_mass_kg), 1e-12);
+  EXPECT_NEAR(m.inertia(0, 0), s.empty_roll_inertia_kg_m2 + reduced, 1e-9);
+  EXPECT_NEAR(m.inertia(1, 1), s.empty_pitch_inertia_kg_m2 + reduced, 1e-9);
+  EXPECT_NEAR(m.inertia(2, 2), s.empty_yaw_inertia_kg_m2, 1e-9);
+  EXPECT_NEAR(m.cg.z(), s.empty_cg_height_m + s.payload_mass_kg / (s.empty_mass_kg + s.payload_mass_kg), 1e-12);
 
   // A 2 x 1 x 0.5 m box of 1200 kg: 1200/12 (1 + 0.25), 1200/12 (4 + 0.25), 1200/12 (4 + 1) about x, y, z.
   vehicle::TrailerSpec box = s;
@@ -108,10 +108,10 @@ TEST(TrailerMass, PayloadJoinsByTheParallelAxisTheorem) {
   box.payload_width_m = 1.0;
   box.payload_height_m = 0.5;
   box.payload_cg_height_m = box.empty_cg_height_m;
-  const vehicle::TrailerMass mb = vehicle::loaded_mass(box);
-  EXPECT_NEAR(mb.inertia_kg_m2(0, 0), s.empty_roll_inertia_kg_m2 + 125.0, 1e-9);
-  EXPECT_NEAR(mb.inertia_kg_m2(1, 1), s.empty_pitch_inertia_kg_m2 + 425.0, 1e-9);
-  EXPECT_NEAR(mb.inertia_kg_m2(2, 2), s.empty_yaw_inertia_kg_m2 + 500.0, 1e-9);
+  const vehicle::MassProperties mb = vehicle::loaded_mass(box);
+  EXPECT_NEAR(mb.inertia(0, 0), s.empty_roll_inertia_kg_m2 + 125.0, 1e-9);
+  EXPECT_NEAR(mb.inertia(1, 1), s.empty_pitch_inertia_kg_m2 + 425.0, 1e-9);
+  EXPECT_NEAR(mb.inertia(2, 2), s.empty_yaw_inertia_kg_m2 + 500.0, 1e-9);
 }
 
 // At rest on level ground the trailer is a beam on two supports, the axle and the hitch eye: the
