@@ -216,32 +216,38 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
 
 }  // namespace
 
-void check_tractor_file(const std::string& path) {
+namespace {
+
+// What a file checked alone is built as: the tractor (a path, or the default scenario's) with its
+// tyres at rest on flat ground of the default soil.
+CompiledScenario alone_on_default_ground(const std::string& tractor) {
   CompiledScenario c;
-  const TractorWithTyres t = load_tractor_with_tyres(path);
+  const TractorWithTyres t = load_tractor_with_tyres(tractor);
   c.tractor = t.tractor;
   c.front_tyre = t.front_tyre;
   c.rear_tyre = t.rear_tyre;
-  c.scenario.tractor = path;
-  c.scenario.tractor_origin = {path, ""};  // the file itself: no key to name
+  c.scenario.tractor = tractor;
   c.soils.push_back(load_soil(c.scenario.terrain.soil));
+  return c;
+}
+
+}  // namespace
+
+void check_tractor_file(const std::string& path) {
+  CompiledScenario c = alone_on_default_ground(path);
+  c.scenario.tractor_origin = {path, ""};  // the file itself: no key to name
   CompileCache cache;
   dry_build(c, cache);
 }
 
 void check_trailer_file(const std::string& path) {
-  CompiledScenario c;
-  const TractorWithTyres t = load_tractor_with_tyres(c.scenario.tractor);
+  CompiledScenario c = alone_on_default_ground(Scenario{}.tractor);
   const TrailerWithTyre trailer = load_trailer_with_tyre(path);
-  c.tractor = t.tractor;
-  c.front_tyre = t.front_tyre;
-  c.rear_tyre = t.rear_tyre;
   c.has_trailer = true;
   c.trailer = trailer.trailer;
   c.trailer_tyre = trailer.tyre;
   c.scenario.trailer = path;
   c.scenario.trailer_origin = {path, ""};  // the file itself: no key to name
-  c.soils.push_back(load_soil(c.scenario.terrain.soil));
   CompileCache cache;
   dry_build(c, cache);
 }
