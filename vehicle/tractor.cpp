@@ -129,31 +129,13 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     const Axle a = axle_of(wheel);
     const AxleSpec& ax = axle_spec(a);
     const tyre::TyreSpec& ts = axle_tyre(a);
-    // The carcass's vertical stiffness for the models that have none of their own (the strip
-    // models; the spoke models' own deflection wins in the table): the tyre file's.
-    const double k_tyre = ts.rated_load_N / ts.deflection_m;
     const double w_static = static_load_[wheel];
     const double quarter_mass = w_static / g;
-    std::vector<WheelSoil> soils(static_cast<std::size_t>(soil_count_));
-    for (int s = 0; s < soil_count_; ++s) {
-      const std::size_t k = model_slot(a, s);
-      WheelSoil& ws = soils[static_cast<std::size_t>(s)];
-      ws.model = maps_[k] ? maps_[k].get() : direct_models_[k].get();
-      ws.direct = direct_models_[k].get();
-      ws.soil = &terrain.soils()[static_cast<std::size_t>(s)];
-      ws.vertical = VerticalLoadTable(*direct_models_[k], *ws.soil, ts.contact_width_m, ts.contact_length_m,
-                                      k_tyre, 6.0 * w_static);
-      // A soil that cannot carry the loads the wheel may see (4 x static, the tyre map's range):
-      // beyond the table's end the last segment continues. Reported with the load it stops at.
-      if (ws.vertical.carried_load_N() < 4.0 * w_static)
-        events_.record({sim::EventKind::solver_warning, event_number(wheel), 0.0, ws.vertical.carried_load_N(),
-                        "tyre model carries less than 4 x the static load on this soil"});
-      // dFx/ds in the vehicle's slip, at its zero: the model's slope at the free-rolling slip s0,
-      // times ds_model/ds = R_e/R there.
-      const double r_ratio = free_rolling_radius[index(a)] / ts.unloaded_radius_m;
-      ws.slip_stiffness_N = slip_stiffness_N(*direct_models_[k], w_static, 1.0 - r_ratio) * r_ratio;
-      ws.cornering_stiffness_N_per_rad = cornering_stiffness_N_per_rad(*direct_models_[k], w_static);
-    }
+    const std::size_t first = model_slot(a, 0), count = static_cast<std::size_t>(soil_count_);
+    std::vector<WheelSoil> soils = wheel_soils(std::span(direct_models_).subspan(first, count),
+                                               std::span<const std::shared_ptr<const TyreMap>>(maps_).subspan(first, count),
+                                               terrain, ts, w_static, free_rolling_radius[index(a)], events_,
+                                               event_number(wheel));
     WheelGroundParams p;
     p.wheel = wheel;
     p.unloaded_radius_m = ts.unloaded_radius_m;

@@ -74,28 +74,13 @@ Trailer::Trailer(sim::World& world, const sim::Terrain& terrain, const TrailerSp
     }
   }
 
-  // The wheels, built as the tractor's (vehicle/tractor.cpp) for the trailer's static load.
+  // The wheels, built as the tractor's (wheel_soils, vehicle/wheel_ground.h) for the trailer's static load.
   const Eigen::Vector3d hitch = tractor.hitch_world();
   const sim::GroundPoint home_ground = terrain.query(hitch.x(), hitch.y());
-  const double k_tyre = tyre.rated_load_N / tyre.deflection_m;
   double ride_height = tyre.unloaded_radius_m;
   for (TrailerWheel tw : all_trailer_wheels) {
-    std::vector<WheelSoil> ws(static_cast<std::size_t>(soils));
-    for (int s = 0; s < soils; ++s) {
-      const auto k = static_cast<std::size_t>(s);
-      WheelSoil& w = ws[k];
-      w.model = maps_[k] ? maps_[k].get() : direct_models_[k].get();
-      w.direct = direct_models_[k].get();
-      w.soil = &terrain.soils()[k];
-      w.vertical = VerticalLoadTable(*direct_models_[k], *w.soil, tyre.contact_width_m, tyre.contact_length_m, k_tyre,
-                                     6.0 * w_static);
-      if (w.vertical.carried_load_N() < 4.0 * w_static)
-        events_.record({sim::EventKind::solver_warning, event_number(tw), 0.0, w.vertical.carried_load_N(),
-                        "tyre model carries less than 4 x the static load on this soil"});
-      const double r_ratio = rolling_radius / tyre.unloaded_radius_m;
-      w.slip_stiffness_N = slip_stiffness_N(*direct_models_[k], w_static, 1.0 - r_ratio) * r_ratio;
-      w.cornering_stiffness_N_per_rad = cornering_stiffness_N_per_rad(*direct_models_[k], w_static);
-    }
+    std::vector<WheelSoil> ws = wheel_soils(direct_models_, maps_, terrain, tyre, w_static, rolling_radius, events_,
+                                            event_number(tw));
     WheelGroundParams p;
     p.wheel = ground_wheel(tw);
     p.unloaded_radius_m = tyre.unloaded_radius_m;

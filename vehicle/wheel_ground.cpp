@@ -554,4 +554,32 @@ void WheelGround::advance(double omega_new, double dt_s) {
   transient_.advance(motion_, dt_s);
 }
 
+std::vector<WheelSoil> wheel_soils(std::span<const std::unique_ptr<tyre::TyreModel>> direct,
+                                   std::span<const std::shared_ptr<const TyreMap>> maps, const sim::Terrain& terrain,
+                                   const tyre::TyreSpec& tyre, double static_load_N, double rolling_radius_m,
+                                   sim::EventLog& events, int event_wheel) {
+  // The carcass's vertical stiffness for the models that have none of their own (the strip
+  // models; the spoke models' own deflection wins in the table): the tyre file's.
+  const double k_tyre = tyre.rated_load_N / tyre.deflection_m;
+  const double w_static = static_load_N;
+  std::vector<WheelSoil> soils(direct.size());
+  for (std::size_t k = 0; k < direct.size(); ++k) {
+    WheelSoil& ws = soils[k];
+    ws.model = maps[k] ? maps[k].get() : direct[k].get();
+    ws.direct = direct[k].get();
+    ws.soil = &terrain.soils()[k];
+    ws.vertical = VerticalLoadTable(*direct[k], *ws.soil, tyre.contact_width_m, tyre.contact_length_m, k_tyre,
+                                    6.0 * w_static);
+    if (ws.vertical.carried_load_N() < 4.0 * w_static)
+      events.record({sim::EventKind::solver_warning, event_wheel, 0.0, ws.vertical.carried_load_N(),
+                     "tyre model carries less than 4 x the static load on this soil"});
+    // dFx/ds in the vehicle's slip, at its zero: the model's slope at the free-rolling slip s0,
+    // times ds_model/ds = R_e/R there.
+    const double r_ratio = rolling_radius_m / tyre.unloaded_radius_m;
+    ws.slip_stiffness_N = slip_stiffness_N(*direct[k], w_static, 1.0 - r_ratio) * r_ratio;
+    ws.cornering_stiffness_N_per_rad = cornering_stiffness_N_per_rad(*direct[k], w_static);
+  }
+  return soils;
+}
+
 }  // namespace offroad::vehicle

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -240,6 +241,17 @@ class WheelGround {
 // +-1e-4 (slip, rad): the models' curves are smooth there and the step is far above rounding.
 double slip_stiffness_N(const tyre::TyreModel& m, double load_N, double at_slip = 0.0);
 double cornering_stiffness_N_per_rad(const tyre::TyreModel& m, double load_N);
+
+// A wheel's WheelSoil on each soil of the terrain, from its axle's models there (`direct[s]`, and
+// `maps[s]` where tabulated, else null), at its static load and free-rolling radius: the vertical
+// load table to 6 x the static load, and C_s and C_alpha. A soil that cannot carry 4 x the static
+// load (the tyre map's range) is a solver warning of wheel `event_wheel` in `events`, with the load
+// it stops at (beyond the table's end the last segment continues). Shared by the tractor's and the
+// trailer's wheels.
+std::vector<WheelSoil> wheel_soils(std::span<const std::unique_ptr<tyre::TyreModel>> direct,
+                                   std::span<const std::shared_ptr<const TyreMap>> maps, const sim::Terrain& terrain,
+                                   const tyre::TyreSpec& tyre, double static_load_N, double rolling_radius_m,
+                                   sim::EventLog& events, int event_wheel);
 
 // The radius R_e = R (1 - s0) at which the model's tyre rolls freely (zero axle torque, s0 its
 // slip there) on a hard surface at a load: R - delta/3 for a deflected spoke tyre, R for the
