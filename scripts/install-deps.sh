@@ -7,6 +7,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libode-dev libosmesa6-dev libcli11-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg gnuplot-nox
+  python3-dev python3-pybind11 python3-numpy python3-pytest
 )
 
 missing=()
