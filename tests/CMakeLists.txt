@@ -48,6 +48,8 @@ add_executable(test_render ${RENDER_TESTS})
 target_link_libraries(test_render PRIVATE offroad_render offroad_scenarios GTest::gtest_main)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 
+add_test(NAME cluster_doc_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/doc_scripts.sh)  # docs/cluster.md shows scripts/slurm/ in full
+
 if(OFFROAD_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
