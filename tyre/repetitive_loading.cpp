@@ -15,6 +15,18 @@ double rut_depth_m(const Soil& soil, const LoadHistory& h) {
   return k_u > 0.0 ? std::max(h.deepest_m - h.pressure_Pa / k_u, 0.0) : 0.0;  // z_r = z_u - p_u / k_u
 }
 
+double pressure_loaded_on(const Soil& soil, double width_m, const LoadHistory& before, double sinkage_m) {
+  const double modulus = soil.cohesive_modulus / width_m + soil.frictional_modulus;  // eq. 3.2
+  const double n = soil.sinkage_exponent;
+  const double z_old = before.deepest_m;
+  return before.pressure_Pa + modulus * (std::pow(sinkage_m, n) - (z_old > 0.0 ? std::pow(z_old, n) : 0.0));
+}
+
+LoadHistory pressed_to(const Soil& soil, double width_m, const LoadHistory& before, double sinkage_m) {
+  if (!(sinkage_m > before.deepest_m)) return before;  // reloaded within its history: elastic
+  return LoadHistory{sinkage_m, pressure_loaded_on(soil, width_m, before, sinkage_m)};
+}
+
 PressureLaw pressure_law(const Soil& soil, double width_m, double weight, const LoadHistory& h) {
   PressureLaw law;
   law.modulus = soil.cohesive_modulus / width_m + soil.frictional_modulus;  // eq. 3.2

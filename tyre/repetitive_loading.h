@@ -29,6 +29,17 @@ double reload_stiffness_Pa_per_m(const Soil& soil, double deepest_m);
 // The rut a history leaves once unloaded, z_r = z_u - p_u / k_u (>= 0).
 double rut_depth_m(const Soil& soil, const LoadHistory& history);
 
+// The pressure p_u soil keeps when a strip of width b loads it past its deepest point z_old (where
+// it carried p_old) on down to sinkage z: along eq. 3.2 from there, p_old + k (z^n - z_old^n) with
+// k = K_c / b + K_phi. Continuing from p_old keeps a history interpolated between cells continuous;
+// on virgin soil (z_old = 0) it is eq. 3.2's k z^n. For z > z_old.
+double pressure_loaded_on(const Soil& soil, double width_m, const LoadHistory& before, double sinkage_m);
+
+// The history a patch keeps after a strip of width b pressed it to sinkage z (from the original
+// surface): deeper than its deepest point, it is loaded on (pressure_loaded_on); within its history
+// the reload was elastic and it keeps what it had.
+LoadHistory pressed_to(const Soil& soil, double width_m, const LoadHistory& before, double sinkage_m);
+
 // The pressure-sinkage law of a strip of width b with a history over `weight` of its width.
 struct PressureLaw {
   double modulus = 0.0;    // K_c / b + K_phi, eq. 3.2

@@ -11,4 +11,16 @@ std::string_view to_string(SolveStatus status) {
   return "unknown";
 }
 
+void evaluate_lines(const TyreModel& model, std::span<const OperatingPoint> points, std::span<TyreForces> out) {
+  WarmStart warm;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const OperatingPoint& p = points[i];
+    if (i > 0) {
+      const OperatingPoint& q = points[i - 1];
+      if (p.load_N != q.load_N || p.slip != q.slip || p.speed_mps != q.speed_mps) warm = WarmStart{};
+    }
+    out[i] = model.evaluate(p, &warm);
+  }
+}
+
 }  // namespace offroad::tyre

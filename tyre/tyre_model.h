@@ -26,8 +26,12 @@
 // when braking; s = -1 is a locked wheel, s = 1 a wheel spinning on the spot.
 #pragma once
 
+#include <numbers>
 #include <optional>
+#include <span>
 #include <string_view>
+
+#include "tyre/field.h"
 
 namespace offroad::tyre {
 
@@ -43,6 +47,15 @@ struct OperatingPoint {
   // per spoke tip, the strip models at the contact centre. Sinkage stays measured from the
   // original surface.
   const SoilProfile* history = nullptr;
+};
+
+// The ranges of OperatingPoint's members, stated once: every input of operating points (`offroad
+// tyre`, the C interface, Python) checks against these.
+struct OperatingPointRanges {
+  static constexpr Range slip = Range::between(-1.0, 1.0);
+  static constexpr Range slip_angle_rad = Range::between(-std::numbers::pi / 2, std::numbers::pi / 2, false, false);
+  static constexpr Range load_N = Range::positive();
+  static constexpr Range speed_mps = Range::non_negative();
 };
 
 enum class SolveStatus {
@@ -95,5 +108,13 @@ class TyreModel {
   // OperatingPoint (the loaders check user input; here only debug asserts).
   virtual TyreForces evaluate(const OperatingPoint& op, WarmStart* warm = nullptr) const = 0;
 };
+
+// Evaluates points in order into out (out.size() == points.size()), as `offroad tyre` tabulates
+// them: a run of consecutive points with the same load, slip and speed is a line, evaluated with
+// one warm start carried from each point to the next; each line starts cold. The warm start only
+// speeds a solver up, but a solver stops within its tolerance of the root, so the last digits
+// depend on where it started: `offroad tyre`, the C interface's tables and Python's
+// offroad.tyre all go through here, and agree to the last digit.
+void evaluate_lines(const TyreModel& model, std::span<const OperatingPoint> points, std::span<TyreForces> out);
 
 }  // namespace offroad::tyre

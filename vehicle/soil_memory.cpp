@@ -121,10 +121,7 @@ double write_soil_history(sim::SoilState& state, const WheelTrack& w, double dir
     lo = lo.cwiseMin(corner);
     hi = hi.cwiseMax(corner);
   }
-  const double modulus = soil.cohesive_modulus / b + soil.frictional_modulus;  // eq. 3.2
-  const double n = soil.sinkage_exponent;
   const float zf = static_cast<float>(z);
-  const double zn = std::pow(z, n);
   for (long j = state.cell_index(lo.y()); j <= state.cell_index(hi.y()); ++j) {
     for (long i = state.cell_index(lo.x()); i <= state.cell_index(hi.x()); ++i) {
       const Eigen::Vector2d c(state.cell_centre(i), state.cell_centre(j));
@@ -132,10 +129,9 @@ double write_soil_history(sim::SoilState& state, const WheelTrack& w, double dir
       if (s < -ext || s > length + ext || std::abs(side) > half) continue;
       const sim::SoilCell* old = state.find(i, j, cursor.read_hint);
       if (old != nullptr && !(zf > old->deepest_m)) continue;  // reloaded within its history: elastic
-      // Loaded past its deepest point: along eq. 3.2 from there (from p_u, so that a history
-      // interpolated between cells stays continuous; for one eq. 3.2 made this is k z^n).
-      const double z_old = old ? old->deepest_m : 0.0, p_old = old ? old->pressure_Pa : 0.0;
-      const double p_new = p_old + modulus * (zn - (z_old > 0.0 ? std::pow(z_old, n) : 0.0));
+      // Loaded past its deepest point: along eq. 3.2 from there (tyre::pressure_loaded_on).
+      const tyre::LoadHistory before = old ? tyre::LoadHistory{old->deepest_m, old->pressure_Pa} : tyre::LoadHistory{};
+      const double p_new = tyre::pressure_loaded_on(soil, b, before, z);
       sim::SoilCell& cell = state.write(i, j, cursor.write_hint);
       cell.deepest_m = zf;
       cell.pressure_Pa = static_cast<float>(p_new);

@@ -67,23 +67,14 @@ int run_tyre_command(const TyreCommandOptions& o) {
   // every model on every soil.
   std::vector<const tyre::ModelInfo*> infos;
   for (const std::string& name : name_list("--model", o.model)) {
-    const tyre::ModelInfo* info = tyre::find_model(name);
-    if (info == nullptr) {
-      std::string known;
-      for (const tyre::ModelInfo& m : tyre::registered_models()) known += (known.empty() ? "" : ", ") + std::string(m.name);
-      throw InputError("offroad", "--model", name, "unknown model (known: " + known + ")");
-    }
+    const tyre::ModelInfo* info = &model_named(name, Origin{"offroad", "--model"});
     if (std::find(infos.begin(), infos.end(), info) != infos.end())
       throw InputError("offroad", "--model", name, "model '" + name + "' is in the list twice");
     infos.push_back(info);
   }
-  std::vector<Override> tyre_sets, soil_sets;
-  for (const std::string& text : o.sets) {
-    auto [prefix, override_value] = split_override(text);
-    if (prefix == "tyre") tyre_sets.push_back(override_value);
-    else if (prefix == "soil") soil_sets.push_back(override_value);
-    else throw InputError("offroad", "--set", text, "prefix '" + prefix + "' must be tyre or soil");
-  }
+  const TyreSoilOverrides sets = split_tyre_soil_overrides(o.sets);
+  const std::vector<Override>& tyre_sets = sets.tyre;
+  const std::vector<Override>& soil_sets = sets.soil;
   const tyre::TyreSpec spec = load_tyre(o.tyre, tyre_sets);
   std::vector<tyre::Soil> soils;
   const std::vector<std::string> soil_names = name_list("--soil", o.soil);
@@ -109,11 +100,12 @@ int run_tyre_command(const TyreCommandOptions& o) {
   const std::vector<double> slips = parse_value_list("--slip", o.slips, dim::none);
   const std::vector<double> alphas = parse_value_list("--alpha", o.slip_angles, dim::angle);
   const std::vector<double> speeds = parse_value_list("--speed", o.speed, dim::speed);
-  check_each("--load", o.loads, loads, Rule::positive(), dim::force);
-  check_each("--slip", o.slips, slips, Rule::between(-1.0, 1.0), dim::none);
-  check_each("--alpha", o.slip_angles, alphas, Rule::between(-90.0 * kDeg, 90.0 * kDeg, false, false), dim::angle);
+  using Ranges = tyre::OperatingPointRanges;
+  check_each("--load", o.loads, loads, Ranges::load_N, dim::force);
+  check_each("--slip", o.slips, slips, Ranges::slip, dim::none);
+  check_each("--alpha", o.slip_angles, alphas, Ranges::slip_angle_rad, dim::angle);
   if (speeds.size() != 1) throw InputError("offroad", "--speed", o.speed, "must be one value");
-  check_each("--speed", o.speed, speeds, Rule::non_negative(), dim::speed);
+  check_each("--speed", o.speed, speeds, Ranges::speed_mps, dim::speed);
   if (!o.out.empty()) check_writable("--out", o.out);
   if (!o.plot.empty()) {
     check_writable("--plot", o.plot);
@@ -168,12 +160,7 @@ int run_tyre_command(const TyreCommandOptions& o) {
   std::vector<Case> cases;
   for (const tyre::ModelInfo* info : infos) {
     for (const tyre::Soil& soil : soils) {
-      try {
-        cases.push_back({info, &soil, info->make(spec, soil)});
-      } catch (const std::invalid_argument& e) {
-        throw InputError("offroad", "--model", std::string(info->name),
-                         std::string(e.what()) + " (tyre '" + spec.name + "', soil '" + soil.name + "')");
-      }
+      cases.push_back({info, &soil, make_model_on(*info, spec, soil, Origin{"offroad", "--model"})});
     }
   }
 

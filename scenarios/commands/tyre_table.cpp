@@ -11,18 +11,21 @@ namespace offroad::scenarios {
 std::vector<TyreTableRow> compute_tyre_table(const tyre::TyreModel& model, const std::vector<double>& loads_N,
                                              const std::vector<double>& slips, const std::vector<double>& slip_angles_rad,
                                              double speed_mps, const tyre::SoilProfile* history) {
-  std::vector<TyreTableRow> rows;
-  rows.reserve(loads_N.size() * slips.size() * slip_angles_rad.size());
-  for (double w : loads_N) {
-    for (double s : slips) {
-      tyre::WarmStart warm;  // along a line of slip angles the previous solution is a good start
+  std::vector<tyre::OperatingPoint> points;
+  points.reserve(loads_N.size() * slips.size() * slip_angles_rad.size());
+  for (double w : loads_N)
+    for (double s : slips)
       for (double a : slip_angles_rad) {
         tyre::OperatingPoint op{s, a, w, speed_mps};
         op.history = history;
-        rows.push_back({op, model.evaluate(op, &warm)});
+        points.push_back(op);
       }
-    }
-  }
+  // Along a line of slip angles the previous solution is a good start (tyre::evaluate_lines).
+  std::vector<tyre::TyreForces> forces(points.size());
+  tyre::evaluate_lines(model, points, forces);
+  std::vector<TyreTableRow> rows;
+  rows.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) rows.push_back({points[i], forces[i]});
   return rows;
 }
 

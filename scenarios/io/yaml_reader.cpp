@@ -153,6 +153,27 @@ class StructureCheck : public YAML::EventHandler {
 
 }  // namespace
 
+namespace {
+void check_input_text(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxInputFileBytes)
+    throw InputError(name, "more than " + std::to_string(kMaxInputFileBytes) + " bytes (16 MiB, the limit of an input file)");
+  check_utf8(text, name);
+}
+
+YAML::Node parse_checked_text(const std::string& text, const std::string& name) {
+  try {
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    StructureCheck check(name);
+    while (parser.HandleNextDocument(check)) {
+    }
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(position(name, e.mark), "YAML syntax: " + e.msg);
+  }
+}
+}  // namespace
+
 std::string read_input_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open file");
@@ -160,26 +181,16 @@ std::string read_input_file(const std::string& path) {
   std::string text(kMaxInputFileBytes + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxInputFileBytes)
-    throw InputError(path, "more than " + std::to_string(kMaxInputFileBytes) + " bytes (16 MiB, the limit of an input file)");
-  check_utf8(text, path);
+  check_input_text(text, path);
   return text;
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
-  const std::string text = read_input_file(path);
-  try {
-    std::istringstream events(text);
-    YAML::Parser parser(events);
-    StructureCheck check(path);
-    while (parser.HandleNextDocument(check)) {
-    }
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(position(path, e.mark), "YAML syntax: " + e.msg);
-  }
-}
+YAML::Node load_yaml_file(const std::string& path) { return parse_checked_text(read_input_file(path), path); }
 
+YAML::Node load_yaml_text(const std::string& text, const std::string& name) {
+  check_input_text(text, name);
+  return parse_checked_text(text, name);
+}
 
 std::pair<std::string, Override> split_override(std::string_view text) {
   const auto eq = text.find('=');

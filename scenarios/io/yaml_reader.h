@@ -37,6 +37,9 @@ std::string read_input_file(const std::string& path);
 // Reads and parses a YAML file: one document, no key twice in a mapping, lists and the whole file
 // within the bounds above. Throws InputError for a missing file, a syntax error or any of these.
 YAML::Node load_yaml_file(const std::string& path);
+// The same for YAML text in memory (the C interface's documents), named `name` in messages, within
+// the same bounds of size and UTF-8.
+YAML::Node load_yaml_text(const std::string& text, const std::string& name);
 
 // A "--set PREFIX.KEY.SUBKEY=VALUE" override, split.
 struct Override {

@@ -57,9 +57,11 @@ void collect_derived_keys(const YAML::Node& map, const std::string& file, const 
 }
 
 // `chain`: the files of the variants read so far on the way to this one, outermost first.
+// `text`, when given, is the document's YAML in memory and `path` the name messages give it.
 ParameterDocument load_document_at_depth(const std::string& path, std::string_view kind,
-                                         const std::vector<Override>& overrides, std::vector<std::string>& chain) {
-  YAML::Node root = load_yaml_file(path);
+                                         const std::vector<Override>& overrides, std::vector<std::string>& chain,
+                                         const std::string* text = nullptr) {
+  YAML::Node root = text != nullptr ? load_yaml_text(*text, path) : load_yaml_file(path);
   if (!root.IsMap()) throw InputError(path + ":1:1", "expected a mapping of keys at the top level");
   const YAML::Node& const_root = root;
   if (!const_root["base"].IsDefined()) {
@@ -208,8 +210,9 @@ namespace {
 // Reads a document of `kind` with `read`, an error in a derived file's key moved to its place.
 template <class Read>
 auto read_parameter_document(const std::string& path, std::string_view kind, const std::vector<Override>& overrides,
-                             std::vector<std::string>* files_read, Read read) {
-  const ParameterDocument d = load_parameter_document(path, kind, overrides);
+                             std::vector<std::string>* files_read, Read read, const std::string* text = nullptr) {
+  std::vector<std::string> chain;
+  const ParameterDocument d = load_document_at_depth(path, kind, overrides, chain, text);
   if (files_read != nullptr) *files_read = d.files;
   try {
     MapReader r(d.root, d.path, "", std::string(kind));
@@ -232,6 +235,42 @@ tyre::TyreSpec load_tyre(std::string_view name_or_path, const std::vector<Overri
                          std::vector<std::string>* files_read) {
   return read_parameter_document(resolve_parameter_file(name_or_path, "tyre", origin), "tyre", overrides, files_read,
                                  [](MapReader& r) { return read_tyre(r); });
+}
+
+tyre::Soil load_soil_text(const std::string& yaml, const std::string& name, const std::vector<Override>& overrides) {
+  return read_parameter_document(name, "soil", overrides, nullptr, [](MapReader& r) { return read_soil(r); }, &yaml);
+}
+
+tyre::TyreSpec load_tyre_text(const std::string& yaml, const std::string& name, const std::vector<Override>& overrides) {
+  return read_parameter_document(name, "tyre", overrides, nullptr, [](MapReader& r) { return read_tyre(r); }, &yaml);
+}
+
+const tyre::ModelInfo& model_named(std::string_view name, const Origin& origin) {
+  if (const tyre::ModelInfo* info = tyre::find_model(name)) return *info;
+  std::vector<std::string> known;
+  for (const tyre::ModelInfo& m : tyre::registered_models()) known.emplace_back(m.name);
+  throw InputError(origin.where, origin.key, std::string(name), "unknown model (known: " + joined(known) + ")");
+}
+
+TyreSoilOverrides split_tyre_soil_overrides(const std::vector<std::string>& sets, const std::string& where) {
+  TyreSoilOverrides out;
+  for (const std::string& text : sets) {
+    auto [prefix, override_value] = split_override(text);
+    if (prefix == "tyre") out.tyre.push_back(override_value);
+    else if (prefix == "soil") out.soil.push_back(override_value);
+    else throw InputError(where, "--set", text, "prefix '" + prefix + "' must be tyre or soil");
+  }
+  return out;
+}
+
+std::unique_ptr<tyre::TyreModel> make_model_on(const tyre::ModelInfo& info, const tyre::TyreSpec& spec,
+                                               const tyre::Soil& soil, const Origin& origin) {
+  try {
+    return info.make(spec, soil);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(origin.where, origin.key, std::string(info.name),
+                     std::string(e.what()) + " (tyre '" + spec.name + "', soil '" + soil.name + "')");
+  }
 }
 
 std::string kind_of_file(const std::string& path) {

@@ -4,11 +4,13 @@
 // which this code reads them through).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "scenarios/io/yaml_reader.h"
+#include "tyre/model_registry.h"
 #include "tyre/soil.h"
 #include "tyre/tyre_spec.h"
 
@@ -74,6 +76,25 @@ tyre::Soil load_soil(std::string_view name_or_path, const std::vector<Override>&
                      const Origin* origin = nullptr, std::vector<std::string>* files_read = nullptr);
 tyre::TyreSpec load_tyre(std::string_view name_or_path, const std::vector<Override>& overrides = {},
                          const Origin* origin = nullptr, std::vector<std::string>* files_read = nullptr);
+
+// The same from a document's YAML text in memory, named `name` in messages (the C interface). A
+// `base:` in it is a catalogue name or a path from the working folder.
+tyre::Soil load_soil_text(const std::string& yaml, const std::string& name, const std::vector<Override>& overrides = {});
+tyre::TyreSpec load_tyre_text(const std::string& yaml, const std::string& name, const std::vector<Override>& overrides = {});
+
+// A tyre model alone, as `offroad tyre`, the C interface and Python make one:
+// The registered model of that name, or InputError at `origin` listing the known names.
+const tyre::ModelInfo& model_named(std::string_view name, const Origin& origin);
+// "tyre.KEY=VALUE" and "soil.KEY=VALUE" overrides, split by their prefix; any other prefix is
+// InputError at `where` under the key "--set".
+struct TyreSoilOverrides {
+  std::vector<Override> tyre, soil;
+};
+TyreSoilOverrides split_tyre_soil_overrides(const std::vector<std::string>& sets, const std::string& where = "offroad");
+// The model on a tyre and a soil. Each file was checked by its own rules; what a constructor may
+// still refuse is the two together, which is still the input's fault: InputError at `origin`.
+std::unique_ptr<tyre::TyreModel> make_model_on(const tyre::ModelInfo& info, const tyre::TyreSpec& spec,
+                                               const tyre::Soil& soil, const Origin& origin);
 
 // The `kind:` a YAML file says it is ("" when it says none, or is not a mapping). Throws InputError
 // when the file cannot be read as YAML.
