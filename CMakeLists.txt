@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
-project(offroad VERSION 0.1.0 LANGUAGES CXX)
+project(offroad VERSION 0.1.0 LANGUAGES C CXX)
 
-# Layers (see docs/architecture.md): tyre <- sim <- vehicle <- render <- scenarios.
+# Layers (see docs/architecture.md): tyre <- sim <- vehicle <- render <- scenarios <- bindings.
 # Each folder is one library target; target_link_libraries below is the only way a layer
 # reaches another, so a dependency pointing the wrong way fails to link.
 
@@ -49,6 +49,7 @@ add_subdirectory(sim)
 add_subdirectory(vehicle)
 add_subdirectory(render)
 add_subdirectory(scenarios)
+add_subdirectory(bindings)
 
 if(OFFROAD_BUILD_TESTS)
   enable_testing()

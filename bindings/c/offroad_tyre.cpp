@@ -1,0 +1,366 @@
+// The C interface (offroad_tyre.h) over the tyre layer and the file loaders. Every entry point
+// catches everything: a C caller gets a status and a message, never an exception.
+#include "bindings/c/offroad_tyre.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "scenarios/io/input_error.h"
+#include "scenarios/io/version.h"
+#include "scenarios/spec/parameter_files.h"
+#include "tyre/model_registry.h"
+#include "tyre/repetitive_loading.h"
+#include "tyre/tyre_model.h"
+
+struct offroad_tyre {
+  std::string model_name;
+  offroad::tyre::TyreSpec spec;
+  offroad::tyre::Soil soil;
+  std::unique_ptr<offroad::tyre::TyreModel> model;
+};
+
+struct offroad_wheel {
+  const offroad_tyre* tyre = nullptr;
+  offroad::tyre::WarmStart warm;
+  offroad::tyre::SoilProfile history;  // virgin until the caller gives one
+};
+
+namespace {
+
+using namespace offroad;
+using scenarios::InputError;
+
+thread_local std::string last_error;
+
+offroad_status fail(offroad_status status, std::string message) {
+  last_error = std::move(message);
+  return status;
+}
+
+// Runs `body` (which returns a status), turning every exception into a status and a message.
+template <class Body>
+offroad_status guarded(const char* function, Body body) noexcept {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    return fail(OFFROAD_BAD_INPUT, e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(OFFROAD_OUT_OF_MEMORY, std::string(function) + ": out of memory");
+  } catch (const std::exception& e) {
+    return fail(OFFROAD_INTERNAL_ERROR, std::string(function) + ": " + e.what());
+  } catch (...) {
+    return fail(OFFROAD_INTERNAL_ERROR, std::string(function) + ": an unknown exception");
+  }
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// One member of a point against its range (tyre::OperatingPointRanges), and finite.
+bool check_member(const char* function, const char* key, double v, const tyre::Range& range, std::size_t index,
+                  std::size_t n, offroad_status& status) {
+  if (std::isfinite(v) && range.holds(v)) return true;
+  const std::string where = n > 1 ? std::string(function) + " point " + std::to_string(index) : std::string(function);
+  status = fail(OFFROAD_BAD_INPUT,
+                InputError(where, key, number_text(v), std::isfinite(v) ? tyre::range_text_si(range) : "must be finite").what());
+  return false;
+}
+
+bool check_point(const char* function, const tyre::OperatingPoint& p, std::size_t index, std::size_t n,
+                 offroad_status& status) {
+  using R = tyre::OperatingPointRanges;
+  return check_member(function, "slip", p.slip, R::slip, index, n, status) &&
+         check_member(function, "slip_angle_rad", p.slip_angle_rad, R::slip_angle_rad, index, n, status) &&
+         check_member(function, "load_N", p.load_N, R::load_N, index, n, status) &&
+         check_member(function, "speed_mps", p.speed_mps, R::speed_mps, index, n, status);
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+inline double value_of(const std::optional<double>& v, unsigned bit, unsigned& defined) {
+  if (!v) return kNaN;
+  defined |= bit;
+  return *v;
+}
+
+void to_c(const tyre::TyreForces& f, offroad_forces& out) {
+  unsigned d = 0;
+  out.fx_N = value_of(f.fx_N, OFFROAD_HAS_FX, d);
+  out.fy_N = value_of(f.fy_N, OFFROAD_HAS_FY, d);
+  out.fz_N = value_of(f.fz_N, OFFROAD_HAS_FZ, d);
+  out.mz_Nm = value_of(f.mz_Nm, OFFROAD_HAS_MZ, d);
+  out.rolling_resistance_N = value_of(f.rolling_resistance_N, OFFROAD_HAS_ROLLING_RESISTANCE, d);
+  out.axle_torque_Nm = value_of(f.axle_torque_Nm, OFFROAD_HAS_AXLE_TORQUE, d);
+  out.sinkage_m = value_of(f.sinkage_m, OFFROAD_HAS_SINKAGE, d);
+  out.contact_length_m = value_of(f.contact_length_m, OFFROAD_HAS_CONTACT_LENGTH, d);
+  out.tyre_deflection_m = value_of(f.tyre_deflection_m, OFFROAD_HAS_TYRE_DEFLECTION, d);
+  out.contact_offset_m = value_of(f.contact_offset_m, OFFROAD_HAS_CONTACT_OFFSET, d);
+  out.defined = d;
+  out.status = static_cast<int>(f.status);
+}
+
+inline void put(double* array, std::size_t i, const std::optional<double>& v) {
+  if (array != nullptr) array[i] = v ? *v : kNaN;
+}
+
+void to_c(const tyre::TyreForces& f, const offroad_force_arrays& out, std::size_t i) {
+  put(out.fx_N, i, f.fx_N);
+  put(out.fy_N, i, f.fy_N);
+  put(out.fz_N, i, f.fz_N);
+  put(out.mz_Nm, i, f.mz_Nm);
+  put(out.rolling_resistance_N, i, f.rolling_resistance_N);
+  put(out.axle_torque_Nm, i, f.axle_torque_Nm);
+  put(out.sinkage_m, i, f.sinkage_m);
+  put(out.contact_length_m, i, f.contact_length_m);
+  put(out.tyre_deflection_m, i, f.tyre_deflection_m);
+  put(out.contact_offset_m, i, f.contact_offset_m);
+  if (out.status != nullptr) out.status[i] = static_cast<int>(f.status);
+}
+
+offroad_status solver_warning(const char* function, const offroad_tyre& t, const tyre::OperatingPoint& p,
+                              tyre::SolveStatus status, std::size_t index, std::size_t failures) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%s: warning: %s on soil %s: %s at load %.6g N, slip %.6g, slip angle %.6g rad (point %zu; %zu points failed)",
+                function, t.model_name.c_str(), t.soil.name.c_str(), std::string(tyre::to_string(status)).c_str(), p.load_N,
+                p.slip, p.slip_angle_rad, index, failures);
+  return fail(OFFROAD_SOLVER_WARNING, buf);
+}
+
+std::vector<std::string> set_list(const char* const* sets, size_t n_sets) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < n_sets; ++i) {
+    if (sets[i] == nullptr) throw InputError("offroad_tyre_create", "sets[" + std::to_string(i) + "]", std::nullopt, "is NULL");
+    out.emplace_back(sets[i]);
+  }
+  return out;
+}
+
+// The two ways of making a model share everything but how the files are read.
+template <class LoadTyre, class LoadSoil>
+offroad_status create(const char* function, const char* model, const char* const* sets, size_t n_sets, offroad_tyre** out,
+                      LoadTyre load_tyre_spec, LoadSoil load_soil_spec) {
+  return guarded(function, [&] {
+    if (out == nullptr) return fail(OFFROAD_BAD_ARGUMENT, std::string(function) + ": out is NULL");
+    *out = nullptr;
+    if (n_sets > 0 && sets == nullptr) return fail(OFFROAD_BAD_ARGUMENT, std::string(function) + ": sets is NULL");
+    const scenarios::Origin origin{function, "model"};
+    const tyre::ModelInfo& info =
+        model == nullptr || *model == '\0' ? tyre::default_model() : scenarios::model_named(model, origin);
+    const scenarios::TyreSoilOverrides overrides = scenarios::split_tyre_soil_overrides(set_list(sets, n_sets), function);
+    auto t = std::make_unique<offroad_tyre>();
+    t->model_name = std::string(info.name);
+    t->spec = load_tyre_spec(overrides.tyre);
+    t->soil = load_soil_spec(overrides.soil);
+    t->model = scenarios::make_model_on(info, t->spec, t->soil, origin);
+    *out = t.release();
+    return OFFROAD_OK;
+  });
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* offroad_last_error(void) { return last_error.c_str(); }
+
+const char* offroad_version(void) {
+  static const std::string version(scenarios::program_version());
+  return version.c_str();
+}
+
+int offroad_model_count(void) { return static_cast<int>(tyre::registered_models().size()); }
+
+const char* offroad_model_name(int i) {
+  const auto models = tyre::registered_models();
+  if (i < 0 || static_cast<std::size_t>(i) >= models.size()) return nullptr;
+  return models[static_cast<std::size_t>(i)].name.data();  // the registry's names are literals
+}
+
+const char* offroad_default_model(void) { return tyre::kDefaultModel.data(); }
+
+offroad_status offroad_tyre_create(const char* model, const char* tyre_name, const char* soil_name, const char* const* sets,
+                                   size_t n_sets, offroad_tyre** out) {
+  constexpr const char* kFunction = "offroad_tyre_create";
+  if (tyre_name == nullptr || soil_name == nullptr) {
+    if (out != nullptr) *out = nullptr;
+    return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": tyre or soil is NULL");
+  }
+  const scenarios::Origin tyre_origin{kFunction, "tyre"}, soil_origin{kFunction, "soil"};
+  return create(
+      kFunction, model, sets, n_sets, out,
+      [&](const std::vector<scenarios::Override>& o) { return scenarios::load_tyre(tyre_name, o, &tyre_origin); },
+      [&](const std::vector<scenarios::Override>& o) { return scenarios::load_soil(soil_name, o, &soil_origin); });
+}
+
+offroad_status offroad_tyre_create_from_text(const char* model, const char* tyre_yaml, const char* soil_yaml,
+                                             const char* const* sets, size_t n_sets, offroad_tyre** out) {
+  constexpr const char* kFunction = "offroad_tyre_create_from_text";
+  if (tyre_yaml == nullptr || soil_yaml == nullptr) {
+    if (out != nullptr) *out = nullptr;
+    return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": tyre_yaml or soil_yaml is NULL");
+  }
+  return create(
+      kFunction, model, sets, n_sets, out,
+      [&](const std::vector<scenarios::Override>& o) { return scenarios::load_tyre_text(tyre_yaml, "<tyre text>", o); },
+      [&](const std::vector<scenarios::Override>& o) { return scenarios::load_soil_text(soil_yaml, "<soil text>", o); });
+}
+
+void offroad_tyre_free(offroad_tyre* tyre) { delete tyre; }
+
+const char* offroad_tyre_model(const offroad_tyre* t) { return t ? t->model_name.c_str() : nullptr; }
+const char* offroad_tyre_tyre_name(const offroad_tyre* t) { return t ? t->spec.name.c_str() : nullptr; }
+const char* offroad_tyre_soil_name(const offroad_tyre* t) { return t ? t->soil.name.c_str() : nullptr; }
+double offroad_tyre_radius(const offroad_tyre* t) { return t ? t->spec.unloaded_radius_m : kNaN; }
+double offroad_tyre_width(const offroad_tyre* t) { return t ? t->spec.contact_width_m : kNaN; }
+
+offroad_status offroad_wheel_create(const offroad_tyre* tyre, offroad_wheel** out) {
+  return guarded("offroad_wheel_create", [&] {
+    if (out == nullptr || tyre == nullptr) {
+      if (out != nullptr) *out = nullptr;
+      return fail(OFFROAD_BAD_ARGUMENT, "offroad_wheel_create: tyre or out is NULL");
+    }
+    *out = new offroad_wheel{tyre, {}, {}};
+    return OFFROAD_OK;
+  });
+}
+
+void offroad_wheel_free(offroad_wheel* wheel) { delete wheel; }
+
+void offroad_wheel_reset(offroad_wheel* wheel) {
+  if (wheel != nullptr) wheel->warm = tyre::WarmStart{};
+}
+
+offroad_status offroad_evaluate(const offroad_tyre* t, offroad_wheel* wheel, const offroad_point* point,
+                                offroad_forces* out) {
+  constexpr const char* kFunction = "offroad_evaluate";
+  if (t == nullptr || point == nullptr || out == nullptr)
+    return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": tyre, point or out is NULL");
+  if (wheel != nullptr && wheel->tyre != t)
+    return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": the wheel was made for another model");
+  return guarded(kFunction, [&] {
+    tyre::OperatingPoint p{point->slip, point->slip_angle_rad, point->load_N, point->speed_mps};
+    offroad_status status = OFFROAD_OK;
+    if (!check_point(kFunction, p, 0, 1, status)) return status;
+    if (wheel != nullptr && !wheel->history.virgin) p.history = &wheel->history;
+    const tyre::TyreForces f = t->model->evaluate(p, wheel != nullptr ? &wheel->warm : nullptr);
+    to_c(f, *out);
+    if (f.status != tyre::SolveStatus::ok) return solver_warning(kFunction, *t, p, f.status, 0, 1);
+    return OFFROAD_OK;
+  });
+}
+
+offroad_status offroad_evaluate_array(const offroad_tyre* t, offroad_wheel* wheel, size_t n,
+                                      const offroad_point_arrays* points, const offroad_force_arrays* out) {
+  constexpr const char* kFunction = "offroad_evaluate_array";
+  if (t == nullptr || points == nullptr || out == nullptr)
+    return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": tyre, points or out is NULL");
+  if (n > 0 && (points->slip == nullptr || points->slip_angle_rad == nullptr || points->load_N == nullptr))
+    return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": points->slip, slip_angle_rad or load_N is NULL");
+  if (wheel != nullptr && wheel->tyre != t)
+    return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": the wheel was made for another model");
+  return guarded(kFunction, [&] {
+    auto point_at = [&](std::size_t i) {
+      tyre::OperatingPoint p{points->slip[i], points->slip_angle_rad[i], points->load_N[i],
+                             points->speed_mps != nullptr ? points->speed_mps[i] : 1.0};
+      if (wheel != nullptr && !wheel->history.virgin) p.history = &wheel->history;
+      return p;
+    };
+    offroad_status status = OFFROAD_OK;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!check_point(kFunction, point_at(i), i, n, status)) return status;
+    std::size_t failures = 0, first_failure = 0;
+    tyre::TyreForces first_failed;
+    auto record = [&](std::size_t i, const tyre::TyreForces& f) {
+      to_c(f, *out, i);
+      if (f.status != tyre::SolveStatus::ok && failures++ == 0) {
+        first_failure = i;
+        first_failed = f;
+      }
+    };
+    if (wheel != nullptr) {
+      for (std::size_t i = 0; i < n; ++i) record(i, t->model->evaluate(point_at(i), &wheel->warm));
+    } else {
+      // As `offroad tyre` tabulates (tyre::evaluate_lines); the one place this interface allocates
+      // per call (a wheel's per-step calls take the branch above).
+      std::vector<tyre::OperatingPoint> all(n);
+      std::vector<tyre::TyreForces> forces(n);
+      for (std::size_t i = 0; i < n; ++i) all[i] = point_at(i);
+      tyre::evaluate_lines(*t->model, all, forces);
+      for (std::size_t i = 0; i < n; ++i) record(i, forces[i]);
+    }
+    if (failures > 0)
+      return solver_warning(kFunction, *t, point_at(first_failure), first_failed.status, first_failure, failures);
+    return OFFROAD_OK;
+  });
+}
+
+int offroad_soil_max_rows(void) { return tyre::SoilProfile::kMaxRows; }
+
+offroad_status offroad_wheel_set_soil_history(offroad_wheel* wheel, const offroad_soil_row* rows, int n_rows, double first_m,
+                                              double spacing_m) {
+  constexpr const char* kFunction = "offroad_wheel_set_soil_history";
+  if (wheel == nullptr || (n_rows > 0 && rows == nullptr))
+    return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": wheel or rows is NULL");
+  return guarded(kFunction, [&] {
+    if (n_rows < 0 || n_rows > tyre::SoilProfile::kMaxRows)
+      throw InputError(kFunction, "n_rows", std::to_string(n_rows),
+                       "must be in [0, " + std::to_string(tyre::SoilProfile::kMaxRows) + "]");
+    if (!std::isfinite(first_m)) throw InputError(kFunction, "first_m", number_text(first_m), "must be finite");
+    if (!(spacing_m > 0.0) || !std::isfinite(spacing_m))
+      throw InputError(kFunction, "spacing_m", number_text(spacing_m), "must be > 0 and finite");
+    tyre::SoilProfile p;
+    p.rows = n_rows;
+    p.first_m = first_m;
+    p.spacing_m = spacing_m;
+    p.virgin = true;
+    for (int i = 0; i < n_rows; ++i) {
+      const offroad_soil_row& r = rows[i];
+      const std::string where = std::string(kFunction) + " row " + std::to_string(i);
+      if (!(r.weight >= 0.0 && r.weight <= 1.0)) throw InputError(where, "weight", number_text(r.weight), "must be in [0, 1]");
+      // The terrain's cells keep fp32: the bounds of `offroad tyre --history`.
+      if (!(r.deepest_m >= 0.0 && r.deepest_m <= 2.0))
+        throw InputError(where, "deepest_m", number_text(r.deepest_m), "must be in [0, 2]");
+      if (!(r.pressure_Pa >= 0.0 && r.pressure_Pa <= 1e8))
+        throw InputError(where, "pressure_Pa", number_text(r.pressure_Pa), "must be in [0, 1e+08]");
+      p.weight[static_cast<std::size_t>(i)] = static_cast<float>(r.weight);
+      p.deepest_m[static_cast<std::size_t>(i)] = static_cast<float>(r.deepest_m);
+      p.pressure_Pa[static_cast<std::size_t>(i)] = static_cast<float>(r.pressure_Pa);
+      if (r.weight > 0.0 && r.deepest_m > 0.0) p.virgin = false;
+    }
+    if (wheel->tyre->soil.is_hard && !p.virgin)
+      throw InputError(kFunction, "rows", std::nullopt, "soil '" + wheel->tyre->soil.name + "' is a hard surface: it keeps no history");
+    wheel->history = p;
+    return OFFROAD_OK;
+  });
+}
+
+offroad_status offroad_soil_press(const offroad_tyre* t, offroad_soil_cell* cell, double sinkage_m) {
+  constexpr const char* kFunction = "offroad_soil_press";
+  if (t == nullptr || cell == nullptr) return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": tyre or cell is NULL");
+  return guarded(kFunction, [&] {
+    if (!(sinkage_m >= 0.0) || !std::isfinite(sinkage_m))
+      throw InputError(kFunction, "sinkage_m", number_text(sinkage_m), "must be >= 0 and finite");
+    if (!(cell->deepest_m >= 0.0) || !std::isfinite(cell->deepest_m))
+      throw InputError(kFunction, "cell->deepest_m", number_text(cell->deepest_m), "must be >= 0 and finite");
+    if (!(cell->pressure_Pa >= 0.0) || !std::isfinite(cell->pressure_Pa))
+      throw InputError(kFunction, "cell->pressure_Pa", number_text(cell->pressure_Pa), "must be >= 0 and finite");
+    if (t->soil.is_hard) return OFFROAD_OK;  // a hard surface keeps nothing
+    const tyre::LoadHistory after =
+        tyre::pressed_to(t->soil, t->spec.contact_width_m, tyre::LoadHistory{cell->deepest_m, cell->pressure_Pa}, sinkage_m);
+    cell->deepest_m = after.deepest_m;
+    cell->pressure_Pa = after.pressure_Pa;
+    cell->rut_m = tyre::rut_depth_m(t->soil, after);
+    return OFFROAD_OK;
+  });
+}
+
+}  // extern "C"
