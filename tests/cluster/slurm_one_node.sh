@@ -141,6 +141,7 @@ SwitchType=switch/none
 # The node comes back by itself after a restart; the conf's CPUs count, whatever slurmd -C finds.
 ReturnToService=2
 SlurmdParameters=config_overrides
+MailProg=/bin/true
 MaxArraySize=1001
 # Finished jobs stay in slurmctld (scontrol show job) for an hour: no accounting database here.
 MinJobAge=3600
@@ -174,6 +175,17 @@ t_up=${SECONDS}
 say "slurmctld and slurmd are up (node ${node} idle, ports ${ctld_port}-$((ctld_port + 1))) after $((t_up - t_start)) s"
 grep -E '^(MaxArraySize|SelectType|ProctrackType|TaskPlugin) ' < <(scontrol show config) | sed 's/^/  /'
 
+# docs/cluster.md's sizing rule: task ids run from 0 to MaxArraySize - 1, so 1-based shards number at
+# most MaxArraySize - 1. sbatch --test-only asks slurmctld without making a job.
+max=$(scontrol show config | awk '$1 == "MaxArraySize" { print $3 }')
+[[ ${max} =~ ^[0-9]+$ ]] || fail "scontrol show config gives no MaxArraySize"
+sbatch --test-only --array="1-$((max - 1))" --wrap=true > /dev/null 2>&1 ||
+  fail "sbatch refuses an array 1-$((max - 1)) with MaxArraySize=${max}" "${s}/log/slurmctld.log"
+if sbatch --test-only --array="1-${max}" --wrap=true > /dev/null 2>&1; then
+  fail "sbatch accepts an array 1-${max} with MaxArraySize=${max}"
+fi
+say "MaxArraySize=${max}: sbatch takes --array=1-$((max - 1)) and refuses --array=1-${max}"
+
 # --- the study, as docs/cluster.md submits it ------------------------------------------------------------
 # One core per task, so that two tasks share the node at a time and write into one folder together;
 # the logs go to the temporary folder instead of logs/.
@@ -191,7 +203,7 @@ merge=${BASH_REMATCH[2]}
 fields() { scontrol -o show job "$1" 2> /dev/null | awk -v want="$2" '{ line = ""
   for (i = 1; i <= NF; i++) { split($i, kv, "="); if (index(" " want " ", " " kv[1] " ")) line = line " " $i }
   print substr(line, 2) }'; }
-states() { fields "$1" JobState | sort | uniq -c | tr -s ' \n' ' '; }
+states() { fields "$1" JobState | cut -d= -f2 | sort | uniq -c | tr -s ' \n' ' '; }
 show_jobs() { { fields "${array}" 'JobId ArrayTaskId JobState Reason ExitCode'; fields "${merge}" 'JobId JobState Reason ExitCode'; } >&2; }
 logs() { printf '%s\n' "${tmp}"/logs/* "${s}/log/slurmd.log" "${s}/log/slurmctld.log"; }
 bad='BOOT_FAIL|CANCELLED|DEADLINE|FAILED|NODE_FAIL|OUT_OF_MEMORY|PREEMPTED|TIMEOUT'
