@@ -61,9 +61,15 @@ stop() {   # pid: TERM, up to 10 s, then KILL; only processes this script starte
   wait "${pid}" 2> /dev/null || true
 }
 cleanup() {
-  local status=$?
+  local status=$? i
   set +e
-  if [[ -n ${array}${merge} ]]; then scancel ${array:+"${array}"} ${merge:+"${merge}"} 2> /dev/null; sleep 1; fi
+  if [[ -n ${array}${merge} ]]; then   # jobs still running (a failure): let slurmd end their steps first
+    scancel ${array:+"${array}"} ${merge:+"${merge}"} 2> /dev/null
+    for ((i = 0; i < 40; i++)); do
+      [[ -z $(squeue -h -t RUNNING,COMPLETING -o %i 2> /dev/null) ]] && break
+      sleep 0.5
+    done
+  fi
   stop "${slurmd_pid}"
   stop "${ctld_pid}"
   stop "${munged_pid}"
