@@ -51,3 +51,9 @@ gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 if(OFFROAD_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The C interface from a program compiled as C (bindings/c/offroad_tyre.h), against `offroad tyre`.
+add_executable(test_c_api ${CMAKE_CURRENT_SOURCE_DIR}/c/test_c_api.c)
+target_link_libraries(test_c_api PRIVATE offroad_c m)
+set_target_properties(test_c_api PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+add_test(NAME CApi.FyAlphaAgainstTheCommandLine COMMAND test_c_api $<TARGET_FILE:offroad> ${PROJECT_SOURCE_DIR})

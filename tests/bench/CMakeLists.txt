@@ -17,3 +17,7 @@ target_compile_definitions(bench_render PRIVATE OFFROAD_SOURCE_DIR="${PROJECT_SO
 add_executable(bench_study bench_study.cpp)
 target_link_libraries(bench_study PRIVATE offroad_scenarios benchmark::benchmark_main)
 target_compile_definitions(bench_study PRIVATE OFFROAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The C interface's overhead per call over the C++ call (bindings/c).
+add_executable(bench_c_api bench_c_api.cpp)
+target_link_libraries(bench_c_api PRIVATE offroad_c offroad_scenarios benchmark::benchmark_main)
