@@ -10,8 +10,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Position-independent code everywhere: the static libraries of the layers also go into shared objects,
-# the C interface's library and the Python module (bindings/).
+# the C interface's library and the Python module (bindings/). -fno-semantic-interposition lets the
+# compiler inline and call directly within the project as it does without -fPIC: nothing of ours is
+# meant to be replaced by another library's symbol at load time.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
