@@ -49,6 +49,7 @@ add_subdirectory(sim)
 add_subdirectory(vehicle)
 add_subdirectory(render)
 add_subdirectory(scenarios)
+add_subdirectory(bindings)
 
 if(OFFROAD_BUILD_TESTS)
   enable_testing()

@@ -48,6 +48,19 @@ add_executable(test_render ${RENDER_TESTS})
 target_link_libraries(test_render PRIVATE offroad_render offroad_scenarios GTest::gtest_main)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 
+# The Python module's pytest tests (tests/python), one ctest each file, run by the interpreter the
+# module is built for (bindings/python) with PYTHONPATH=build/python.
+if(TARGET offroad_python)
+  file(GLOB PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${PYTHON_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python_${test_name}
+             COMMAND ${OFFROAD_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties(python_${test_name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;OFFROAD_BINARY=$<TARGET_FILE:offroad>;OFFROAD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
+
 if(OFFROAD_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

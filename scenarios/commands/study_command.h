@@ -2,8 +2,11 @@
 // or in shards on a cluster, their results table and plot (docs/scenarios.md (studies)).
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
+
+#include "scenarios/run/study_run.h"
 
 namespace offroad::scenarios {
 
@@ -20,6 +23,18 @@ struct SweepCommandOptions {
 // DIR/results-shard-I-of-N.csv only. Exit status: 0 done, 130 interrupted (nothing written).
 // Bad input throws InputError before any case runs and before anything is written.
 int sweep_command(const SweepCommandOptions& options);
+
+// A study's every case run on `jobs` threads (0: one a processor core, as --jobs) and the rows of its
+// results table, as `offroad sweep` writes them into results.csv (results_columns, result_cells);
+// nothing is written. When `interrupt` was set the runs end early and there are no rows. Bad input
+// throws InputError before any case runs (`jobs_option` names the thread count in it).
+struct StudyResults {
+  Study study;
+  std::vector<ResultRow> rows;
+  bool interrupted = false;
+};
+StudyResults run_study(const std::string& file, int jobs, const std::atomic<bool>* interrupt = nullptr,
+                       const std::string& jobs_option = "--jobs");
 
 struct MergeCommandOptions {
   std::string study;

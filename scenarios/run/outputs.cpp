@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "scenarios/io/output_file.h"
 #include "scenarios/io/yaml_writer.h"
@@ -65,46 +67,77 @@ TimeSeriesWriter::TimeSeriesWriter(const Simulation& simulation, const std::stri
   file_.write("\n");
 }
 
-void TimeSeriesWriter::on_row(const StepState& st) {
-  const vehicle::Tractor& t = tractor_;
+void timeseries_row(const vehicle::Tractor& t, const vehicle::Trailer* trailer, const StepState& st,
+                    std::vector<double>& row) {
   const Eigen::Vector3d p = t.position();
   const vehicle::TractorControls& c = *st.controls;
-  row_.clear();
-  put_first(row_, st.time_s);
-  for (double q : {p.x(), p.y(), p.z(), st.heading_rad, st.forward_mps, st.lateral_mps, st.yaw_rate_radps,
+  row.clear();
+  for (double q : {st.time_s, p.x(), p.y(), p.z(), st.heading_rad, st.forward_mps, st.lateral_mps, st.yaw_rate_radps,
                    st.lateral_acceleration_mps2, st.roll_rad, st.pitch_rad, t.steer_angle_rad(),
                    t.driveline().state().engine_speed_radps, c.drive.throttle, static_cast<double>(c.drive.gear),
                    t.drawbar_force_N(), st.path_deviation_m})
-    put(row_, q);
+    row.push_back(q);
   for (vehicle::Wheel w : vehicle::all_wheels) {
     const vehicle::WheelForces& f = t.wheel(w).forces();
     const bool contact = t.wheel(w).in_contact();
     for (double q : {f.slip, f.slip_angle_rad, contact ? f.force_tyre_frame.x() : 0.0, contact ? f.force_tyre_frame.y() : 0.0,
                      contact ? f.force_tyre_frame.z() : 0.0, contact ? f.mz_Nm : 0.0, f.sinkage_m})
-      put(row_, q);
+      row.push_back(q);
   }
   if (const vehicle::MountedImplement* rear = t.implement(vehicle::Mount::rear))
-    for (double q : {rear->lift_m(), rear->draft_N(), rear->vertical_force_N()}) put(row_, q);
-  if (const vehicle::MountedImplement* front = t.implement(vehicle::Mount::front)) put(row_, front->lift_m());
-  put(row_, load_transfer_ratio(st.wheel_load_N));
-  if (trailer_ != nullptr) {
+    for (double q : {rear->lift_m(), rear->draft_N(), rear->vertical_force_N()}) row.push_back(q);
+  if (const vehicle::MountedImplement* front = t.implement(vehicle::Mount::front)) row.push_back(front->lift_m());
+  row.push_back(load_transfer_ratio(st.wheel_load_N));
+  if (trailer != nullptr) {
     for (double q : {st.hitch_pull_N, st.hitch_lateral_N, st.hitch_vertical_N, st.articulation_rad, st.trailer_axle_xy.x(),
                      st.trailer_axle_xy.y()})
-      put(row_, q);
+      row.push_back(q);
     for (vehicle::TrailerWheel w : vehicle::all_trailer_wheels) {
-      const vehicle::WheelForces& f = trailer_->wheel(w).forces();
-      const bool contact = trailer_->wheel(w).in_contact();
+      const vehicle::WheelForces& f = trailer->wheel(w).forces();
+      const bool contact = trailer->wheel(w).in_contact();
       for (double q : {f.slip, f.slip_angle_rad, contact ? f.force_tyre_frame.x() : 0.0, contact ? f.force_tyre_frame.y() : 0.0,
-                       contact ? f.force_tyre_frame.z() : 0.0, f.sinkage_m, trailer_->brake_torque_Nm(w)})
-        put(row_, q);
+                       contact ? f.force_tyre_frame.z() : 0.0, f.sinkage_m, trailer->brake_torque_Nm(w)})
+        row.push_back(q);
     }
   }
+}
+
+void TimeSeriesWriter::on_row(const StepState& st) {
+  timeseries_row(tractor_, trailer_, st, values_);
+  row_.clear();
+  for (std::size_t i = 0; i < values_.size(); ++i) (i == 0 ? put_first : put)(row_, values_[i]);
   row_ += '\n';
   file_.write(row_);
   ++rows_;
 }
 
 void TimeSeriesWriter::close(const RunSummary&) { file_.commit(); }
+
+TimeSeriesRecorder::TimeSeriesRecorder(const Simulation& simulation, TimeSeries& series)
+    : tractor_(simulation.tractor()), trailer_(simulation.trailer()), series_(series) {
+  // The header is the one list of the columns; the recorder takes its names from it.
+  series_.columns.clear();
+  const std::string header = timeseries_header(tractor_, trailer_);
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = header.find(',', start);
+    series_.columns.push_back(header.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  series_.values.assign(series_.columns.size(), {});
+}
+
+void TimeSeriesRecorder::on_row(const StepState& st) {
+  timeseries_row(tractor_, trailer_, st, row_);
+  if (row_.size() != series_.columns.size())
+    throw std::logic_error("time series row of " + std::to_string(row_.size()) + " values under " +
+                           std::to_string(series_.columns.size()) + " columns");
+  char buf[32];
+  for (std::size_t i = 0; i < row_.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.9g", row_[i]);
+    series_.values[i].push_back(std::strtod(buf, nullptr));
+  }
+}
 
 void SummaryWriter::close(const RunSummary& summary) { write_file_atomically(path_, summary_yaml(summary) + provenance_); }
 

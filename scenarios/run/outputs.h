@@ -6,6 +6,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/output_file.h"
 #include "scenarios/run/run_loop.h"
@@ -18,6 +19,11 @@ std::string timeseries_header(const vehicle::Tractor& tractor, const vehicle::Tr
 // The trailer's columns, as they end the header of a run with a trailer (each after a comma).
 std::string trailer_columns();
 
+// One row of the time series, in the header's columns, as numbers (before they are printed): what
+// the file and the in-memory time series both take. `row` is cleared first, its capacity reused.
+void timeseries_row(const vehicle::Tractor& tractor, const vehicle::Trailer* trailer, const StepState& st,
+                    std::vector<double>& row);
+
 class TimeSeriesWriter : public RunObserver {
  public:
   TimeSeriesWriter(const Simulation& simulation, const std::string& path);
@@ -29,8 +35,29 @@ class TimeSeriesWriter : public RunObserver {
   const vehicle::Tractor& tractor_;
   const vehicle::Trailer* trailer_;
   render::TemporaryFile file_;
-  std::string row_;  // one line, its capacity reused
+  std::vector<double> values_;  // one row, its capacity reused
+  std::string row_;             // the same as a line, likewise
   long rows_ = 0;
+};
+
+// The time series kept in memory (library callers: the Python module), column by column under the
+// header's names, each value as timeseries.csv prints it ("%.9g" read back), so that it equals the
+// file's cells.
+struct TimeSeries {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> values;  // values[column][row]
+};
+
+class TimeSeriesRecorder : public RunObserver {
+ public:
+  TimeSeriesRecorder(const Simulation& simulation, TimeSeries& series);
+  void on_row(const StepState& st) override;
+
+ private:
+  const vehicle::Tractor& tractor_;
+  const vehicle::Trailer* trailer_;
+  TimeSeries& series_;
+  std::vector<double> row_;
 };
 
 class SummaryWriter : public RunObserver {

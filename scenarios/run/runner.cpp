@@ -93,6 +93,8 @@ RunSummary run_scenario(const CompiledScenario& compiled, const RunOptions& o) {
     observers.push_back(&series.emplace(simulation, timeseries_path(o.out_dir)));
     observers.push_back(&summary_file.emplace(summary_path(o.out_dir), provenance_yaml(compiled)));
   }
+  std::optional<TimeSeriesRecorder> series_memory;
+  if (o.series != nullptr) observers.push_back(&series_memory.emplace(simulation, *o.series));
   std::optional<SoilStateWriter> soil_state_file;
   if (!o.out_dir.empty() && simulation.soil_state() != nullptr)
     observers.push_back(&soil_state_file.emplace(*simulation.soil_state(), o.out_dir));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/camera.h"
+#include "scenarios/run/outputs.h"
 #include "scenarios/run/run_loop.h"
 #include "scenarios/run/run_summary.h"
 #include "scenarios/spec/compiled_scenario.h"
@@ -28,6 +29,7 @@ struct RunOptions {
   std::optional<render::CameraMode> camera;  // empty: the scenario's
   const std::atomic<bool>* interrupt = nullptr;  // set (e.g. by SIGINT) to end the run early
   vehicle::TyreMapCache* maps = nullptr;         // the study's store; null: the run's own
+  TimeSeries* series = nullptr;  // the time series kept here too (as the file prints it); null: not kept
   // Called after the standard observers, in order (their close after the files are in place).
   std::vector<RunObserver*> extra_observers;
 };

@@ -191,23 +191,27 @@ std::vector<RunSummary> run_cases(const std::vector<CompiledScenario>& cases, co
   return summaries;
 }
 
-std::string results_header(const Study& st) {
+std::vector<std::string> results_columns(const Study& st) {
   std::vector<std::string> columns{"case"};
   for (const StudyParameter& p : st.grid) columns.push_back(p.key);
   columns.push_back("stop_reason");
   columns.insert(columns.end(), st.metrics.begin(), st.metrics.end());
-  return csv_line(columns);
+  return columns;
 }
+
+std::vector<std::string> result_cells(const ResultRow& r) {
+  std::vector<std::string> fields{std::to_string(r.number)};
+  fields.insert(fields.end(), r.values.begin(), r.values.end());
+  fields.push_back(r.stop_reason);
+  fields.insert(fields.end(), r.metrics.begin(), r.metrics.end());
+  return fields;
+}
+
+std::string results_header(const Study& st) { return csv_line(results_columns(st)); }
 
 std::string results_csv(const Study& st, const std::vector<ResultRow>& rows) {
   std::string text = results_header(st);
-  for (const ResultRow& r : rows) {
-    std::vector<std::string> fields{std::to_string(r.number)};
-    fields.insert(fields.end(), r.values.begin(), r.values.end());
-    fields.push_back(r.stop_reason);
-    fields.insert(fields.end(), r.metrics.begin(), r.metrics.end());
-    text += csv_line(fields);
-  }
+  for (const ResultRow& r : rows) text += csv_line(result_cells(r));
   return text;
 }
 

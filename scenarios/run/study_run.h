@@ -55,6 +55,8 @@ std::vector<RunSummary> run_cases(const std::vector<CompiledScenario>& cases, co
                                   const RunCasesOptions& options);
 
 // The results table: header `case,<grid keys>,stop_reason,<metrics>`, one line per row.
+std::vector<std::string> results_columns(const Study& study);
+std::vector<std::string> result_cells(const ResultRow& row);  // a row's cells, in the columns' order
 std::string results_header(const Study& study);
 std::string results_csv(const Study& study, const std::vector<ResultRow>& rows);
 

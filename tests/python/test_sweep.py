@@ -1,0 +1,51 @@
+# offroad.sweep against `offroad sweep`'s results.csv: every column, every cell.
+import csv
+import math
+
+import numpy as np
+
+import offroad
+
+
+def study(tmp_path, source_dir):
+    path = tmp_path / "tiny.yaml"
+    path.write_text(
+        "kind: study\n"
+        "name: tiny\n"
+        f"scenario: {source_dir / 'scenarios' / 'step_steer.yaml'}\n"
+        "set:\n"
+        "  duration: 2.5 s\n"
+        "grid:\n"
+        "  terrain.soil: [concrete-dry, sandy-loam-table-4.1]\n"
+        "  initial.speed: [3, 5]\n"              # bare numbers: m/s, a numeric column
+        "metrics: [distance_m, peak_yaw_rate_radps, second_half_rear_slip, lift_off_time_s]\n")
+    return path
+
+
+def test_sweep_equals_cli_results(cli, source_dir, tmp_path):
+    path = study(tmp_path, source_dir)
+    cli("sweep", path, "--jobs", "2", "--out", tmp_path / "out", "--quiet")
+    with open(tmp_path / "out" / "results.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    table = offroad.sweep(str(path), jobs=2)
+    header, body = rows[0], rows[1:]
+    assert list(table.keys()) == header
+    assert len(body) == 4
+    assert table["case"].dtype == np.int64 and list(table["case"]) == [1, 2, 3, 4]
+    assert table["terrain.soil"] == [r[1] for r in body]  # text: a list
+    assert isinstance(table["initial.speed"], np.ndarray)
+    assert table["stop_reason"] == [r[3] for r in body]
+    for col, name in enumerate(header):
+        for i, r in enumerate(body):
+            v = table[name][i]
+            if isinstance(v, str):
+                assert v == r[col], (name, i)
+            elif r[col] == "":
+                assert math.isnan(v), (name, i)  # a metric a case has none of
+            else:
+                assert v == float(r[col]), (name, i)  # the cell's number exactly (it reads back without loss)
+    # One thread or two: the same table.
+    one = offroad.sweep(str(path), jobs=1)
+    for name in header:
+        np.testing.assert_array_equal(np.asarray(one[name]), np.asarray(table[name]))
+    assert np.isfinite(table["distance_m"]).all() and (table["distance_m"] > 0).all()
