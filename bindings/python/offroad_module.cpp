@@ -21,6 +21,7 @@
 #include "bindings/python/gil.h"
 #include "scenarios/commands/study_command.h"
 #include "scenarios/commands/tyre_command.h"
+#include "scenarios/io/yaml_reader.h"
 #include "scenarios/commands/tyre_table.h"
 #include "scenarios/io/input_error.h"
 #include "scenarios/io/units.h"
@@ -180,20 +181,32 @@ void check_tyre_columns() {
                            std::string(sc::kTyreCsvHeader));
 }
 
-constexpr sc::PointQuantity kQuantities[3] = {sc::PointQuantity::load, sc::PointQuantity::slip, sc::PointQuantity::slip_angle};
-constexpr const char* kArgumentNames[3] = {"load", "slip", "alpha"};
+// load, slip, alpha: each argument's rule (tyre::OperatingPointRanges, as `offroad tyre` checks) and unit.
+struct PointArgument {
+  const char* name;
+  ty::Range range;
+  sc::Dimension dimension;
+};
+const PointArgument kPointArguments[3] = {{"load", ty::OperatingPointRanges::load_N, sc::dim::force},
+                                          {"slip", ty::OperatingPointRanges::slip, sc::dim::none},
+                                          {"alpha", ty::OperatingPointRanges::slip_angle_rad, sc::dim::angle}};
+
+// Why a value (SI) breaks an argument's rule, in the command line's words ("1.5 must be in [-1, 1]").
+std::optional<std::string> refusal(double v, const ty::Range& range, const sc::Dimension& d) {
+  if (range.holds(v)) return std::nullopt;
+  return sc::format_for_humans(v, d) + " " + sc::Rule(range).text(d);
+}
 
 py::dict tyre_table(const std::string& model, const std::string& tyre_name, const std::string& soil_name, py::object load,
                     py::object slip, py::object alpha, double speed, const py::dict& set) {
   const std::string where = "offroad.tyre";
-  const ty::ModelInfo& info = sc::find_tyre_model(where, "model", model);
-  std::vector<sc::Override> tyre_sets, soil_sets;
-  sc::split_tyre_sets(set_texts(where, set), tyre_sets, soil_sets);
-  const ty::TyreSpec spec = sc::load_tyre(tyre_name, tyre_sets);
-  const ty::Soil soil = sc::load_soil(soil_name, soil_sets);
-  if (const std::optional<std::string> why = sc::point_refusal(sc::PointQuantity::speed, speed))
+  const ty::ModelInfo& info = sc::model_named(model, sc::Origin{where, "model"});
+  const sc::TyreSoilOverrides sets = sc::split_tyre_soil_overrides(set_texts(where, set), where);
+  const ty::TyreSpec spec = sc::load_tyre(tyre_name, sets.tyre);
+  const ty::Soil soil = sc::load_soil(soil_name, sets.soil);
+  if (const std::optional<std::string> why = refusal(speed, ty::OperatingPointRanges::speed_mps, sc::dim::speed))
     throw sc::InputError(where, "speed", sc::number_text(speed), *why);
-  const std::unique_ptr<ty::TyreModel> tyre_model = sc::make_tyre_model(info, spec, soil, where, "model");
+  const std::unique_ptr<ty::TyreModel> tyre_model = sc::make_model_on(info, spec, soil, sc::Origin{where, "model"});
 
   // load, slip and alpha broadcast together (NumPy's rules), then each a contiguous copy of doubles.
   py::module_ np = py::module_::import("numpy");
@@ -227,10 +240,12 @@ py::dict tyre_table(const std::string& model, const std::string& tyre_name, cons
     py::gil_scoped_release release;
     std::vector<ty::OperatingPoint> points(n);
     for (std::size_t i = 0; i < n && !refused; ++i) {
-      for (int q = 0; q < 3 && !refused; ++q)
-        if (const std::optional<std::string> why = sc::point_refusal(kQuantities[q], in[q][i]))
-          refused.emplace(where, kArgumentNames[q], sc::number_text(in[q][i]),
+      for (int q = 0; q < 3 && !refused; ++q) {
+        const PointArgument& a = kPointArguments[q];
+        if (const std::optional<std::string> why = refusal(in[q][i], a.range, a.dimension))
+          refused.emplace(where, a.name, sc::number_text(in[q][i]),
                           *why + (n > 1 ? " (at flat index " + std::to_string(i) + ")" : ""));
+      }
       points[i] = ty::OperatingPoint{in[1][i], in[2][i], in[0][i], speed};
     }
     if (!refused) {

@@ -26,41 +26,13 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Dimension dimension_of(PointQuantity q) {
-  switch (q) {
-    case PointQuantity::load: return dim::force;
-    case PointQuantity::slip: return dim::none;
-    case PointQuantity::slip_angle: return dim::angle;
-    case PointQuantity::speed: return dim::speed;
-  }
-  return dim::none;
-}
-
-Rule rule_of(PointQuantity q) {
-  switch (q) {
-    case PointQuantity::load: return Rule::positive();
-    case PointQuantity::slip: return Rule::between(-1.0, 1.0);
-    case PointQuantity::slip_angle: return Rule::between(-90.0 * kDeg, 90.0 * kDeg, false, false);
-    case PointQuantity::speed: return Rule::non_negative();
-  }
-  return Rule{};
-}
-
-// Why `v` breaks the rule, in words; empty when it holds.
-std::optional<std::string> refusal(double v, const Rule& rule, const Dimension& d) {
-  if (rule.holds(v)) return std::nullopt;
-  return format_for_humans(v, d) + " " + rule.text(d) +
-         (d == dim::angle ? " (a bare number is in radians; write 'deg' for degrees)" : "");
-}
-
 void check_each(const std::string& option, const std::string& text, const std::vector<double>& values, const Rule& rule,
                 const Dimension& d) {
   for (double v : values)
-    if (const std::optional<std::string> why = refusal(v, rule, d)) throw InputError("offroad", option, text, *why);
-}
-
-void check_each(const std::string& option, const std::string& text, const std::vector<double>& values, PointQuantity q) {
-  check_each(option, text, values, rule_of(q), dimension_of(q));
+    if (!rule.holds(v))
+      throw InputError("offroad", option, text,
+                       format_for_humans(v, d) + " " + rule.text(d) +
+                           (d == dim::angle ? " (a bare number is in radians; write 'deg' for degrees)" : ""));
 }
 
 // The table to `out`, whole or not at all, or to standard output when `out` is empty; either
@@ -90,49 +62,28 @@ std::vector<std::string> name_list(const std::string& option, const std::string&
 
 }  // namespace
 
-std::optional<std::string> point_refusal(PointQuantity q, double v) { return refusal(v, rule_of(q), dimension_of(q)); }
-
-const tyre::ModelInfo& find_tyre_model(const std::string& where, const std::string& key, const std::string& name) {
-  const tyre::ModelInfo* info = tyre::find_model(name);
-  if (info == nullptr) {
-    std::string known;
-    for (const tyre::ModelInfo& m : tyre::registered_models()) known += (known.empty() ? "" : ", ") + std::string(m.name);
-    throw InputError(where, key, name, "unknown model (known: " + known + ")");
-  }
-  return *info;
-}
-
-void split_tyre_sets(const std::vector<std::string>& sets, std::vector<Override>& tyre_sets, std::vector<Override>& soil_sets) {
-  for (const std::string& text : sets) {
-    auto [prefix, override_value] = split_override(text);
-    if (prefix == "tyre") tyre_sets.push_back(override_value);
-    else if (prefix == "soil") soil_sets.push_back(override_value);
-    else throw InputError("offroad", "--set", text, "prefix '" + prefix + "' must be tyre or soil");
-  }
-}
-
-std::unique_ptr<tyre::TyreModel> make_tyre_model(const tyre::ModelInfo& info, const tyre::TyreSpec& spec, const tyre::Soil& soil,
-                                                 const std::string& where, const std::string& key) {
-  try {
-    return info.make(spec, soil);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(where, key, std::string(info.name),
-                     std::string(e.what()) + " (tyre '" + spec.name + "', soil '" + soil.name + "')");
-  }
-}
-
 int run_tyre_command(const TyreCommandOptions& o) {
   // Everything is validated before anything is computed or written: every model, every soil, and
   // every model on every soil.
   std::vector<const tyre::ModelInfo*> infos;
   for (const std::string& name : name_list("--model", o.model)) {
-    const tyre::ModelInfo* info = &find_tyre_model("offroad", "--model", name);
+    const tyre::ModelInfo* info = tyre::find_model(name);
+    if (info == nullptr) {
+      std::string known;
+      for (const tyre::ModelInfo& m : tyre::registered_models()) known += (known.empty() ? "" : ", ") + std::string(m.name);
+      throw InputError("offroad", "--model", name, "unknown model (known: " + known + ")");
+    }
     if (std::find(infos.begin(), infos.end(), info) != infos.end())
       throw InputError("offroad", "--model", name, "model '" + name + "' is in the list twice");
     infos.push_back(info);
   }
   std::vector<Override> tyre_sets, soil_sets;
-  split_tyre_sets(o.sets, tyre_sets, soil_sets);
+  for (const std::string& text : o.sets) {
+    auto [prefix, override_value] = split_override(text);
+    if (prefix == "tyre") tyre_sets.push_back(override_value);
+    else if (prefix == "soil") soil_sets.push_back(override_value);
+    else throw InputError("offroad", "--set", text, "prefix '" + prefix + "' must be tyre or soil");
+  }
   const tyre::TyreSpec spec = load_tyre(o.tyre, tyre_sets);
   std::vector<tyre::Soil> soils;
   const std::vector<std::string> soil_names = name_list("--soil", o.soil);
@@ -158,11 +109,11 @@ int run_tyre_command(const TyreCommandOptions& o) {
   const std::vector<double> slips = parse_value_list("--slip", o.slips, dim::none);
   const std::vector<double> alphas = parse_value_list("--alpha", o.slip_angles, dim::angle);
   const std::vector<double> speeds = parse_value_list("--speed", o.speed, dim::speed);
-  check_each("--load", o.loads, loads, PointQuantity::load);
-  check_each("--slip", o.slips, slips, PointQuantity::slip);
-  check_each("--alpha", o.slip_angles, alphas, PointQuantity::slip_angle);
+  check_each("--load", o.loads, loads, Rule::positive(), dim::force);
+  check_each("--slip", o.slips, slips, Rule::between(-1.0, 1.0), dim::none);
+  check_each("--alpha", o.slip_angles, alphas, Rule::between(-90.0 * kDeg, 90.0 * kDeg, false, false), dim::angle);
   if (speeds.size() != 1) throw InputError("offroad", "--speed", o.speed, "must be one value");
-  check_each("--speed", o.speed, speeds, PointQuantity::speed);
+  check_each("--speed", o.speed, speeds, Rule::non_negative(), dim::speed);
   if (!o.out.empty()) check_writable("--out", o.out);
   if (!o.plot.empty()) {
     check_writable("--plot", o.plot);
@@ -217,7 +168,12 @@ int run_tyre_command(const TyreCommandOptions& o) {
   std::vector<Case> cases;
   for (const tyre::ModelInfo* info : infos) {
     for (const tyre::Soil& soil : soils) {
-      cases.push_back({info, &soil, make_tyre_model(*info, spec, soil, "offroad", "--model")});
+      try {
+        cases.push_back({info, &soil, info->make(spec, soil)});
+      } catch (const std::invalid_argument& e) {
+        throw InputError("offroad", "--model", std::string(info->name),
+                         std::string(e.what()) + " (tyre '" + spec.name + "', soil '" + soil.name + "')");
+      }
     }
   }
 
