@@ -320,7 +320,7 @@ py::tuple run(const std::string& path, const py::dict& set, const std::optional<
               const std::optional<std::string>& out) {
   const std::vector<sc::Override> overrides = scenario_overrides("offroad.run", set);
   std::atomic<bool> interrupt{false};
-  sc::TimeSeries series;
+  sc::InMemoryTimeSeries series;
   sc::RunSummary summary;
   std::string summary_text;
   offroad::python::run_interruptibly(interrupt, [&] {

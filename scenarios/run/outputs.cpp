@@ -113,7 +113,7 @@ void TimeSeriesWriter::on_row(const StepState& st) {
 
 void TimeSeriesWriter::close(const RunSummary&) { file_.commit(); }
 
-TimeSeriesRecorder::TimeSeriesRecorder(const Simulation& simulation, TimeSeries& series)
+TimeSeriesRecorder::TimeSeriesRecorder(const Simulation& simulation, InMemoryTimeSeries& series)
     : tractor_(simulation.tractor()), trailer_(simulation.trailer()), series_(series) {
   // The header is the one list of the columns; the recorder takes its names from it.
   series_.columns.clear();

@@ -43,20 +43,20 @@ class TimeSeriesWriter : public RunObserver {
 // The time series kept in memory (library callers: the Python module), column by column under the
 // header's names, each value as timeseries.csv prints it ("%.9g" read back), so that it equals the
 // file's cells.
-struct TimeSeries {
+struct InMemoryTimeSeries {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> values;  // values[column][row]
 };
 
 class TimeSeriesRecorder : public RunObserver {
  public:
-  TimeSeriesRecorder(const Simulation& simulation, TimeSeries& series);
+  TimeSeriesRecorder(const Simulation& simulation, InMemoryTimeSeries& series);
   void on_row(const StepState& st) override;
 
  private:
   const vehicle::Tractor& tractor_;
   const vehicle::Trailer* trailer_;
-  TimeSeries& series_;
+  InMemoryTimeSeries& series_;
   std::vector<double> row_;
 };
 

@@ -29,7 +29,7 @@ struct RunOptions {
   std::optional<render::CameraMode> camera;  // empty: the scenario's
   const std::atomic<bool>* interrupt = nullptr;  // set (e.g. by SIGINT) to end the run early
   vehicle::TyreMapCache* maps = nullptr;         // the study's store; null: the run's own
-  TimeSeries* series = nullptr;  // the time series kept here too (as the file prints it); null: not kept
+  InMemoryTimeSeries* series = nullptr;  // the time series kept here too (as the file prints it); null: not kept
   // Called after the standard observers, in order (their close after the files are in place).
   std::vector<RunObserver*> extra_observers;
 };

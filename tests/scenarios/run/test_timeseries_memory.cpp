@@ -28,7 +28,7 @@ TEST(TimeSeriesInMemory, EqualsTheFileCellForCell) {
   const std::string dir = offroad::testing::scratch_dir("timeseries_memory").string();
   RunOptions options;
   options.out_dir = dir;
-  TimeSeries series;
+  InMemoryTimeSeries series;
   options.series = &series;
   run_scenario(compile_scenario(offroad::testing::shipped_scenario("step_steer"), {{"duration", "1.5 s"}}), options);
 
