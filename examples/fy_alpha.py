@@ -4,7 +4,7 @@
 Plots fy_alpha.png with matplotlib when it is installed, and writes fy_alpha.csv otherwise (or with
 --csv). From the source tree, after building:
 
-    PYTHONPATH=build/python /usr/bin/python3 examples/fy_alpha.py [--soil lean-clay-22-wes] [--out DIR]
+    PYTHONPATH=build/python /usr/bin/python3 examples/fy_alpha.py [--soil lean-clay-32-wes] [--out DIR]
 """
 import argparse
 import csv

@@ -113,6 +113,17 @@ std::string value_text(const std::string& where, const std::string& key, const p
   throw sc::InputError(where, key, py::repr(v).cast<std::string>(), "must be text or a number");
 }
 
+// A path argument: text or any os.PathLike (pathlib.Path).
+std::string path_text(const py::handle& p) {
+  const py::object text = py::module_::import("os").attr("fspath")(p);
+  if (!py::isinstance<py::str>(text)) throw py::type_error("a path must be text or os.PathLike of text");
+  return text.cast<std::string>();
+}
+std::optional<std::string> optional_path(const py::object& p) {
+  if (p.is_none()) return std::nullopt;
+  return path_text(p);
+}
+
 // set={"KEY": value, ...} as the command line's KEY=VALUE texts.
 std::vector<std::string> set_texts(const std::string& where, const py::dict& set) {
   std::vector<std::string> texts;
@@ -197,9 +208,10 @@ std::optional<std::string> refusal(double v, const ty::Range& range, const sc::D
   return sc::format_for_humans(v, d) + " " + sc::Rule(range).text(d);
 }
 
-py::dict tyre_table(const std::string& model, const std::string& tyre_name, const std::string& soil_name, py::object load,
+py::dict tyre_table(const std::string& model, const py::object& tyre_path, const py::object& soil_path, py::object load,
                     py::object slip, py::object alpha, double speed, const py::dict& set) {
   const std::string where = "offroad.tyre";
+  const std::string tyre_name = path_text(tyre_path), soil_name = path_text(soil_path);
   const ty::ModelInfo& info = sc::model_named(model, sc::Origin{where, "model"});
   const sc::TyreSoilOverrides sets = sc::split_tyre_soil_overrides(set_texts(where, set), where);
   const ty::TyreSpec spec = sc::load_tyre(tyre_name, sets.tyre);
@@ -316,8 +328,9 @@ py::object yaml_object(const YAML::Node& node) {
   }
 }
 
-py::tuple run(const std::string& path, const py::dict& set, const std::optional<std::string>& video,
-              const std::optional<std::string>& out) {
+py::tuple run(const py::object& path_arg, const py::dict& set, const py::object& video_arg, const py::object& out_arg) {
+  const std::string path = path_text(path_arg);
+  const std::optional<std::string> video = optional_path(video_arg), out = optional_path(out_arg);
   const std::vector<sc::Override> overrides = scenario_overrides("offroad.run", set);
   std::atomic<bool> interrupt{false};
   sc::InMemoryTimeSeries series;
@@ -357,7 +370,8 @@ std::optional<double> number_cell(const std::string& cell) {
   return v;
 }
 
-py::dict sweep(const std::string& path, int jobs) {
+py::dict sweep(const py::object& path_arg, int jobs) {
+  const std::string path = path_text(path_arg);
   std::atomic<bool> interrupt{false};
   sc::StudyResults results;
   offroad::python::run_interruptibly(interrupt, [&] { results = sc::run_study(path, jobs, &interrupt, "jobs"); });
@@ -395,8 +409,9 @@ py::dict sweep(const std::string& path, int jobs) {
   return table;
 }
 
-std::string check(const std::string& path) {
-  py::gil_scoped_release release;
+std::string check(const py::object& path_arg) {
+  const std::string path = path_text(path_arg);
+  const py::gil_scoped_release release;
   return sc::check_any_file(path);
 }
 
@@ -443,8 +458,8 @@ PYBIND11_MODULE(offroad, m) {
   }
 
   const sc::TyreCommandOptions cli_defaults;
-  m.def("tyre", &tyre_table, py::kw_only(), py::arg("model") = cli_defaults.model, py::arg("tyre") = cli_defaults.tyre,
-        py::arg("soil") = cli_defaults.soil, py::arg("load") = py::none(), py::arg("slip") = 0.0, py::arg("alpha") = 0.0,
+  m.def("tyre", &tyre_table, py::kw_only(), py::arg("model") = cli_defaults.model, py::arg("tyre") = py::str(cli_defaults.tyre),
+        py::arg("soil") = py::str(cli_defaults.soil), py::arg("load") = py::none(), py::arg("slip") = 0.0, py::arg("alpha") = 0.0,
         py::arg("speed") = 1.0, py::arg("set") = py::dict(),
         R"(Steady-state forces of a tyre model on a soil, as `offroad tyre` tabulates them.
 
@@ -465,7 +480,7 @@ so a grid with load outermost, then slip, then alpha equals `offroad tyre`'s tab
 Returns a dict in the CSV's column order: model and soil (the names, text), and arrays of the broadcast shape:
 load_N, slip, slip_angle_deg, Fx_N, Fy_N, Fz_N, Mz_Nm, rolling_resistance_N, sinkage_m, contact_length_m,
 axle_torque_Nm (N, m, N m; NaN where the model does not define a quantity), and status ('ok',
-'not_converged', 'no_bracket'). Forces act on the tyre from the ground, Z up (tyre/tyre_model.h).
+'not converged', 'root not bracketed': tyre::to_string of the solver's status). Forces act on the tyre from the ground, Z up (tyre/tyre_model.h).
 Raises InputError for an unknown model or file, a refused override, or a point out of its range.)");
 
   m.def("run", &run, py::arg("path"), py::kw_only(), py::arg("set") = py::dict(), py::arg("video") = py::none(),

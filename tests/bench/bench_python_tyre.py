@@ -28,11 +28,11 @@ def main():
     parser.add_argument("--repeat", type=int, default=7)
     args = parser.parse_args()
     load, slip, alpha = grid()
-    offroad.tyre(model="extended", soil="lean-clay-22-wes", load=load[0, 0, :2], slip=slip[0, 0, :2], alpha=alpha[0, 0, :2])
+    offroad.tyre(model="extended", soil="lean-clay-32-wes", load=load[0, 0, :2], slip=slip[0, 0, :2], alpha=alpha[0, 0, :2])
     times = []
     for _ in range(args.repeat):
         start = time.perf_counter()
-        t = offroad.tyre(model="extended", soil="lean-clay-22-wes", load=load, slip=slip, alpha=alpha)
+        t = offroad.tyre(model="extended", soil="lean-clay-32-wes", load=load, slip=slip, alpha=alpha)
         times.append(time.perf_counter() - start)
     assert t["Fy_N"].size == 100000
     print(f"offroad.tyre, extended, 1e5 points: median {statistics.median(times) * 1e3:.1f} ms "

@@ -25,7 +25,7 @@ std::vector<OperatingPoint> points_1e5() {
 }
 
 void evaluate_lines_extended_1e5(benchmark::State& state) {
-  const auto model = find_model("extended")->make(offroad::test::table41_tyre(), offroad::test::shipped_soil("lean-clay-22-wes"));
+  const auto model = find_model("extended")->make(offroad::test::table41_tyre(), offroad::test::shipped_soil("lean-clay-32-wes"));
   const std::vector<OperatingPoint> points = points_1e5();
   std::vector<TyreForces> forces(points.size());
   for (auto _ : state) {

@@ -53,7 +53,8 @@ def test_run_equals_cli_files(cli, source_dir, tmp_path):
         rows = list(csv.reader(f))
     assert list(series.keys()) == rows[0]
     n = len(rows) - 1
-    assert n == 301  # 100 Hz over 3 s, and t = 0
+    assert n == 300  # 100 Hz over 3 s, a row after each 0.01 s
+    assert series["time_s"][0] == 0.01
     for col, name in enumerate(rows[0]):
         assert len(series[name]) == n
         assert [g9(v) for v in series[name]] == [r[col] for r in rows[1:]], name
@@ -105,22 +106,37 @@ def test_run_releases_the_gil(source_dir):
 
 def test_keyboard_interrupt_ends_a_run_early(source_dir, tmp_path):
     out = tmp_path / "interrupted"
-    timer = threading.Timer(0.5, _thread.interrupt_main)
-    start = time.monotonic()
-    timer.start()
+    sent = {}
+
+    def interrupt_once_rows_flow():
+        # Ctrl-C once the run is stepping: its time series has reached the disk (the temporary
+        # beside timeseries.csv, renamed into place at the end).
+        deadline = time.monotonic() + 60.0
+        while time.monotonic() < deadline:
+            if any(p.stat().st_size > 0 for p in out.glob("timeseries.csv.tmp-*")):
+                break
+            time.sleep(0.005)
+        sent["at"] = time.monotonic()
+        _thread.interrupt_main()
+
+    watcher = threading.Thread(target=interrupt_once_rows_flow)
+    watcher.start()
     with pytest.raises(KeyboardInterrupt):
-        # 600 s of simulated time: tens of minutes of computing, were it not stopped.
-        offroad.run(str(source_dir / "scenarios" / "lane_change.yaml"), set={"duration": "600 s"}, out=str(out))
-    elapsed = time.monotonic() - start
-    timer.join()
-    print(f"KeyboardInterrupt: raised {elapsed:.2f} s after the start, the interrupt at 0.5 s")
-    assert elapsed < 5.0
+        # An hour of simulated time, about ten seconds of computing here, were it not stopped.
+        offroad.run(str(source_dir / "scenarios" / "lane_change.yaml"),
+                    set={"duration": "3600 s", "output_rate": "10 Hz"}, out=str(out))
+    latency = time.monotonic() - sent["at"]
+    watcher.join()
+    print(f"KeyboardInterrupt: raised {latency * 1e3:.0f} ms after the interrupt")
+    assert latency < 1.0
     # The files, as `offroad run` leaves them on Ctrl-C: whole, up to the step it stopped at.
     summary = yaml.load((out / "summary.yaml").read_text(), Loader=CoreLoader)
     assert summary["interrupted"] is True and summary["stop_reason"] == "interrupted"
     rows = (out / "timeseries.csv").read_text().splitlines()
     end = float(rows[-1].split(",")[0])
-    assert 0.0 < end < 600.0
+    assert len(rows) > 2 and 0.0 < end < 3600.0
+    assert end <= summary["metrics"]["end_time_s"] < end + 0.1  # rows every 0.1 s
+    assert not list(out.glob("*.tmp-*"))
     # The module works afterwards.
     series, summary = offroad.run(str(source_dir / "scenarios" / "step_steer.yaml"), set={"duration": "0.5 s"})
     assert summary["interrupted"] is False and series["time_s"][-1] == 0.5

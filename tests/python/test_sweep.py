@@ -40,8 +40,8 @@ def test_sweep_equals_cli_results(cli, source_dir, tmp_path):
             v = table[name][i]
             if isinstance(v, str):
                 assert v == r[col], (name, i)
-            elif r[col] == "":
-                assert math.isnan(v), (name, i)  # a metric a case has none of
+            elif r[col] in ("", "nan"):
+                assert math.isnan(v), (name, i)  # a metric a case has none of, or an undefined one
             else:
                 assert v == float(r[col]), (name, i)  # the cell's number exactly (it reads back without loss)
     # One thread or two: the same table.
@@ -49,3 +49,4 @@ def test_sweep_equals_cli_results(cli, source_dir, tmp_path):
     for name in header:
         np.testing.assert_array_equal(np.asarray(one[name]), np.asarray(table[name]))
     assert np.isfinite(table["distance_m"]).all() and (table["distance_m"] > 0).all()
+    assert any(r[header.index("lift_off_time_s")] == "nan" for r in body)  # the NaN branch was taken

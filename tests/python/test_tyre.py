@@ -13,7 +13,7 @@ from conftest import g9
 LOADS = "3000,5200"
 SLIPS = "-0.5,-0.1,0,0.05,0.2,0.6"
 ALPHAS = "0,0.02,0.05,0.1,0.2,0.35,0.6"
-SOIL = "lean-clay-22-wes"  # a soft clay: sinkage and compaction resistance of some size
+SOIL = "lean-clay-32-wes"  # a soft clay: sinkage and compaction resistance of some size
 
 
 def values(text):
