@@ -29,14 +29,16 @@ def main():
     args = parser.parse_args()
     load, slip, alpha = grid()
     offroad.tyre(model="extended", soil="lean-clay-32-wes", load=load[0, 0, :2], slip=slip[0, 0, :2], alpha=alpha[0, 0, :2])
-    times = []
+    times, cpu = [], []
     for _ in range(args.repeat):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         t = offroad.tyre(model="extended", soil="lean-clay-32-wes", load=load, slip=slip, alpha=alpha)
         times.append(time.perf_counter() - start)
-    assert t["Fy_N"].size == 100000
-    print(f"offroad.tyre, extended, 1e5 points: median {statistics.median(times) * 1e3:.1f} ms "
-          f"of {args.repeat} (min {min(times) * 1e3:.1f} ms, max {max(times) * 1e3:.1f} ms)")
+        cpu.append(time.process_time() - start_cpu)
+    assert t["Fy_N"].size == 100000 and (t["status"] == "ok").all()
+    # Wall and CPU time, as Google Benchmark's Time and CPU columns.
+    print(f"offroad.tyre, extended, 1e5 points, {args.repeat} runs: median {statistics.median(times) * 1e3:.1f} ms wall "
+          f"(min {min(times) * 1e3:.1f}, max {max(times) * 1e3:.1f}), {statistics.median(cpu) * 1e3:.1f} ms CPU")
 
 
 if __name__ == "__main__":

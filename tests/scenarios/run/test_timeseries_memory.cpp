@@ -50,8 +50,9 @@ TEST(TimeSeriesInMemory, EqualsTheFileCellForCell) {
       EXPECT_EQ(v, std::strtod(row[c].c_str(), nullptr)) << series.columns[c] << " row " << rows;  // the cell's number itself
     }
   }
-  // 1.5 s at the scenario's output rate (step_steer: the default 100 Hz), and t = 0.
-  EXPECT_EQ(rows, 151u);
+  // 1.5 s at the scenario's output rate (step_steer: the default 100 Hz), a row after each 0.01 s.
+  EXPECT_EQ(rows, 150u);
+  EXPECT_EQ(series.values[0].front(), 0.01);
   EXPECT_EQ(series.values[0].size(), rows);
   EXPECT_EQ(series.columns.front(), "time_s");
   EXPECT_EQ(series.values[0].back(), 1.5);
