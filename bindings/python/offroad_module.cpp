@@ -6,10 +6,14 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <memory>
+#include <stdexcept>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -214,8 +218,9 @@ py::dict tyre_table(const std::string& model, const py::object& tyre_path, const
   const std::string tyre_name = path_text(tyre_path), soil_name = path_text(soil_path);
   const ty::ModelInfo& info = sc::model_named(model, sc::Origin{where, "model"});
   const sc::TyreSoilOverrides sets = sc::split_tyre_soil_overrides(set_texts(where, set), where);
-  const ty::TyreSpec spec = sc::load_tyre(tyre_name, sets.tyre);
-  const ty::Soil soil = sc::load_soil(soil_name, sets.soil);
+  const sc::Origin tyre_origin{where, "tyre"}, soil_origin{where, "soil"};
+  const ty::TyreSpec spec = sc::load_tyre(tyre_name, sets.tyre, &tyre_origin);
+  const ty::Soil soil = sc::load_soil(soil_name, sets.soil, &soil_origin);
   if (const std::optional<std::string> why = refusal(speed, ty::OperatingPointRanges::speed_mps, sc::dim::speed))
     throw sc::InputError(where, "speed", sc::number_text(speed), *why);
   const std::unique_ptr<ty::TyreModel> tyre_model = sc::make_model_on(info, spec, soil, sc::Origin{where, "model"});

@@ -82,3 +82,14 @@ def test_tyre_arguments_raise_it():
     with pytest.raises(offroad.InputError) as caught:
         offroad.tyre(model="extended", set={"soil.cohesion": "-3 kPa"})
     assert (caught.value.where, caught.value.value) == ("--set soil.cohesion", "-3 kPa")
+
+
+def test_unknown_files_are_named_at_the_argument():
+    with pytest.raises(offroad.InputError) as caught:
+        offroad.tyre(model="spoke", soil="no-such-soil")
+    e = caught.value
+    assert (e.where, e.file, e.key, e.value) == ("offroad.tyre", None, "soil", "no-such-soil")
+    assert e.rule.startswith("unknown soil (known: ") and "lean-clay-32-wes" in e.rule
+    with pytest.raises(offroad.InputError) as caught:
+        offroad.tyre(model="spoke", tyre="no-such-tyre")
+    assert (caught.value.key, caught.value.value) == ("tyre", "no-such-tyre")
