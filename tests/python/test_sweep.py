@@ -50,3 +50,41 @@ def test_sweep_equals_cli_results(cli, source_dir, tmp_path):
         np.testing.assert_array_equal(np.asarray(one[name]), np.asarray(table[name]))
     assert np.isfinite(table["distance_m"]).all() and (table["distance_m"] > 0).all()
     assert any(r[header.index("lift_off_time_s")] == "nan" for r in body)  # the NaN branch was taken
+
+
+def test_keyboard_interrupt_ends_a_sweep(source_dir, tmp_path):
+    import _thread
+    import threading
+    import time
+
+    import pytest
+
+    # Four lane changes of an hour each: tens of seconds of computing on two threads. Ctrl-C after 2 s.
+    path = tmp_path / "long.yaml"
+    path.write_text(
+        "kind: study\n"
+        "name: long\n"
+        f"scenario: {source_dir / 'scenarios' / 'lane_change.yaml'}\n"
+        "set:\n"
+        "  duration: 3600 s\n"
+        "grid:\n"
+        "  initial.speed: [3, 4, 5, 6]\n"
+        "metrics: [distance_m]\n")
+    sent = {}
+
+    def interrupt():
+        time.sleep(2.0)
+        sent["at"] = time.monotonic()
+        _thread.interrupt_main()
+
+    t = threading.Thread(target=interrupt)
+    start = time.monotonic()
+    t.start()
+    with pytest.raises(KeyboardInterrupt):
+        offroad.sweep(str(path), jobs=2)
+    latency = time.monotonic() - sent["at"]
+    t.join()
+    print(f"KeyboardInterrupt: the sweep ended {latency * 1e3:.0f} ms after the interrupt, "
+          f"{time.monotonic() - start:.1f} s after its start")
+    assert latency < 1.0
+    assert offroad.check(str(path)) == "study 'long', 4 cases"  # the module works afterwards
