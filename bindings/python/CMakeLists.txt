@@ -24,7 +24,9 @@ if(numpy_missing)
                       "give another interpreter with -DPython_EXECUTABLE=... or -DOFFROAD_BUILD_PYTHON=OFF")
 endif()
 
-pybind11_add_module(offroad_python MODULE offroad_module.cpp)
+# NO_EXTRAS: no link-time optimisation (the layers it links are ordinary static libraries, so it would
+# only reach this file) and no stripping.
+pybind11_add_module(offroad_python MODULE NO_EXTRAS offroad_module.cpp)
 set_target_properties(offroad_python PROPERTIES
   OUTPUT_NAME offroad
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)

@@ -277,9 +277,10 @@ py::dict tyre_table(const std::string& model, const py::object& tyre_path, const
   }
   if (refused) throw *refused;
 
-  py::list status_names;
-  for (ty::SolveStatus s : {ty::SolveStatus::ok, ty::SolveStatus::not_converged, ty::SolveStatus::no_bracket})
-    status_names.append(py::str(std::string(ty::to_string(s))));
+  // The status codes, turned into their names in one NumPy take: names[code].
+  constexpr ty::SolveStatus kStatuses[] = {ty::SolveStatus::ok, ty::SolveStatus::not_converged, ty::SolveStatus::no_bracket};
+  py::list status_names(std::size(kStatuses));
+  for (ty::SolveStatus s : kStatuses) status_names[static_cast<std::size_t>(s)] = py::str(std::string(ty::to_string(s)));
   py::dict result;
   result["model"] = py::str(std::string(info.name));
   for (std::size_t c = 0; c < kColumns; ++c) result[py::str(std::string(kTyreColumns[c].name))] = outputs[c];

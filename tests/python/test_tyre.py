@@ -2,12 +2,13 @@
 # angle) gives the same table to the last digit, compared as the CSV's text.
 import csv
 import math
+import subprocess
 
 import numpy as np
 import pytest
 
 import offroad
-from conftest import g9
+from conftest import OFFROAD, g9
 
 # Bare numbers are SI on the command line (N, -, rad), so both sides read the same doubles.
 LOADS = "3000,5200"
@@ -66,3 +67,21 @@ def test_tyre_overrides_as_the_cli(cli, tmp_path):
     plain = offroad.tyre(model="extended", soil=SOIL, load=4000, slip=0.2, alpha=0.1)
     assert g9(float(t["Fx_N"])) == row[4] and g9(float(t["Fy_N"])) == row[5]
     assert float(t["Fx_N"]) != float(plain["Fx_N"])  # the overrides took effect
+
+
+def test_status_names_a_solver_failure_as_the_cli_warns(tmp_path):
+    # The spoke model on deep snow at 5.2 kN: the carcass does not find its root (the CLI exits 3).
+    out = tmp_path / "snow.csv"
+    done = subprocess.run([OFFROAD, "tyre", "--model", "spoke", "--soil", "snow-us", "--load", "5200", "--slip", "0.1",
+                           "--alpha", "0,0.1", "--out", str(out)], capture_output=True, text=True)
+    assert done.returncode == 3, done.stderr
+    t = offroad.tyre(model="spoke", soil="snow-us", load=5200.0, slip=0.1, alpha=[0.0, 0.1])
+    failed = [i for i, s in enumerate(t["status"]) if s != "ok"]
+    assert failed, "the point is expected to fail"
+    for i in failed:
+        assert t["status"][i] == "root not bracketed"
+        assert ("offroad: warning: spoke on soil snow-us: root not bracketed at load 5200 N, slip 0.1, slip angle "
+                f"{float(t['slip_angle_deg'][i]):.6g} deg") in done.stderr
+    rows = list(csv.reader(open(out, newline="")))[1:]
+    for i, row in enumerate(rows):
+        assert [g9(t[c][i]) for c in ("Fx_N", "Fy_N", "sinkage_m")] == [row[4], row[5], row[9]]
