@@ -152,7 +152,9 @@ std::vector<RunSummary> run_cases(const std::vector<CompiledScenario>& cases, co
   // Each worker takes the next case; a case's result goes to its own slot, so the order of
   // completion does not matter.
   auto worker = [&] {
-    while (!failed.load()) {
+    // After an interrupt no case is started: a case's set-up (its tyre maps, its world) would run
+    // whole before its loop saw the flag, and an interrupted study's results are not kept.
+    while (!failed.load() && !(o.interrupt != nullptr && o.interrupt->load())) {
       const std::size_t i = next.fetch_add(1);
       if (i >= n) break;
       RunOptions options;  // no out_dir: the case writes nothing

@@ -38,7 +38,7 @@ ResultRow result_row(const Study& study, std::size_t number, const RunSummary& s
 
 struct RunCasesOptions {
   int jobs = 1;                                   // threads
-  const std::atomic<bool>* interrupt = nullptr;   // set to end the runs early ("interrupted")
+  const std::atomic<bool>* interrupt = nullptr;   // set to end the runs early ("interrupted"); no case starts after it
   // Called after each case from the worker thread that ran it, with the count done so far; must
   // be thread-safe. May be empty.
   std::function<void(std::size_t)> on_done;

@@ -70,6 +70,13 @@ def test_keyboard_interrupt_ends_a_sweep(source_dir, tmp_path):
         "grid:\n"
         "  initial.speed: [3, 4, 5, 6]\n"
         "metrics: [distance_m]\n")
+    # The set-up a case does before its first step (compiling, its tyre maps), which an interrupt
+    # does not cut short: the same cases for 0.01 s.
+    short = tmp_path / "short.yaml"
+    short.write_text(path.read_text().replace("name: long", "name: short").replace("3600 s", "0.01 s"))
+    start = time.monotonic()
+    offroad.sweep(str(short), jobs=2)
+    setup = time.monotonic() - start
     sent = {}
 
     def interrupt():
@@ -85,6 +92,7 @@ def test_keyboard_interrupt_ends_a_sweep(source_dir, tmp_path):
     latency = time.monotonic() - sent["at"]
     t.join()
     print(f"KeyboardInterrupt: the sweep ended {latency * 1e3:.0f} ms after the interrupt, "
-          f"{time.monotonic() - start:.1f} s after its start")
-    assert latency < 1.0
+          f"{time.monotonic() - start:.1f} s after its start; the cases' set-up takes {setup:.1f} s")
+    # At most the set-up of the cases running then (no case starts after the interrupt), and a step.
+    assert latency < setup + 1.0
     assert offroad.check(str(path)) == "study 'long', 4 cases"  # the module works afterwards
