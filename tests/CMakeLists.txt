@@ -48,6 +48,8 @@ add_executable(test_render ${RENDER_TESTS})
 target_link_libraries(test_render PRIVATE offroad_render offroad_scenarios GTest::gtest_main)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 
+add_test(NAME cluster_doc_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/doc_scripts.sh)  # docs/cluster.md shows scripts/slurm/ in full
+
 # The Python module's pytest tests (tests/python), one ctest each file, run by the interpreter the
 # module is built for (bindings/python) with PYTHONPATH=build/python.
 if(TARGET offroad_python)
