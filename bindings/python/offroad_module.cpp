@@ -380,7 +380,7 @@ py::dict sweep(const py::object& path_arg, int jobs) {
   const std::string path = path_text(path_arg);
   std::atomic<bool> interrupt{false};
   sc::StudyResults results;
-  offroad::python::run_interruptibly(interrupt, [&] { results = sc::run_study(path, jobs, &interrupt, "jobs"); });
+  offroad::python::run_interruptibly(interrupt, [&] { results = sc::run_study(path, jobs, &interrupt, sc::Origin{"offroad.sweep", "jobs"}); });
   if (results.interrupted) {
     PyErr_SetNone(PyExc_KeyboardInterrupt);
     throw py::error_already_set();

@@ -71,18 +71,18 @@ void warn_abnormal_ends(const std::string& study, const std::vector<std::size_t>
     std::fprintf(stderr, "offroad: warning: %s: %zu more cases ended in an abnormal state (%zu of %zu)\n", study.c_str(),
                  abnormal - kShown, abnormal, summaries.size());
 }
-// The threads of --jobs (0: one a processor core); `option` names it in the error.
-int thread_count(const std::string& option, int jobs) {
+// The threads of --jobs (0: one a processor core); `origin` names it in the error.
+int thread_count(const Origin& origin, int jobs) {
   if (jobs < 0 || jobs > 1024)
-    throw InputError("offroad", option, std::to_string(jobs), "must be in [0, 1024] (0: one a processor core)");
+    throw InputError(origin.where, origin.key, std::to_string(jobs), "must be in [0, 1024] (0: one a processor core)");
   return jobs == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : jobs;
 }
 }  // namespace
 
-StudyResults run_study(const std::string& file, int jobs, const std::atomic<bool>* interrupt, const std::string& jobs_option) {
+StudyResults run_study(const std::string& file, int jobs, const std::atomic<bool>* interrupt, const Origin& jobs_origin) {
   StudyResults r{load_study(file), {}, false};
   RunCasesOptions ro;
-  ro.jobs = thread_count(jobs_option, jobs);
+  ro.jobs = thread_count(jobs_origin, jobs);
   ro.interrupt = interrupt;
   const std::vector<std::size_t> numbers = shard_cases(r.study.case_count(), Shard{});
   const std::vector<RunSummary> summaries = run_cases(compile_cases(r.study, numbers), numbers, ro);
@@ -94,7 +94,7 @@ StudyResults run_study(const std::string& file, int jobs, const std::atomic<bool
 
 int sweep_command(const SweepCommandOptions& o) {
   const Study st = load_study(o.file);
-  const int jobs = thread_count("--jobs", o.jobs);
+  const int jobs = thread_count(Origin{"offroad", "--jobs"}, o.jobs);
   const bool sharded = !o.shard.empty();
   Shard shard;
   if (sharded) shard = parse_shard(o.shard);

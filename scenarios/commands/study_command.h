@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/io/input_error.h"
 #include "scenarios/run/study_run.h"
 
 namespace offroad::scenarios {
@@ -27,14 +28,14 @@ int sweep_command(const SweepCommandOptions& options);
 // A study's every case run on `jobs` threads (0: one a processor core, as --jobs) and the rows of its
 // results table, as `offroad sweep` writes them into results.csv (results_columns, result_cells);
 // nothing is written. When `interrupt` was set the runs end early and there are no rows. Bad input
-// throws InputError before any case runs (`jobs_option` names the thread count in it).
+// throws InputError before any case runs (`jobs_origin` names the thread count in it).
 struct StudyResults {
   Study study;
   std::vector<ResultRow> rows;
   bool interrupted = false;
 };
 StudyResults run_study(const std::string& file, int jobs, const std::atomic<bool>* interrupt = nullptr,
-                       const std::string& jobs_option = "--jobs");
+                       const Origin& jobs_origin = Origin{"offroad", "--jobs"});
 
 struct MergeCommandOptions {
   std::string study;

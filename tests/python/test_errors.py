@@ -55,7 +55,8 @@ def test_run_and_sweep_raise_it_too(source_dir, tmp_path):
     assert caught.value.file == str(tmp_path / "missing.yaml")
     with pytest.raises(offroad.InputError) as caught:
         offroad.sweep(str(source_dir / "scenarios" / "studies" / "stall_map.yaml"), jobs=-1)
-    assert (caught.value.key, caught.value.value) == ("jobs", "-1")
+    assert (caught.value.where, caught.value.key, caught.value.value) == ("offroad.sweep", "jobs", "-1")
+    assert caught.value.rule == "must be in [0, 1024] (0: one a processor core)"
 
 
 def test_tyre_arguments_raise_it():
