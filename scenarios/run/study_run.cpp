@@ -152,7 +152,9 @@ std::vector<RunSummary> run_cases(const std::vector<CompiledScenario>& cases, co
   // Each worker takes the next case; a case's result goes to its own slot, so the order of
   // completion does not matter.
   auto worker = [&] {
-    while (!failed.load()) {
+    // After an interrupt no case is started: a case's set-up (its tyre maps, its world) would run
+    // whole before its loop saw the flag, and an interrupted study's results are not kept.
+    while (!failed.load() && !(o.interrupt != nullptr && o.interrupt->load())) {
       const std::size_t i = next.fetch_add(1);
       if (i >= n) break;
       RunOptions options;  // no out_dir: the case writes nothing
@@ -191,23 +193,27 @@ std::vector<RunSummary> run_cases(const std::vector<CompiledScenario>& cases, co
   return summaries;
 }
 
-std::string results_header(const Study& st) {
+std::vector<std::string> results_columns(const Study& st) {
   std::vector<std::string> columns{"case"};
   for (const StudyParameter& p : st.grid) columns.push_back(p.key);
   columns.push_back("stop_reason");
   columns.insert(columns.end(), st.metrics.begin(), st.metrics.end());
-  return csv_line(columns);
+  return columns;
 }
+
+std::vector<std::string> result_cells(const ResultRow& r) {
+  std::vector<std::string> fields{std::to_string(r.number)};
+  fields.insert(fields.end(), r.values.begin(), r.values.end());
+  fields.push_back(r.stop_reason);
+  fields.insert(fields.end(), r.metrics.begin(), r.metrics.end());
+  return fields;
+}
+
+std::string results_header(const Study& st) { return csv_line(results_columns(st)); }
 
 std::string results_csv(const Study& st, const std::vector<ResultRow>& rows) {
   std::string text = results_header(st);
-  for (const ResultRow& r : rows) {
-    std::vector<std::string> fields{std::to_string(r.number)};
-    fields.insert(fields.end(), r.values.begin(), r.values.end());
-    fields.push_back(r.stop_reason);
-    fields.insert(fields.end(), r.metrics.begin(), r.metrics.end());
-    text += csv_line(fields);
-  }
+  for (const ResultRow& r : rows) text += csv_line(result_cells(r));
   return text;
 }
 

@@ -38,7 +38,7 @@ ResultRow result_row(const Study& study, std::size_t number, const RunSummary& s
 
 struct RunCasesOptions {
   int jobs = 1;                                   // threads
-  const std::atomic<bool>* interrupt = nullptr;   // set to end the runs early ("interrupted")
+  const std::atomic<bool>* interrupt = nullptr;   // set to end the runs early ("interrupted"); no case starts after it
   // Called after each case from the worker thread that ran it, with the count done so far; must
   // be thread-safe. May be empty.
   std::function<void(std::size_t)> on_done;
@@ -55,6 +55,8 @@ std::vector<RunSummary> run_cases(const std::vector<CompiledScenario>& cases, co
                                   const RunCasesOptions& options);
 
 // The results table: header `case,<grid keys>,stop_reason,<metrics>`, one line per row.
+std::vector<std::string> results_columns(const Study& study);
+std::vector<std::string> result_cells(const ResultRow& row);  // a row's cells, in the columns' order
 std::string results_header(const Study& study);
 std::string results_csv(const Study& study, const std::vector<ResultRow>& rows);
 
