@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "bindings/c/offroad_tyre.h"
+#include "tests/bench/table41_point.h"
 #include "tests/support/shipped.h"
 #include "tyre/model_registry.h"
 
@@ -14,9 +15,8 @@ namespace {
 
 using namespace offroad::tyre;
 using offroad::test::table41_soil;
+using offroad::test::kTable41Point;
 using offroad::test::table41_tyre;
-
-const OperatingPoint kTable41Point{0.10, 10.0 * std::numbers::pi / 180.0, 5.2e3, 1.0};
 
 void cpp_call(benchmark::State& state, const char* name) {
   const auto model = find_model(name)->make(table41_tyre(), table41_soil());
