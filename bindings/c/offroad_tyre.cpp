@@ -74,13 +74,26 @@ bool check_member(const char* function, const char* key, double v, const tyre::R
   return false;
 }
 
-bool check_point(const char* function, const tyre::OperatingPoint& p, std::size_t index, std::size_t n,
-                 offroad_status& status) {
+// Whether every member of a point is finite and in its range: the hot path, a few compares against
+// the constants of tyre::OperatingPointRanges.
+inline bool point_in_range(const tyre::OperatingPoint& p) {
   using R = tyre::OperatingPointRanges;
-  return check_member(function, "slip", p.slip, R::slip, index, n, status) &&
-         check_member(function, "slip_angle_rad", p.slip_angle_rad, R::slip_angle_rad, index, n, status) &&
-         check_member(function, "load_N", p.load_N, R::load_N, index, n, status) &&
-         check_member(function, "speed_mps", p.speed_mps, R::speed_mps, index, n, status);
+  return std::isfinite(p.slip) && R::slip.holds(p.slip) && std::isfinite(p.slip_angle_rad) &&
+         R::slip_angle_rad.holds(p.slip_angle_rad) && std::isfinite(p.load_N) && R::load_N.holds(p.load_N) &&
+         std::isfinite(p.speed_mps) && R::speed_mps.holds(p.speed_mps);
+}
+
+// The message of a point that is not (the first member out of its range), kept out of the hot path.
+[[gnu::cold, gnu::noinline]] offroad_status refuse_point(const char* function, const tyre::OperatingPoint& p,
+                                                         std::size_t index, std::size_t n) {
+  using R = tyre::OperatingPointRanges;
+  offroad_status status = OFFROAD_INTERNAL_ERROR;
+  if (check_member(function, "slip", p.slip, R::slip, index, n, status) &&
+      check_member(function, "slip_angle_rad", p.slip_angle_rad, R::slip_angle_rad, index, n, status) &&
+      check_member(function, "load_N", p.load_N, R::load_N, index, n, status) &&
+      check_member(function, "speed_mps", p.speed_mps, R::speed_mps, index, n, status))
+    return fail(OFFROAD_INTERNAL_ERROR, std::string(function) + ": a point refused with no member out of range");
+  return status;
 }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -248,8 +261,7 @@ offroad_status offroad_evaluate(const offroad_tyre* t, offroad_wheel* wheel, con
     return fail(OFFROAD_BAD_ARGUMENT, std::string(kFunction) + ": the wheel was made for another model");
   return guarded(kFunction, [&] {
     tyre::OperatingPoint p{point->slip, point->slip_angle_rad, point->load_N, point->speed_mps};
-    offroad_status status = OFFROAD_OK;
-    if (!check_point(kFunction, p, 0, 1, status)) return status;
+    if (!point_in_range(p)) return refuse_point(kFunction, p, 0, 1);
     if (wheel != nullptr && !wheel->history.virgin) p.history = &wheel->history;
     const tyre::TyreForces f = t->model->evaluate(p, wheel != nullptr ? &wheel->warm : nullptr);
     to_c(f, *out);
@@ -274,9 +286,8 @@ offroad_status offroad_evaluate_array(const offroad_tyre* t, offroad_wheel* whee
       if (wheel != nullptr && !wheel->history.virgin) p.history = &wheel->history;
       return p;
     };
-    offroad_status status = OFFROAD_OK;
     for (std::size_t i = 0; i < n; ++i)
-      if (!check_point(kFunction, point_at(i), i, n, status)) return status;
+      if (const tyre::OperatingPoint p = point_at(i); !point_in_range(p)) return refuse_point(kFunction, p, i, n);
     std::size_t failures = 0, first_failure = 0;
     tyre::TyreForces first_failed;
     auto record = [&](std::size_t i, const tyre::TyreForces& f) {
