@@ -16,15 +16,16 @@ namespace offroad::scenarios {
 namespace {
 
 // Time-series cells, as "%.9g": the first of a row, and the others with their comma.
-void put_first(std::string& row, double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  row += buf;
-}
+// A value as the time series prints it: the one format of its cells, for the file and the
+// in-memory copy alike.
+struct PrintedValue {
+  char text[32];
+  explicit PrintedValue(double v) { std::snprintf(text, sizeof text, "%.9g", v); }
+};
+void put_first(std::string& row, double v) { row += PrintedValue(v).text; }
 void put(std::string& row, double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, ",%.9g", v);
-  row += buf;
+  row += ',';
+  row += PrintedValue(v).text;
 }
 
 }  // namespace
@@ -132,11 +133,7 @@ void TimeSeriesRecorder::on_row(const StepState& st) {
   if (row_.size() != series_.columns.size())
     throw std::logic_error("time series row of " + std::to_string(row_.size()) + " values under " +
                            std::to_string(series_.columns.size()) + " columns");
-  char buf[32];
-  for (std::size_t i = 0; i < row_.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%.9g", row_[i]);
-    series_.values[i].push_back(std::strtod(buf, nullptr));
-  }
+  for (std::size_t i = 0; i < row_.size(); ++i) series_.values[i].push_back(std::strtod(PrintedValue(row_[i]).text, nullptr));
 }
 
 void SummaryWriter::close(const RunSummary& summary) { write_file_atomically(path_, summary_yaml(summary) + provenance_); }
