@@ -128,26 +128,24 @@ std::optional<std::string> optional_path(const py::object& p) {
   return path_text(p);
 }
 
-// set={"KEY": value, ...} as the command line's KEY=VALUE texts.
-std::vector<std::string> set_texts(const std::string& where, const py::dict& set) {
-  std::vector<std::string> texts;
+// set={"KEY": value, ...} as the command line's overrides: each key checked, each value as its text.
+std::vector<sc::Override> set_overrides(const std::string& where, const py::dict& set) {
+  std::vector<sc::Override> overrides;
   for (const auto& [k, v] : set) {
     if (!py::isinstance<py::str>(k)) throw sc::InputError(where, "set", py::repr(k).cast<std::string>(), "keys must be text");
     const std::string key = k.cast<std::string>();
     if (key.empty() || key.find('=') != std::string::npos)
       throw sc::InputError(where, "set", key, "a key must be a dotted name without '=', e.g. duration or tractor.mass");
-    texts.push_back(key + "=" + value_text(where, key, v));
-  }
-  return texts;
-}
-
-std::vector<sc::Override> scenario_overrides(const std::string& where, const py::dict& set) {
-  std::vector<sc::Override> overrides;
-  for (const std::string& text : set_texts(where, set)) {
-    const std::size_t eq = text.find('=');
-    overrides.push_back({text.substr(0, eq), text.substr(eq + 1)});
+    overrides.push_back({key, value_text(where, key, v)});
   }
   return overrides;
+}
+
+// The same as the KEY=VALUE texts of `--set` (`offroad tyre`'s tyre.KEY and soil.KEY).
+std::vector<std::string> set_texts(const std::string& where, const py::dict& set) {
+  std::vector<std::string> texts;
+  for (const sc::Override& o : set_overrides(where, set)) texts.push_back(o.path + "=" + o.value);
+  return texts;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -337,7 +335,7 @@ py::object yaml_object(const YAML::Node& node) {
 py::tuple run(const py::object& path_arg, const py::dict& set, const py::object& video_arg, const py::object& out_arg) {
   const std::string path = path_text(path_arg);
   const std::optional<std::string> video = optional_path(video_arg), out = optional_path(out_arg);
-  const std::vector<sc::Override> overrides = scenario_overrides("offroad.run", set);
+  const std::vector<sc::Override> overrides = set_overrides("offroad.run", set);
   std::atomic<bool> interrupt{false};
   sc::InMemoryTimeSeries series;
   sc::RunSummary summary;
