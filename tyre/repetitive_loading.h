@@ -16,6 +16,11 @@
 
 namespace offroad::tyre {
 
+// The deepest history a patch may be given from outside (`offroad tyre --history`, the C
+// interface): a terrain's cells keep fp32, no tyre sinks 2 m, and 100 MPa is beyond any soil's bearing.
+inline constexpr double kMaxHistoryDepth_m = 2.0;
+inline constexpr double kMaxHistoryPressure_Pa = 1e8;
+
 // What a patch of soil remembers.
 struct LoadHistory {
   double deepest_m = 0.0;    // z_u: the largest sinkage reached, below the original surface

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scenarios/io/input_error.h"
+#include "scenarios/io/units.h"
 #include "scenarios/io/version.h"
 #include "scenarios/spec/parameter_files.h"
 #include "tyre/model_registry.h"
@@ -34,6 +35,7 @@ namespace {
 
 using namespace offroad;
 using scenarios::InputError;
+using scenarios::number_text;
 
 thread_local std::string last_error;
 
@@ -58,83 +60,92 @@ offroad_status guarded(const char* function, Body body) noexcept {
   }
 }
 
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+// The members of a point with their names in messages and their ranges (tyre::OperatingPointRanges):
+// one list for the check and its message.
+struct PointMember {
+  const char* key;
+  double tyre::OperatingPoint::*at;
+  tyre::Range range;
+};
+constexpr PointMember kPointMembers[] = {
+    {"slip", &tyre::OperatingPoint::slip, tyre::OperatingPointRanges::slip},
+    {"slip_angle_rad", &tyre::OperatingPoint::slip_angle_rad, tyre::OperatingPointRanges::slip_angle_rad},
+    {"load_N", &tyre::OperatingPoint::load_N, tyre::OperatingPointRanges::load_N},
+    {"speed_mps", &tyre::OperatingPoint::speed_mps, tyre::OperatingPointRanges::speed_mps},
+};
 
-// One member of a point against its range (tyre::OperatingPointRanges), and finite.
-bool check_member(const char* function, const char* key, double v, const tyre::Range& range, std::size_t index,
-                  std::size_t n, offroad_status& status) {
-  if (std::isfinite(v) && range.holds(v)) return true;
-  const std::string where = n > 1 ? std::string(function) + " point " + std::to_string(index) : std::string(function);
-  status = fail(OFFROAD_BAD_INPUT,
-                InputError(where, key, number_text(v), std::isfinite(v) ? tyre::range_text_si(range) : "must be finite").what());
-  return false;
+inline bool member_in_range(const PointMember& m, const tyre::OperatingPoint& p) {
+  const double v = p.*m.at;
+  return std::isfinite(v) && m.range.holds(v);
 }
 
 // Whether every member of a point is finite and in its range: the hot path, a few compares against
-// the constants of tyre::OperatingPointRanges.
+// constants once the loop is unrolled.
 inline bool point_in_range(const tyre::OperatingPoint& p) {
-  using R = tyre::OperatingPointRanges;
-  return std::isfinite(p.slip) && R::slip.holds(p.slip) && std::isfinite(p.slip_angle_rad) &&
-         R::slip_angle_rad.holds(p.slip_angle_rad) && std::isfinite(p.load_N) && R::load_N.holds(p.load_N) &&
-         std::isfinite(p.speed_mps) && R::speed_mps.holds(p.speed_mps);
+  for (const PointMember& m : kPointMembers)
+    if (!member_in_range(m, p)) return false;
+  return true;
 }
 
-// The message of a point that is not (the first member out of its range), kept out of the hot path.
+// The message of a point that is not (its first member out of range), kept out of the hot path.
 [[gnu::cold, gnu::noinline]] offroad_status refuse_point(const char* function, const tyre::OperatingPoint& p,
                                                          std::size_t index, std::size_t n) {
-  using R = tyre::OperatingPointRanges;
-  offroad_status status = OFFROAD_INTERNAL_ERROR;
-  if (check_member(function, "slip", p.slip, R::slip, index, n, status) &&
-      check_member(function, "slip_angle_rad", p.slip_angle_rad, R::slip_angle_rad, index, n, status) &&
-      check_member(function, "load_N", p.load_N, R::load_N, index, n, status) &&
-      check_member(function, "speed_mps", p.speed_mps, R::speed_mps, index, n, status))
-    return fail(OFFROAD_INTERNAL_ERROR, std::string(function) + ": a point refused with no member out of range");
-  return status;
+  for (const PointMember& m : kPointMembers) {
+    if (member_in_range(m, p)) continue;
+    const double v = p.*m.at;
+    const std::string where = n > 1 ? std::string(function) + " point " + std::to_string(index) : std::string(function);
+    return fail(OFFROAD_BAD_INPUT, InputError(where, m.key, number_text(v),
+                                              std::isfinite(v) ? tyre::range_text_si(m.range) : "must be finite")
+                                       .what());
+  }
+  return fail(OFFROAD_INTERNAL_ERROR, std::string(function) + ": a point refused with no member out of range");
 }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-inline double value_of(const std::optional<double>& v, unsigned bit, unsigned& defined) {
-  if (!v) return kNaN;
-  defined |= bit;
-  return *v;
-}
+// Each result of tyre::TyreForces, where it goes in the struct of one point and in the arrays, and
+// its bit: one list for both conversions.
+struct ForceMember {
+  std::optional<double> tyre::TyreForces::*from;
+  unsigned bit;
+  double offroad_forces::*one;
+  double* offroad_force_arrays::*many;
+};
+constexpr ForceMember kForceMembers[] = {
+    {&tyre::TyreForces::fx_N, OFFROAD_HAS_FX, &offroad_forces::fx_N, &offroad_force_arrays::fx_N},
+    {&tyre::TyreForces::fy_N, OFFROAD_HAS_FY, &offroad_forces::fy_N, &offroad_force_arrays::fy_N},
+    {&tyre::TyreForces::fz_N, OFFROAD_HAS_FZ, &offroad_forces::fz_N, &offroad_force_arrays::fz_N},
+    {&tyre::TyreForces::mz_Nm, OFFROAD_HAS_MZ, &offroad_forces::mz_Nm, &offroad_force_arrays::mz_Nm},
+    {&tyre::TyreForces::rolling_resistance_N, OFFROAD_HAS_ROLLING_RESISTANCE, &offroad_forces::rolling_resistance_N,
+     &offroad_force_arrays::rolling_resistance_N},
+    {&tyre::TyreForces::axle_torque_Nm, OFFROAD_HAS_AXLE_TORQUE, &offroad_forces::axle_torque_Nm,
+     &offroad_force_arrays::axle_torque_Nm},
+    {&tyre::TyreForces::sinkage_m, OFFROAD_HAS_SINKAGE, &offroad_forces::sinkage_m, &offroad_force_arrays::sinkage_m},
+    {&tyre::TyreForces::contact_length_m, OFFROAD_HAS_CONTACT_LENGTH, &offroad_forces::contact_length_m,
+     &offroad_force_arrays::contact_length_m},
+    {&tyre::TyreForces::tyre_deflection_m, OFFROAD_HAS_TYRE_DEFLECTION, &offroad_forces::tyre_deflection_m,
+     &offroad_force_arrays::tyre_deflection_m},
+    {&tyre::TyreForces::contact_offset_m, OFFROAD_HAS_CONTACT_OFFSET, &offroad_forces::contact_offset_m,
+     &offroad_force_arrays::contact_offset_m},
+};
 
 void to_c(const tyre::TyreForces& f, offroad_forces& out) {
-  unsigned d = 0;
-  out.fx_N = value_of(f.fx_N, OFFROAD_HAS_FX, d);
-  out.fy_N = value_of(f.fy_N, OFFROAD_HAS_FY, d);
-  out.fz_N = value_of(f.fz_N, OFFROAD_HAS_FZ, d);
-  out.mz_Nm = value_of(f.mz_Nm, OFFROAD_HAS_MZ, d);
-  out.rolling_resistance_N = value_of(f.rolling_resistance_N, OFFROAD_HAS_ROLLING_RESISTANCE, d);
-  out.axle_torque_Nm = value_of(f.axle_torque_Nm, OFFROAD_HAS_AXLE_TORQUE, d);
-  out.sinkage_m = value_of(f.sinkage_m, OFFROAD_HAS_SINKAGE, d);
-  out.contact_length_m = value_of(f.contact_length_m, OFFROAD_HAS_CONTACT_LENGTH, d);
-  out.tyre_deflection_m = value_of(f.tyre_deflection_m, OFFROAD_HAS_TYRE_DEFLECTION, d);
-  out.contact_offset_m = value_of(f.contact_offset_m, OFFROAD_HAS_CONTACT_OFFSET, d);
-  out.defined = d;
+  unsigned defined = 0;
+  for (const ForceMember& m : kForceMembers) {
+    const std::optional<double>& v = f.*m.from;
+    out.*m.one = v ? *v : kNaN;
+    if (v) defined |= m.bit;
+  }
+  out.defined = defined;
   out.status = static_cast<int>(f.status);
 }
 
-inline void put(double* array, std::size_t i, const std::optional<double>& v) {
-  if (array != nullptr) array[i] = v ? *v : kNaN;
-}
-
 void to_c(const tyre::TyreForces& f, const offroad_force_arrays& out, std::size_t i) {
-  put(out.fx_N, i, f.fx_N);
-  put(out.fy_N, i, f.fy_N);
-  put(out.fz_N, i, f.fz_N);
-  put(out.mz_Nm, i, f.mz_Nm);
-  put(out.rolling_resistance_N, i, f.rolling_resistance_N);
-  put(out.axle_torque_Nm, i, f.axle_torque_Nm);
-  put(out.sinkage_m, i, f.sinkage_m);
-  put(out.contact_length_m, i, f.contact_length_m);
-  put(out.tyre_deflection_m, i, f.tyre_deflection_m);
-  put(out.contact_offset_m, i, f.contact_offset_m);
+  for (const ForceMember& m : kForceMembers)
+    if (double* array = out.*m.many; array != nullptr) {
+      const std::optional<double>& v = f.*m.from;
+      array[i] = v ? *v : kNaN;
+    }
   if (out.status != nullptr) out.status[i] = static_cast<int>(f.status);
 }
 
@@ -337,11 +348,13 @@ offroad_status offroad_wheel_set_soil_history(offroad_wheel* wheel, const offroa
       const offroad_soil_row& r = rows[i];
       const std::string where = std::string(kFunction) + " row " + std::to_string(i);
       if (!(r.weight >= 0.0 && r.weight <= 1.0)) throw InputError(where, "weight", number_text(r.weight), "must be in [0, 1]");
-      // The terrain's cells keep fp32: the bounds of `offroad tyre --history`.
-      if (!(r.deepest_m >= 0.0 && r.deepest_m <= 2.0))
-        throw InputError(where, "deepest_m", number_text(r.deepest_m), "must be in [0, 2]");
-      if (!(r.pressure_Pa >= 0.0 && r.pressure_Pa <= 1e8))
-        throw InputError(where, "pressure_Pa", number_text(r.pressure_Pa), "must be in [0, 1e+08]");
+      // The bounds of `offroad tyre --history`; 0 here is a row of virgin soil.
+      if (!(r.deepest_m >= 0.0 && r.deepest_m <= tyre::kMaxHistoryDepth_m))
+        throw InputError(where, "deepest_m", number_text(r.deepest_m),
+                         "must be in [0, " + number_text(tyre::kMaxHistoryDepth_m) + "]");
+      if (!(r.pressure_Pa >= 0.0 && r.pressure_Pa <= tyre::kMaxHistoryPressure_Pa))
+        throw InputError(where, "pressure_Pa", number_text(r.pressure_Pa),
+                         "must be in [0, " + number_text(tyre::kMaxHistoryPressure_Pa) + "]");
       p.weight[static_cast<std::size_t>(i)] = static_cast<float>(r.weight);
       p.deepest_m[static_cast<std::size_t>(i)] = static_cast<float>(r.deepest_m);
       p.pressure_Pa[static_cast<std::size_t>(i)] = static_cast<float>(r.pressure_Pa);

@@ -124,9 +124,9 @@ int run_tyre_command(const TyreCommandOptions& o) {
     const std::vector<double> share = parts.size() == 3 ? parse_value_list("--history", parts[2], dim::none) : std::vector<double>{1.0};
     if (deepest.size() != 1 || pressure.size() != 1 || share.size() != 1)
       throw InputError("offroad", "--history", o.history, kForm);
-    // A terrain's cells keep fp32; no tyre sinks 2 m, and 100 MPa is beyond any soil's bearing.
-    check_each("--history", o.history, deepest, Rule::between(0.0, 2.0, false, true), dim::length);
-    check_each("--history", o.history, pressure, Rule::between(0.0, 1e8, false, true), dim::pressure);
+    check_each("--history", o.history, deepest, Rule::between(0.0, tyre::kMaxHistoryDepth_m, false, true), dim::length);
+    check_each("--history", o.history, pressure, Rule::between(0.0, tyre::kMaxHistoryPressure_Pa, false, true),
+               dim::pressure);
     check_each("--history", o.history, share, Rule::between(0.0, 1.0, false, true), dim::none);
     for (const tyre::Soil& soil : soils)
       if (soil.is_hard) throw InputError("offroad", "--history", o.history, "soil '" + soil.name + "' is a hard surface: it keeps no history");

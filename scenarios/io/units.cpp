@@ -296,4 +296,10 @@ std::string six_figures(double v) {
   return buf;
 }
 
+std::string number_text(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 }  // namespace offroad::scenarios

@@ -60,5 +60,8 @@ std::string describe(const Dimension& d);
 std::string format_for_humans(double value_si, const Dimension& d);
 // A number in six significant figures ("%.6g"), for tables people read.
 std::string six_figures(double v);
+// The shortest text that reads back as the same double (a study's results cells, the echo of a
+// number a library caller gave).
+std::string number_text(double v);
 
 }  // namespace offroad::scenarios

@@ -97,12 +97,6 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& pat
 }  // namespace
 
 // without loss, and a value prints the same wherever it was computed.
-std::string number_text(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 Shard parse_shard(std::string_view text) {
   const std::string rule =
       "must be I/N, whole numbers with 1 <= I <= N (shard I runs cases I, I+N, I+2N, ...), e.g. --shard 2/3";

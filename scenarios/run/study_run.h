@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scenarios/io/units.h"  // number_text, the results' cells
 #include "scenarios/run/runner.h"
 #include "scenarios/spec/study_file.h"
 
@@ -67,8 +68,5 @@ struct ReadRow {
   int line = 0;
 };
 std::vector<ReadRow> read_results_csv(const Study& study, const std::string& path);
-
-// Shortest text that reads back as the same double (the results' cells).
-std::string number_text(double v);
 
 }  // namespace offroad::scenarios
