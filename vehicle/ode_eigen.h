@@ -21,6 +21,17 @@ inline Eigen::Matrix3d rotation_of(dBodyID body) {
   return r;
 }
 
+// Places a body: its centre at p, its axes the columns of r (the inverse of vec and rotation_of).
+inline void set_body_pose(dBodyID body, const Eigen::Vector3d& p, const Eigen::Matrix3d& r) {
+  dMatrix3 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
+    m[i * 4 + 3] = 0.0;
+  }
+  dBodySetPosition(body, p.x(), p.y(), p.z());
+  dBodySetRotation(body, m);
+}
+
 // A body's mass and its inertia about its centre (ODE keeps the centre at the body's origin).
 // Throws std::invalid_argument, naming `who`, for an inertia with a non-positive principal value.
 inline void set_body_mass(dBodyID body, double mass, const Eigen::Matrix3d& inertia, const std::string& who) {

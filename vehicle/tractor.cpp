@@ -16,16 +16,6 @@ namespace offroad::vehicle {
 
 namespace {
 
-void set_body_pose(dBodyID body, const Eigen::Vector3d& p, const Eigen::Matrix3d& r) {
-  dMatrix3 m;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
-    m[i * 4 + 3] = 0.0;
-  }
-  dBodySetPosition(body, p.x(), p.y(), p.z());
-  dBodySetRotation(body, m);
-}
-
 // The spec and its tyres within their files' rules (one copy of each rule: the field lists), checked
 // before any member that depends on them is made.
 const TractorSpec& checked(const TractorSpec& spec, const tyre::TyreSpec& front_tyre, const tyre::TyreSpec& rear_tyre) {

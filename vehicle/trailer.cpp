@@ -154,13 +154,7 @@ void Trailer::start_pose(const Tractor& tractor) {
   // The trailer frame's origin: the axle centre (0, 0, ride) sits at `ride` above the ground point.
   const Eigen::Vector3d origin = ground + ride * n - ride * rot.col(2);
   const Eigen::Vector3d cg = origin + rot * mass_.cg;
-  dMatrix3 m;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[i * 4 + j] = rot(i, j);
-    m[i * 4 + 3] = 0.0;
-  }
-  dBodySetPosition(body_, cg.x(), cg.y(), cg.z());
-  dBodySetRotation(body_, m);
+  set_body_pose(body_, cg, rot);
   const Eigen::Vector3d v = tractor.velocity();
   dBodySetLinearVel(body_, v.x(), v.y(), v.z());
 }
