@@ -114,7 +114,7 @@ Simulation::Simulation(const CompiledScenario& compiled, vehicle::TyreMapCache* 
     soil_state_ = std::make_unique<sim::SoilState>(compiled.scenario.terrain.cell_size_m);
     tractor_.set_soil_state(soil_state_.get());
   }
-  if (compiled.has_trailer) {
+  if (compiled.has_trailer()) {
     trailer_ = std::make_unique<vehicle::Trailer>(world_, terrain_, compiled.trailer, compiled.trailer_tyre, tractor_, maps);
     trailer_->set_soil_state(soil_state_.get());
   }

@@ -66,6 +66,24 @@ std::string override_key(const std::string& name, const std::vector<Override>& o
   return key;
 }
 
+// A tractor or trailer file with the scenario's overrides of it, loaded once per name and overrides
+// (a study's cases share it) with `load`; an error an override caused is moved to where the
+// scenario set it (`prefix` for --set, `section` in the file).
+template <class Entry, class Load>
+const Entry& load_once(std::map<std::string, Entry>& loaded, const std::string& name, const std::vector<Override>& overrides,
+                       std::string_view prefix, std::string_view section, Load load) {
+  const std::string key = override_key(name, overrides);
+  auto it = loaded.find(key);
+  if (it == loaded.end()) {
+    try {
+      it = loaded.emplace(key, load()).first;
+    } catch (const InputError& e) {
+      throw at_override_origin(e, overrides, prefix, section);
+    }
+  }
+  return it->second;
+}
+
 const tyre::Soil& soil_named(const std::string& name, const Origin& origin, CompileCache& cache) {
   auto it = cache.soils.find(name);
   if (it == cache.soils.end()) {
@@ -155,7 +173,7 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
                 s.terrain.slope_rad, s.terrain.uphill_azimuth_rad, s.initial.x_m, s.initial.y_m, s.initial.heading_rad,
                 s.initial.speed_mps, s.time_step_s);
   key += terrain + s.terrain.heightfield_file;
-  if (c.has_trailer) key += "\ntrailer " + override_key(s.trailer, s.trailer_overrides);
+  if (c.has_trailer()) key += "\ntrailer " + override_key(s.trailer, s.trailer_overrides);
   // The implements by their place in the scenario (each loaded once per compile) and starting lift.
   char lifts[64];
   std::snprintf(lifts, sizeof lifts, "\n%.17g %.17g", s.inputs.lift_m.at(0.0), s.inputs.front_lift_m.at(0.0));
@@ -179,7 +197,7 @@ void dry_build(const CompiledScenario& c, CompileCache& cache) {
     const vehicle::Placement at{s.initial.x_m, s.initial.y_m, s.initial.heading_rad, s.initial.speed_mps};
     const vehicle::Tractor tractor(world, ground, spec, c.front_tyre, c.rear_tyre, at, nullptr, c.equipment());
     probe_extremes(c, tractor);
-    if (c.has_trailer) {
+    if (c.has_trailer()) {
       vehicle::TrailerSpec trailer = c.trailer;
       trailer.axle.tyre_map = vehicle::TyreMapMode::off;
       try {
@@ -243,7 +261,6 @@ void check_tractor_file(const std::string& path) {
 void check_trailer_file(const std::string& path) {
   CompiledScenario c = alone_on_default_ground(Scenario{}.tractor);
   const TrailerWithTyre trailer = load_trailer_with_tyre(path);
-  c.has_trailer = true;
   c.trailer = trailer.trailer;
   c.trailer_tyre = trailer.tyre;
   c.scenario.trailer = path;
@@ -259,7 +276,7 @@ vehicle::Equipment CompiledScenario::equipment() const {
   e.rear_initial_lift_m = scenario.inputs.lift_m.at(0.0);
   e.front_initial_lift_m = scenario.inputs.front_lift_m.at(0.0);
   // The trailer's nose on the hitch, under the world's gravity (sim::WorldParams, as the run's).
-  if (has_trailer) e.hitch_static_load_N = vehicle::static_hitch_load_N(trailer, sim::WorldParams{}.gravity_mps2.norm());
+  if (has_trailer()) e.hitch_static_load_N = vehicle::static_hitch_load_N(trailer, sim::WorldParams{}.gravity_mps2.norm());
   return e;
 }
 
@@ -299,31 +316,16 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
   }
   if (s.terrain.shape == TerrainSpec::Shape::heightfield) c.heightfield = heightfield_of(s.terrain, cache);
 
-  const std::string tractor_key = override_key(s.tractor, s.tractor_overrides);
-  auto t = cache.tractors.find(tractor_key);
-  if (t == cache.tractors.end()) {
-    try {
-      t = cache.tractors.emplace(tractor_key, load_tractor_with_tyres(s.tractor, s.tractor_overrides, &s.tractor_origin)).first;
-    } catch (const InputError& e) {
-      throw at_override_origin(e, s.tractor_overrides, "tractor", "tractor_set");
-    }
-  }
-  c.tractor = t->second.tractor;
-  c.front_tyre = t->second.front_tyre;
-  c.rear_tyre = t->second.rear_tyre;
+  const TractorWithTyres& tractor = load_once(cache.tractors, s.tractor, s.tractor_overrides, "tractor", "tractor_set", [&] {
+    return load_tractor_with_tyres(s.tractor, s.tractor_overrides, &s.tractor_origin);
+  });
+  c.tractor = tractor.tractor;
+  c.front_tyre = tractor.front_tyre;
+  c.rear_tyre = tractor.rear_tyre;
   const TrailerWithTyre* trailer = nullptr;
   if (!s.trailer.empty()) {
-    const std::string trailer_key = override_key(s.trailer, s.trailer_overrides);
-    auto tr = cache.trailers.find(trailer_key);
-    if (tr == cache.trailers.end()) {
-      try {
-        tr = cache.trailers.emplace(trailer_key, load_trailer_with_tyre(s.trailer, s.trailer_overrides, &s.trailer_origin)).first;
-      } catch (const InputError& e) {
-        throw at_override_origin(e, s.trailer_overrides, "trailer", "trailer_set");
-      }
-    }
-    trailer = &tr->second;
-    c.has_trailer = true;
+    trailer = &load_once(cache.trailers, s.trailer, s.trailer_overrides, "trailer", "trailer_set",
+                         [&] { return load_trailer_with_tyre(s.trailer, s.trailer_overrides, &s.trailer_origin); });
     c.trailer = trailer->trailer;
     c.trailer_tyre = trailer->tyre;
   } else if (!s.trailer_overrides.empty()) {
@@ -360,9 +362,9 @@ CompiledScenario compile_scenario(const std::string& path, const std::vector<Ove
 
   c.overrides = overrides;
   add_sources(c.sources, "scenario", {path}, cache);
-  add_sources(c.sources, "tractor", t->second.tractor_files, cache);
-  add_sources(c.sources, "front tyre", t->second.front_tyre_files, cache);
-  add_sources(c.sources, "rear tyre", t->second.rear_tyre_files, cache);
+  add_sources(c.sources, "tractor", tractor.tractor_files, cache);
+  add_sources(c.sources, "front tyre", tractor.front_tyre_files, cache);
+  add_sources(c.sources, "rear tyre", tractor.rear_tyre_files, cache);
   if (trailer != nullptr) {
     add_sources(c.sources, "trailer", trailer->trailer_files, cache);
     add_sources(c.sources, "trailer tyre", trailer->tyre_files, cache);

@@ -46,10 +46,11 @@ struct CompiledScenario {
   std::shared_ptr<const sim::Heightfield> heightfield;  // terrain shape heightfield: the decoded file
   vehicle::TractorSpec tractor;
   tyre::TyreSpec front_tyre, rear_tyre;
-  bool has_trailer = false;          // the scenario names a trailer; then these are it and its tyre
-  vehicle::TrailerSpec trailer;
+  vehicle::TrailerSpec trailer;      // the scenario's trailer and its tyre, when it names one
   tyre::TyreSpec trailer_tyre;
   std::optional<vehicle::ImplementSpec> rear_implement, front_implement;  // the scenario's implements
+
+  bool has_trailer() const { return !scenario.trailer.empty(); }
 
   // What the tractor carries (implements at their starting lift), for its constructor.
   vehicle::Equipment equipment() const;

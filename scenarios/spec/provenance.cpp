@@ -59,7 +59,7 @@ std::string provenance_yaml(const CompiledScenario& c) {
   y += "  overrides: " + overrides_list(c.overrides) + "\n";
   y += "  tractor: {name: " + yaml_quoted(c.tractor.name) + ", set: " + overrides_list(s.tractor_overrides) + "}\n";
   y += "  tyres:\n" + axle_yaml("front", c.tractor.front, c.front_tyre) + axle_yaml("rear", c.tractor.rear, c.rear_tyre);
-  if (c.has_trailer) {  // only with one: a run without a trailer keeps its provenance as it was
+  if (c.has_trailer()) {  // only with one: a run without a trailer keeps its provenance as it was
     y += "  trailer: {name: " + yaml_quoted(c.trailer.name) + ", set: " + overrides_list(s.trailer_overrides) + "}\n";
     y += "  trailer_tyre:\n" + axle_yaml("axle", c.trailer.axle, c.trailer_tyre);
   }

@@ -104,7 +104,7 @@ std::string dump_scenario(const std::string& path, const std::vector<Override>& 
     for (std::size_t i = 0; i < s.terrain.zones.size(); ++i)
       zones[i]["soil"] = absolute_path(resolve_parameter_file(s.terrain.zones[i].soil, "soil"));
   }
-  if (c.has_trailer)
+  if (c.has_trailer())
     root["trailer"] = std::find_if(c.sources.begin(), c.sources.end(), [](const SourceFile& f) { return f.role == "trailer"; })->path;
   // The tractor's (trailer's) overrides in force, each path once with its last value, in the order
   // first set; a tyre named there by its resolved file (a relative path would not resolve from the
