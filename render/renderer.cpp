@@ -223,6 +223,16 @@ PartMesh make_cone() {
   return m;
 }
 
+// A drawbar (the tractor's, a trailer's) as a thick dark line between two points.
+void draw_bar(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  glLineWidth(4.0f);
+  glColor3f(0.1f, 0.1f, 0.1f);
+  glBegin(GL_LINES);
+  glVertex3d(from.x(), from.y(), from.z());
+  glVertex3d(to.x(), to.y(), to.z());
+  glEnd();
+}
+
 void multiply(const Eigen::Isometry3d& pose) {
   const Eigen::Matrix4d m = pose.matrix();
   glMultMatrixd(m.data());  // column-major, as GL wants
@@ -558,13 +568,7 @@ void Renderer::place_trailer(const TrailerView& t) {
 
 void Renderer::draw_trailer_drawbar(const TrailerView& t) const {
   if (!t.present) return;
-  const Eigen::Vector3d from = t.body_world * Eigen::Vector3d(t.box_front_m, 0.0, t.box_bottom_m);
-  glLineWidth(4.0f);
-  glColor3f(0.1f, 0.1f, 0.1f);
-  glBegin(GL_LINES);
-  glVertex3d(from.x(), from.y(), from.z());
-  glVertex3d(t.eye_world.x(), t.eye_world.y(), t.eye_world.z());
-  glEnd();
+  draw_bar(t.body_world * Eigen::Vector3d(t.box_front_m, 0.0, t.box_bottom_m), t.eye_world);
 }
 
 void Renderer::draw_tractor(bool casters) const {
@@ -579,13 +583,7 @@ void Renderer::draw_tractor(bool casters) const {
 void Renderer::draw_drawbar(const TractorView& t) const {
   // From the rear of the chassis to the hitch (the implement block is a placed part).
   if (!t.has_drawbar) return;
-  const Eigen::Vector3d from = t.chassis_world * Eigen::Vector3d(-0.35, 0, -0.1);
-  glLineWidth(4.0f);
-  glColor3f(0.1f, 0.1f, 0.1f);
-  glBegin(GL_LINES);
-  glVertex3d(from.x(), from.y(), from.z());
-  glVertex3d(t.hitch_world.x(), t.hitch_world.y(), t.hitch_world.z());
-  glEnd();
+  draw_bar(t.chassis_world * Eigen::Vector3d(-0.35, 0, -0.1), t.hitch_world);
 }
 
 void Renderer::shadow_pass(const TractorView& t) {
