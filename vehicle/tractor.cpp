@@ -120,27 +120,14 @@ Tractor::Tractor(sim::World& world, const sim::Terrain& terrain, const TractorSp
     const AxleSpec& ax = axle_spec(a);
     const tyre::TyreSpec& ts = axle_tyre(a);
     const double w_static = static_load_[wheel];
-    const double quarter_mass = w_static / g;
     const std::size_t first = model_slot(a, 0), count = static_cast<std::size_t>(soil_count_);
     std::vector<WheelSoil> soils = wheel_soils(std::span(direct_models_).subspan(first, count),
                                                std::span<const std::shared_ptr<const TyreMap>>(maps_).subspan(first, count),
                                                terrain, ts, w_static, free_rolling_radius[index(a)], events_,
                                                event_number(wheel));
-    WheelGroundParams p;
-    p.wheel = wheel;
-    p.unloaded_radius_m = ts.unloaded_radius_m;
-    p.contact_width_m = ts.contact_width_m;
-    p.rolling_radius_m = free_rolling_radius[index(a)];
-    p.static_load_N = w_static;
-    // Damping against the vertical spring the wheel stands on at its start (tyre and soil in series).
-    const double k_vertical = soils[static_cast<std::size_t>(origin_ground.soil)].vertical.stiffness_N_per_m(w_static);
-    p.vertical_damping_N_s_per_m = 2.0 * ax.tyre_vertical_damping_ratio * std::sqrt(k_vertical * quarter_mass);
-    p.transient.longitudinal_relaxation_length_m = ts.longitudinal_relaxation_length_m;
-    p.transient.lateral_relaxation_length_m = ts.relaxation_length_m;
     const WheelSoil& home = soils[static_cast<std::size_t>(origin_ground.soil)];
-    p.deflection_damping_ratio = spec.low_speed.deflection_damping_ratio;
-    p.deflection_damping_fade_speed_mps = spec.low_speed.deflection_damping_fade_speed_mps;
-    p.rolling_resistance_hold_speed_mps = spec.low_speed.rolling_resistance_hold_speed_mps;
+    const WheelGroundParams p = wheel_ground_params(wheel, ts, free_rolling_radius[index(a)], w_static, home,
+                                                    ax.tyre_vertical_damping_ratio, spec.low_speed, g);
     ride_height[wheel] = ts.unloaded_radius_m - home.vertical.deflection_m(w_static);
     inertia_[wheel] = a == Axle::rear ? ballasted_rear_wheel_inertia_kg_m2(spec) : ax.wheel_inertia_kg_m2;
     omega_[wheel] = placement.forward_speed_mps / p.rolling_radius_m;

@@ -81,21 +81,10 @@ Trailer::Trailer(sim::World& world, const sim::Terrain& terrain, const TrailerSp
   for (TrailerWheel tw : all_trailer_wheels) {
     std::vector<WheelSoil> ws = wheel_soils(direct_models_, maps_, terrain, tyre, w_static, rolling_radius, events_,
                                             event_number(tw));
-    WheelGroundParams p;
-    p.wheel = ground_wheel(tw);
-    p.unloaded_radius_m = tyre.unloaded_radius_m;
-    p.contact_width_m = tyre.contact_width_m;
-    p.rolling_radius_m = rolling_radius;
-    p.static_load_N = w_static;
     const WheelSoil& home = ws[static_cast<std::size_t>(home_ground.soil)];
-    const double k_vertical = home.vertical.stiffness_N_per_m(w_static);
-    p.vertical_damping_N_s_per_m = 2.0 * spec.axle.tyre_vertical_damping_ratio * std::sqrt(k_vertical * w_static / g);
-    p.transient.longitudinal_relaxation_length_m = tyre.longitudinal_relaxation_length_m;
-    p.transient.lateral_relaxation_length_m = tyre.relaxation_length_m;
-    // The low-speed regularisation of the tractor that pulls it (one set per run).
-    p.deflection_damping_ratio = tractor.spec().low_speed.deflection_damping_ratio;
-    p.deflection_damping_fade_speed_mps = tractor.spec().low_speed.deflection_damping_fade_speed_mps;
-    p.rolling_resistance_hold_speed_mps = tractor.spec().low_speed.rolling_resistance_hold_speed_mps;
+    // The low-speed regularisation is that of the tractor that pulls it (one set per run).
+    const WheelGroundParams p = wheel_ground_params(ground_wheel(tw), tyre, rolling_radius, w_static, home,
+                                                    spec.axle.tyre_vertical_damping_ratio, tractor.spec().low_speed, g);
     ride_height = tyre.unloaded_radius_m - home.vertical.deflection_m(w_static);
     wheels_[index(tw)] = std::make_unique<WheelGround>(p, std::move(ws));
     omega_[index(tw)] = tractor.forward_speed_mps() / rolling_radius;

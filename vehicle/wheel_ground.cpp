@@ -14,6 +14,7 @@
 #include "tyre/slip_kinematics.h"
 #include "tyre/soil_fields.h"
 #include "tyre/tyre_spec_fields.h"
+#include "vehicle/tractor_spec.h"
 
 namespace offroad::vehicle {
 
@@ -552,6 +553,25 @@ void WheelGround::advance(double omega_new, double dt_s) {
   if (!geometry_.in_contact) return;
   motion_.tread_speed_mps = omega_new * params_.rolling_radius_m;
   transient_.advance(motion_, dt_s);
+}
+
+WheelGroundParams wheel_ground_params(Wheel wheel, const tyre::TyreSpec& tyre, double rolling_radius_m,
+                                      double static_load_N, const WheelSoil& home, double damping_ratio,
+                                      const LowSpeedSpec& low_speed, double gravity_mps2) {
+  WheelGroundParams p;
+  p.wheel = wheel;
+  p.unloaded_radius_m = tyre.unloaded_radius_m;
+  p.contact_width_m = tyre.contact_width_m;
+  p.rolling_radius_m = rolling_radius_m;
+  p.static_load_N = static_load_N;
+  const double k_vertical = home.vertical.stiffness_N_per_m(static_load_N);
+  p.vertical_damping_N_s_per_m = 2.0 * damping_ratio * std::sqrt(k_vertical * (static_load_N / gravity_mps2));
+  p.transient.longitudinal_relaxation_length_m = tyre.longitudinal_relaxation_length_m;
+  p.transient.lateral_relaxation_length_m = tyre.relaxation_length_m;
+  p.deflection_damping_ratio = low_speed.deflection_damping_ratio;
+  p.deflection_damping_fade_speed_mps = low_speed.deflection_damping_fade_speed_mps;
+  p.rolling_resistance_hold_speed_mps = low_speed.rolling_resistance_hold_speed_mps;
+  return p;
 }
 
 std::vector<WheelSoil> wheel_soils(std::span<const std::unique_ptr<tyre::TyreModel>> direct,

@@ -253,6 +253,16 @@ std::vector<WheelSoil> wheel_soils(std::span<const std::unique_ptr<tyre::TyreMod
                                    const tyre::TyreSpec& tyre, double static_load_N, double rolling_radius_m,
                                    sim::EventLog& events, int event_wheel);
 
+struct LowSpeedSpec;  // vehicle/tractor_spec.h
+
+// The parameters of a wheel on `tyre` at its start (the tractor's and the trailer's): its static
+// load W and rolling radius; vertical damping at `damping_ratio` of critical for the mass W / g on
+// the spring it stands on, `home`'s vertical stiffness at W (tyre and soil in series); the tyre's
+// relaxation lengths; and the low-speed set of the tractor (one per run).
+WheelGroundParams wheel_ground_params(Wheel wheel, const tyre::TyreSpec& tyre, double rolling_radius_m,
+                                      double static_load_N, const WheelSoil& home, double damping_ratio,
+                                      const LowSpeedSpec& low_speed, double gravity_mps2);
+
 // The radius R_e = R (1 - s0) at which the model's tyre rolls freely (zero axle torque, s0 its
 // slip there) on a hard surface at a load: R - delta/3 for a deflected spoke tyre, R for the
 // rigid strip models and for a model without an axle torque. The vehicle measures slip against
