@@ -88,7 +88,7 @@ StudyResults run_study(const std::string& file, int jobs, const std::atomic<bool
   const std::vector<RunSummary> summaries = run_cases(compile_cases(r.study, numbers), numbers, ro);
   r.interrupted = interrupt != nullptr && interrupt->load();
   if (r.interrupted) return r;
-  for (std::size_t i = 0; i < numbers.size(); ++i) r.rows.push_back(result_row(r.study, numbers[i], summaries[i]));
+  r.rows = result_rows(r.study, numbers, summaries);
   return r;
 }
 
@@ -146,8 +146,7 @@ int sweep_command(const SweepCommandOptions& o) {
     }
   }
 
-  std::vector<ResultRow> rows;
-  for (std::size_t i = 0; i < numbers.size(); ++i) rows.push_back(result_row(st, numbers[i], summaries[i]));
+  const std::vector<ResultRow> rows = result_rows(st, numbers, summaries);
   write_file_atomically(csv_path, results_csv(st, rows));
   write_file_atomically(provenance_path, study_provenance_yaml(st.name, o.file, cases));
   warn_abnormal_ends(st.name, numbers, summaries);

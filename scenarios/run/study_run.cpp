@@ -120,6 +120,14 @@ std::vector<std::size_t> shard_cases(std::size_t case_count, const Shard& shard)
   return numbers;
 }
 
+std::vector<ResultRow> result_rows(const Study& st, const std::vector<std::size_t>& numbers,
+                                   const std::vector<RunSummary>& summaries) {
+  std::vector<ResultRow> rows;
+  rows.reserve(numbers.size());
+  for (std::size_t i = 0; i < numbers.size(); ++i) rows.push_back(result_row(st, numbers[i], summaries.at(i)));
+  return rows;
+}
+
 ResultRow result_row(const Study& st, std::size_t number, const RunSummary& summary) {
   ResultRow row;
   row.number = number;

@@ -36,6 +36,9 @@ struct ResultRow {
 };
 
 ResultRow result_row(const Study& study, std::size_t number, const RunSummary& summary);
+// The rows of cases `numbers`, whose runs ended with `summaries` (in the same order).
+std::vector<ResultRow> result_rows(const Study& study, const std::vector<std::size_t>& numbers,
+                                   const std::vector<RunSummary>& summaries);
 
 struct RunCasesOptions {
   int jobs = 1;                                   // threads

@@ -124,9 +124,7 @@ TEST(Study, ResultsAreBitIdenticalOnOneAndTwoThreads) {
     RunCasesOptions o;
     o.jobs = jobs;
     const std::vector<RunSummary> summaries = run_cases(scenarios, numbers, o);
-    std::vector<ResultRow> rows;
-    for (std::size_t i = 0; i < numbers.size(); ++i) rows.push_back(result_row(st, numbers[i], summaries[i]));
-    return results_csv(st, rows);
+    return results_csv(st, result_rows(st, numbers, summaries));
   };
   const std::string one = csv_with(1);
   EXPECT_EQ(csv_with(2), one);
