@@ -300,12 +300,12 @@ offroad_status offroad_evaluate_array(const offroad_tyre* t, offroad_wheel* whee
     for (std::size_t i = 0; i < n; ++i)
       if (const tyre::OperatingPoint p = point_at(i); !point_in_range(p)) return refuse_point(kFunction, p, i, n);
     std::size_t failures = 0, first_failure = 0;
-    tyre::TyreForces first_failed;
+    tyre::SolveStatus first_status = tyre::SolveStatus::ok;
     auto record = [&](std::size_t i, const tyre::TyreForces& f) {
       to_c(f, *out, i);
       if (f.status != tyre::SolveStatus::ok && failures++ == 0) {
         first_failure = i;
-        first_failed = f;
+        first_status = f.status;
       }
     };
     if (wheel != nullptr) {
@@ -320,7 +320,7 @@ offroad_status offroad_evaluate_array(const offroad_tyre* t, offroad_wheel* whee
       for (std::size_t i = 0; i < n; ++i) record(i, forces[i]);
     }
     if (failures > 0)
-      return solver_warning(kFunction, *t, point_at(first_failure), first_failed.status, first_failure, failures);
+      return solver_warning(kFunction, *t, point_at(first_failure), first_status, first_failure, failures);
     return OFFROAD_OK;
   });
 }
