@@ -151,49 +151,6 @@ std::vector<std::string> set_texts(const std::string& where, const py::dict& set
 // ---------------------------------------------------------------------------------------------
 // offroad.tyre
 
-// The numeric columns of the tyre table (kTyreCsvHeader's, but model and soil) and where each
-// value comes from; the module's import checks that this covers the header exactly.
-struct TyreColumn {
-  std::string_view name;
-  std::optional<double> (*value)(const ty::OperatingPoint&, const ty::TyreForces&);
-};
-constexpr TyreColumn kTyreColumns[] = {
-    {"load_N", [](const ty::OperatingPoint& p, const ty::TyreForces&) -> std::optional<double> { return p.load_N; }},
-    {"slip", [](const ty::OperatingPoint& p, const ty::TyreForces&) -> std::optional<double> { return p.slip; }},
-    {"slip_angle_deg",
-     [](const ty::OperatingPoint& p, const ty::TyreForces&) -> std::optional<double> {
-       return p.slip_angle_rad * 180.0 / std::numbers::pi;  // as write_tyre_csv converts it
-     }},
-    {"Fx_N", [](const ty::OperatingPoint&, const ty::TyreForces& f) { return f.fx_N; }},
-    {"Fy_N", [](const ty::OperatingPoint&, const ty::TyreForces& f) { return f.fy_N; }},
-    {"Fz_N", [](const ty::OperatingPoint&, const ty::TyreForces& f) { return f.fz_N; }},
-    {"Mz_Nm", [](const ty::OperatingPoint&, const ty::TyreForces& f) { return f.mz_Nm; }},
-    {"rolling_resistance_N", [](const ty::OperatingPoint&, const ty::TyreForces& f) { return f.rolling_resistance_N; }},
-    {"sinkage_m", [](const ty::OperatingPoint&, const ty::TyreForces& f) { return f.sinkage_m; }},
-    {"contact_length_m", [](const ty::OperatingPoint&, const ty::TyreForces& f) { return f.contact_length_m; }},
-    {"axle_torque_Nm", [](const ty::OperatingPoint&, const ty::TyreForces& f) { return f.axle_torque_Nm; }},
-};
-
-std::vector<std::string> split_commas(std::string_view text) {
-  std::vector<std::string> parts;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = text.find(',', start);
-    parts.emplace_back(text.substr(start, comma - start));
-    if (comma == std::string_view::npos) return parts;
-    start = comma + 1;
-  }
-}
-
-// The tyre table's header against kTyreColumns: a column added to one and not the other fails the import.
-void check_tyre_columns() {
-  std::vector<std::string> expected{"model"};
-  for (const TyreColumn& c : kTyreColumns) expected.emplace_back(c.name);
-  expected.emplace_back("soil");
-  if (split_commas(sc::kTyreCsvHeader) != expected)
-    throw std::logic_error("offroad: the Python module's tyre columns differ from the tyre table's header: " +
-                           std::string(sc::kTyreCsvHeader));
-}
-
 // load, slip, alpha: each argument's rule (tyre::OperatingPointRanges, as `offroad tyre` checks) and unit.
 struct PointArgument {
   const char* name;
@@ -236,7 +193,7 @@ py::dict tyre_table(const std::string& model, const py::object& tyre_path, const
   std::vector<py::ssize_t> dims;
   for (const py::handle& d : shape) dims.push_back(d.cast<py::ssize_t>());
 
-  constexpr std::size_t kColumns = std::size(kTyreColumns);
+  constexpr std::size_t kColumns = std::size(sc::kTyreTableColumns);
   std::vector<py::array_t<double>> outputs;
   std::vector<double*> out;
   for (std::size_t c = 0; c < kColumns; ++c) {
@@ -268,7 +225,7 @@ py::dict tyre_table(const std::string& model, const py::object& tyre_path, const
       ty::evaluate_lines(*tyre_model, points, forces);
       const double nan = std::numeric_limits<double>::quiet_NaN();
       for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t c = 0; c < kColumns; ++c) out[c][i] = kTyreColumns[c].value(points[i], forces[i]).value_or(nan);
+        for (std::size_t c = 0; c < kColumns; ++c) out[c][i] = sc::kTyreTableColumns[c].value(points[i], forces[i]).value_or(nan);
         status[i] = static_cast<std::uint8_t>(forces[i].status);
       }
     }
@@ -281,7 +238,7 @@ py::dict tyre_table(const std::string& model, const py::object& tyre_path, const
   for (ty::SolveStatus s : kStatuses) status_names[static_cast<std::size_t>(s)] = py::str(std::string(ty::to_string(s)));
   py::dict result;
   result["model"] = py::str(std::string(info.name));
-  for (std::size_t c = 0; c < kColumns; ++c) result[py::str(std::string(kTyreColumns[c].name))] = outputs[c];
+  for (std::size_t c = 0; c < kColumns; ++c) result[py::str(std::string(sc::kTyreTableColumns[c].name))] = outputs[c];
   result["soil"] = py::str(soil.name);
   result["status"] = np.attr("array")(status_names)[status_codes];
   return result;
@@ -422,7 +379,6 @@ std::string check(const py::object& path_arg) {
 }  // namespace
 
 PYBIND11_MODULE(offroad, m) {
-  check_tyre_columns();
   m.doc() =
       "The off-road tractor simulator's tyre-soil models, scenario runs and studies from Python.\n\n"
       "Every quantity is in SI units (N, m, s, rad, m/s) unless its name says otherwise (slip_angle_deg). The\n"

@@ -39,23 +39,19 @@ void put(std::ostream& out, const std::optional<double>& v) {
 }
 }  // namespace
 
+std::string tyre_csv_header() {
+  std::string header = "model";
+  for (const TyreTableColumn& c : kTyreTableColumns) (header += ',') += c.name;
+  return header + ",soil";
+}
+
 void write_tyre_csv(std::ostream& out, const std::vector<TyreTable>& tables) {
-  out << kTyreCsvHeader << '\n';
+  out << tyre_csv_header() << '\n';
   for (const TyreTable& t : tables) {
     const std::string soil = csv_field(t.soil);  // a soil file's name is free text
     for (const TyreTableRow& r : t.rows) {
       out << t.model;
-      put(out, r.point.load_N);
-      put(out, r.point.slip);
-      put(out, r.point.slip_angle_rad * 180.0 / std::numbers::pi);
-      put(out, r.forces.fx_N);
-      put(out, r.forces.fy_N);
-      put(out, r.forces.fz_N);
-      put(out, r.forces.mz_Nm);
-      put(out, r.forces.rolling_resistance_N);
-      put(out, r.forces.sinkage_m);
-      put(out, r.forces.contact_length_m);
-      put(out, r.forces.axle_torque_Nm);
+      for (const TyreTableColumn& c : kTyreTableColumns) put(out, c.value(r.point, r.forces));
       out << ',' << soil << '\n';
     }
   }

@@ -3,6 +3,8 @@
 // forms (scenarios/commands/tyre_plots.h).
 #pragma once
 
+#include <numbers>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -29,11 +31,33 @@ struct TyreTable {
   std::vector<TyreTableRow> rows;
 };
 
-// The CSV header, exactly as documented. The soil column is last, so that the columns the table
-// had before it (when it held one soil) keep their places.
-inline constexpr std::string_view kTyreCsvHeader =
-    "model,load_N,slip,slip_angle_deg,Fx_N,Fy_N,Fz_N,Mz_Nm,rolling_resistance_N,sinkage_m,contact_length_m,axle_torque_Nm,"
-    "soil";
+// The numeric columns of the table, between the model's name and the soil's, and where each value
+// comes from (empty: the model does not define it): the one list the CSV and Python's offroad.tyre
+// are made from.
+struct TyreTableColumn {
+  std::string_view name;
+  std::optional<double> (*value)(const tyre::OperatingPoint&, const tyre::TyreForces&);
+};
+inline constexpr TyreTableColumn kTyreTableColumns[] = {
+    {"load_N", [](const tyre::OperatingPoint& p, const tyre::TyreForces&) -> std::optional<double> { return p.load_N; }},
+    {"slip", [](const tyre::OperatingPoint& p, const tyre::TyreForces&) -> std::optional<double> { return p.slip; }},
+    {"slip_angle_deg",
+     [](const tyre::OperatingPoint& p, const tyre::TyreForces&) -> std::optional<double> {
+       return p.slip_angle_rad * 180.0 / std::numbers::pi;
+     }},
+    {"Fx_N", [](const tyre::OperatingPoint&, const tyre::TyreForces& f) { return f.fx_N; }},
+    {"Fy_N", [](const tyre::OperatingPoint&, const tyre::TyreForces& f) { return f.fy_N; }},
+    {"Fz_N", [](const tyre::OperatingPoint&, const tyre::TyreForces& f) { return f.fz_N; }},
+    {"Mz_Nm", [](const tyre::OperatingPoint&, const tyre::TyreForces& f) { return f.mz_Nm; }},
+    {"rolling_resistance_N", [](const tyre::OperatingPoint&, const tyre::TyreForces& f) { return f.rolling_resistance_N; }},
+    {"sinkage_m", [](const tyre::OperatingPoint&, const tyre::TyreForces& f) { return f.sinkage_m; }},
+    {"contact_length_m", [](const tyre::OperatingPoint&, const tyre::TyreForces& f) { return f.contact_length_m; }},
+    {"axle_torque_Nm", [](const tyre::OperatingPoint&, const tyre::TyreForces& f) { return f.axle_torque_Nm; }},
+};
+
+// The CSV header: model, the columns above, soil. The soil column is last, so that the columns the
+// table had before it (when it held one soil) keep their places.
+std::string tyre_csv_header();
 
 // The tables one after another, in their order, under one header.
 void write_tyre_csv(std::ostream& out, const std::vector<TyreTable>& tables);
