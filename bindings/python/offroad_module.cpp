@@ -164,7 +164,7 @@ const PointArgument kPointArguments[3] = {{"load", ty::OperatingPointRanges::loa
 // Why a value (SI) breaks an argument's rule, in the command line's words ("1.5 must be in [-1, 1]").
 std::optional<std::string> refusal(double v, const ty::Range& range, const sc::Dimension& d) {
   if (range.holds(v)) return std::nullopt;
-  return sc::format_for_humans(v, d) + " " + sc::Rule(range).text(d);
+  return sc::Rule(range).broken_by(v, d);
 }
 
 py::dict tyre_table(const std::string& model, const py::object& tyre_path, const py::object& soil_path, py::object load,

@@ -31,7 +31,7 @@ void check_each(const std::string& option, const std::string& text, const std::v
   for (double v : values)
     if (!rule.holds(v))
       throw InputError("offroad", option, text,
-                       format_for_humans(v, d) + " " + rule.text(d) +
+                       rule.broken_by(v, d) +
                            (d == dim::angle ? " (a bare number is in radians; write 'deg' for degrees)" : ""));
 }
 

@@ -237,6 +237,10 @@ InputError at_override_origin(const InputError& e, const std::vector<Override>& 
   return e;
 }
 
+std::string Rule::broken_by(double value_si, const Dimension& d) const {
+  return format_for_humans(value_si, d) + " " + text(d);
+}
+
 std::string Rule::text(const Dimension& d) const {
   switch (kind) {
     case Kind::any: return "";

@@ -68,6 +68,8 @@ struct Rule : tyre::Range {
   // Implicit, so that a field list's Range is taken wherever a rule is.
   constexpr Rule(const tyre::Range& range) : tyre::Range(range) {}
   std::string text(const Dimension& d) const;  // "must be > 0 Pa", "must be in [0 deg, 90 deg)"
+  // Why a value (SI) breaks the rule, in people's units: "1.5 must be in [-1, 1]".
+  std::string broken_by(double value_si, const Dimension& d) const;
 };
 
 class MapReader {
